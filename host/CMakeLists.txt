@@ -1,0 +1,12 @@
+add_library(codi_host STATIC
+  cli.cc
+  file_util.cc
+  random_genome.cc
+  random_genome_command.cc
+  run_command.cc)
+target_link_libraries(codi_host PUBLIC codi_sim)
+codi_set_warnings(codi_host)
+
+add_executable(codi main.cc)
+target_link_libraries(codi PRIVATE codi_host)
+codi_set_warnings(codi)

@@ -1,0 +1,81 @@
+#include "host/cli.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace codi {
+
+Args::Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& specs) {
+  std::map<std::string, int> arity{{"help", 0}};
+  for (const FlagSpec& s : specs) arity[s.name] = s.values;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    if (w.size() < 3 || w.compare(0, 2, "--") != 0) {
+      throw UsageError("unexpected argument '" + w + "' (see --help)");
+    }
+    std::string name = w.substr(2);
+    auto it = arity.find(name);
+    if (it == arity.end()) throw UsageError("unknown option '" + w + "' (see --help)");
+    if (values_.count(name)) throw UsageError("option '" + w + "' given twice");
+    std::vector<std::string>& vals = values_[name];
+    for (int k = 0; k < it->second; ++k) {
+      if (i + 1 >= words.size() || (words[i + 1].compare(0, 2, "--") == 0 &&
+                                    words[i + 1].size() > 2 && !std::isdigit(words[i + 1][2]))) {
+        throw UsageError("option '" + w + "' needs " + std::to_string(it->second) +
+                         (it->second == 1 ? " value" : " values"));
+      }
+      vals.push_back(words[++i]);
+    }
+  }
+}
+
+std::string Args::get(const std::string& name, const std::string& fallback) const {
+  auto it = values_.find(name);
+  return it == values_.end() || it->second.empty() ? fallback : it->second.front();
+}
+
+const std::vector<std::string>& Args::all(const std::string& name) const {
+  static const std::vector<std::string> kNone;
+  auto it = values_.find(name);
+  return it == values_.end() ? kNone : it->second;
+}
+
+void Args::require(const std::string& name) const {
+  if (!has(name)) throw UsageError("missing option --" + name + " (see --help)");
+}
+
+long Args::integer(const std::string& flag, const std::string& text, long lo, long hi) const {
+  errno = 0;
+  char* end = nullptr;
+  long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi ||
+      std::isspace(static_cast<unsigned char>(text[0]))) {
+    throw UsageError("--" + flag + ": expected an integer " + std::to_string(lo) + ".." +
+                     std::to_string(hi) + ", found '" + text + "'");
+  }
+  return v;
+}
+
+double Args::real(const std::string& flag, const std::string& text, double lo, double hi) const {
+  errno = 0;
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v) || v < lo || v > hi) {
+    throw UsageError("--" + flag + ": expected a number " + std::to_string(lo) + ".." +
+                     std::to_string(hi) + ", found '" + text + "'");
+  }
+  return v;
+}
+
+std::string Args::choice(const std::string& flag, const std::string& text,
+                         const std::vector<std::string>& options) const {
+  std::string list;
+  for (const std::string& o : options) {
+    if (o == text) return text;
+    list += (list.empty() ? "" : "|") + o;
+  }
+  throw UsageError("--" + flag + ": expected " + list + ", found '" + text + "'");
+}
+
+}  // namespace codi

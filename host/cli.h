@@ -1,0 +1,51 @@
+// cli.h: command-line parsing for the codi subcommands: flags with a fixed number of values,
+// strict value parsing, and one-line errors.
+#ifndef CODI_HOST_CLI_H_
+#define CODI_HOST_CLI_H_
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace codi {
+
+// A bad command line; main prints "codi CMD: error: WHAT" and exits with status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct FlagSpec {
+  std::string name;  // without the leading "--"
+  int values;        // how many values follow the flag
+};
+
+class Args {
+ public:
+  // Parses argv-style words against the flags a subcommand accepts. "--help" is always
+  // accepted. Throws UsageError for an unknown flag, a missing value, a repeated flag or a
+  // stray word.
+  Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& specs);
+
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+  bool help() const { return has("help"); }
+  // The single value of a flag, or fallback when absent.
+  std::string get(const std::string& name, const std::string& fallback) const;
+  const std::vector<std::string>& all(const std::string& name) const;
+  // Throws UsageError unless the flag was given.
+  void require(const std::string& name) const;
+
+  // Strict conversions of a flag's value; the message names the flag and the range.
+  long integer(const std::string& flag, const std::string& text, long lo, long hi) const;
+  double real(const std::string& flag, const std::string& text, double lo, double hi) const;
+  std::string choice(const std::string& flag, const std::string& text,
+                     const std::vector<std::string>& options) const;
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;
+};
+
+}  // namespace codi
+
+#endif  // CODI_HOST_CLI_H_

@@ -1,0 +1,17 @@
+// commands.h: the codi subcommands. Each takes the words after its name and returns the
+// process exit status; bad command lines throw UsageError, bad files and other failures
+// throw std::exception with a one-line message.
+#ifndef CODI_HOST_COMMANDS_H_
+#define CODI_HOST_COMMANDS_H_
+
+#include <string>
+#include <vector>
+
+namespace codi {
+
+int RunCommand(const std::vector<std::string>& args);
+int RandomGenomeCommand(const std::vector<std::string>& args);
+
+}  // namespace codi
+
+#endif  // CODI_HOST_COMMANDS_H_

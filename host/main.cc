@@ -1,0 +1,46 @@
+// codi: the command-line program of the CoDi-1Bit machine.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "host/cli.h"
+#include "host/commands.h"
+
+namespace {
+
+const char kHelp[] = R"(usage: codi COMMAND [OPTIONS]
+
+The CoDi-1Bit CAM-Brain machine: grows and runs CoDi-1Bit neural modules on a
+reference engine or on the cycle-accurate Verilator model of the RTL.
+
+commands:
+  run             load a genome, grow it, run signaling steps, write the state dump
+  random-genome   write a seeded random genome
+
+'codi COMMAND --help' describes a command.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty() || words[0] == "--help" || words[0] == "help") {
+    std::cout << kHelp;
+    return words.empty() ? 2 : 0;
+  }
+  const std::string cmd = words[0];
+  words.erase(words.begin());
+  try {
+    if (cmd == "run") return codi::RunCommand(words);
+    if (cmd == "random-genome") return codi::RandomGenomeCommand(words);
+    std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
+    return 2;
+  } catch (const codi::UsageError& e) {
+    std::cerr << "codi " << cmd << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "codi " << cmd << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

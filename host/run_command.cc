@@ -1,0 +1,135 @@
+#include <cstdio>
+#include <iostream>
+
+#include "host/cli.h"
+#include "host/commands.h"
+#include "host/file_util.h"
+#include "sim/engine.h"
+#include "sim/text_format.h"
+
+namespace codi {
+
+namespace {
+const char kHelp[] =
+    R"(usage: codi run --genome G [--engine reference|verilator] [--threshold T]
+                [--dendrite xor|or] [--grow auto|N] [--signal S] [--inject FILE]
+                [--dump OUT] [--vcd OUT.vcd]
+
+Loads genome G into a machine of its size, runs growth, then S signaling steps with
+the inject schedule, and writes the state dump (spec section 9) to OUT or standard
+output. A one-line summary goes to standard error: growth steps and the count of each
+cell type. Every engine gives the same dump for the same inputs.
+
+  --genome G          genome file (codi-genome 1)
+  --engine E          reference (plain C++) or verilator (the RTL, cycle-accurate);
+                      default reference
+  --threshold T       neuron threshold, 0..6 (default 2)
+  --dendrite M        dendrite combine: xor (CoDi-1Bit, default) or or
+  --grow auto|N       auto (default): growth steps until a step changes nothing;
+                      N: exactly N growth steps
+  --signal S          signaling steps after growth, 0..100000000 (default 0)
+  --inject FILE       inject schedule (codi-inject 1), steps counted from 0 after
+                      growth; steps at or beyond S are not reached
+  --dump OUT          write the state dump to OUT atomically (default: standard output)
+  --vcd OUT.vcd       with --engine verilator: write a waveform of the whole run
+)";
+
+struct Summary {
+  int grow_steps = 0;
+  bool grown = false;
+  int counts[4] = {0, 0, 0, 0};
+};
+}  // namespace
+
+int RunCommand(const std::vector<std::string>& words) {
+  Args args(words, {{"genome", 1},
+                    {"engine", 1},
+                    {"threshold", 1},
+                    {"dendrite", 1},
+                    {"grow", 1},
+                    {"signal", 1},
+                    {"inject", 1},
+                    {"dump", 1},
+                    {"vcd", 1}});
+  if (args.help()) {
+    std::cout << kHelp;
+    return 0;
+  }
+  args.require("genome");
+  const std::string engine_name =
+      args.choice("engine", args.get("engine", "reference"), EngineNames());
+  MachineParams params;
+  params.threshold = static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
+  params.dendrite = args.choice("dendrite", args.get("dendrite", "xor"), {"xor", "or"}) == "or"
+                        ? Dendrite::kOr
+                        : Dendrite::kXor;
+  const std::string grow = args.get("grow", "auto");
+  const long grow_steps = grow == "auto" ? -1 : args.integer("grow", grow, 0, 1000000);
+  const long signal_steps = args.integer("signal", args.get("signal", "0"), 0, 100000000);
+  const bool have_vcd = args.has("vcd");
+  if (have_vcd && engine_name != "verilator") {
+    throw UsageError("--vcd needs --engine verilator");
+  }
+
+  const std::string genome_path = args.get("genome", "");
+  const Genome genome = ReadGenomeFile(genome_path);
+  params.size = genome.size;
+  InjectSchedule schedule;
+  schedule.size = genome.size;
+  if (args.has("inject")) {
+    const std::string inject_path = args.get("inject", "");
+    schedule = ReadInjectFile(inject_path);
+    if (schedule.size != genome.size) {
+      throw FormatError(inject_path + ": size " + schedule.size.str() +
+                        " does not match the genome's size " + genome.size.str() + " (" +
+                        genome_path + ")");
+    }
+  }
+
+  std::unique_ptr<Engine> engine = MakeEngine(engine_name, params);
+  const std::string vcd_path = args.get("vcd", "");
+  const std::string vcd_tmp = have_vcd ? TempPathFor(vcd_path) : "";
+  if (have_vcd) engine->StartTrace(vcd_tmp);
+
+  Summary summary;
+  engine->Load(genome);
+  if (grow_steps < 0) {
+    const int cap = genome.size.cells() + 1;
+    while (!summary.grown && summary.grow_steps < cap) {
+      summary.grown = !engine->Grow();
+      ++summary.grow_steps;
+    }
+  } else {
+    for (long i = 0; i < grow_steps; ++i) {
+      summary.grown = !engine->Grow();
+      ++summary.grow_steps;
+    }
+  }
+  const std::vector<int> none;
+  for (long step = 0; step < signal_steps; ++step) {
+    auto it = schedule.steps.find(static_cast<int>(step));
+    engine->Signal(it == schedule.steps.end() ? none : it->second);
+  }
+
+  StateDump dump{genome.size, engine->Dump()};
+  for (CellWord w : dump.cells) ++summary.counts[CellTypeOf(w)];
+  engine.reset();  // closes the waveform
+  if (have_vcd && std::rename(vcd_tmp.c_str(), vcd_path.c_str()) != 0) {
+    std::remove(vcd_tmp.c_str());
+    throw std::runtime_error(vcd_path + ": cannot write");
+  }
+  const std::string text = FormatStateDump(dump);
+  if (args.has("dump")) {
+    WriteFileAtomic(args.get("dump", ""), text);
+  } else {
+    std::cout << text;
+  }
+  std::cerr << "codi run: " << engine_name << " " << genome.size.str() << ", growth "
+            << summary.grow_steps << " steps" << (summary.grown ? " (complete)" : " (not complete)")
+            << ", signaling " << signal_steps << " steps; blank " << summary.counts[kBlank]
+            << ", neuron " << summary.counts[kNeuron] << ", axon " << summary.counts[kAxon]
+            << ", dendrite " << summary.counts[kDendrite] << "\n";
+  return 0;
+}
+
+}  // namespace codi

@@ -1,0 +1,1 @@
+# The Khepera arena (robot/); nothing is built here yet.

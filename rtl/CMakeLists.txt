@@ -1,0 +1,25 @@
+# The RTL: lint at several sizes and a Yosys synthesis, both as tests.
+set(CODI_RTL_SOURCES ${CODI_RTL_DIR}/codi_machine.v PARENT_SCOPE)
+
+if(CODI_BUILD_TESTS)
+  find_program(VERILATOR_BIN verilator REQUIRED)
+  find_program(YOSYS_BIN yosys REQUIRED)
+  foreach(size 1x1x1 5x5x5 7x3x5 24x24x24 64x2x3)
+    string(REPLACE "x" ";" dims ${size})
+    list(GET dims 0 sx)
+    list(GET dims 1 sy)
+    list(GET dims 2 sz)
+    add_test(NAME rtl.lint.${size}
+      COMMAND ${VERILATOR_BIN} --lint-only -F ${CODI_RTL_DIR}/codi.vc
+              -GX=${sx} -GY=${sy} -GZ=${sz} ${CODI_RTL_DIR}/codi_machine.v)
+  endforeach()
+  # Out-of-range parameters must stop elaboration.
+  add_test(NAME rtl.lint.rejects-bad-size
+    COMMAND ${VERILATOR_BIN} --lint-only -F ${CODI_RTL_DIR}/codi.vc -GX=65
+            ${CODI_RTL_DIR}/codi_machine.v)
+  set_tests_properties(rtl.lint.rejects-bad-size PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME rtl.synth.4x4x4
+    COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DRTL_DIR=${CODI_RTL_DIR}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth_4x4x4.txt
+            -P ${CODI_RTL_DIR}/synth_check.cmake)
+endif()

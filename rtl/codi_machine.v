@@ -1,0 +1,502 @@
+// codi_machine.v: the CoDi-1Bit machine: an X*Y*Z cell array updated one whole CA step per
+// clock, with the host interface a board's host drives.
+//
+// State layout. Each field of the cell state is a bit plane over the whole array: bit i of a
+// plane is cell i (i = x + X*(y + Y*z), spec section 1), stored as NW 64-bit words. The rule
+// is written once, as bitwise logic over the 64 cells of a word, so it synthesizes to one copy
+// of the cell logic per cell, and a simulator steps 64 cells with a few word operations. The
+// neighbour of every cell in direction d is the cell at a fixed index offset (+-1, +-X, +-X*Y),
+// so the planes a cell's neighbours send are read as the sending plane shifted by that offset;
+// masks cut the +-x and +-y links that would wrap to the next row or slice, and words of zeros
+// beyond both ends of the array stand for the BLANK cells outside the grid.
+//
+// Directions d: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z. tx<c><d> is what each cell sends toward d
+// on channel c; the cell receives from direction d its neighbour's tx toward d ^ 1. Channel a
+// carries axon growth signals in OP_GROW and the neural signal in OP_SIGNAL; channel d carries
+// dendrite growth signals in OP_GROW.
+//
+// Host interface. One command per clock on op_i/addr_i/data_i (codes in codi_defs.vh); a
+// command is registered at a rising edge and executed at the next, so its effect is visible
+// two rising edges after it is presented, and commands may follow each other back to back.
+//   - gene load path: OP_GENE writes the gene byte data[7:0] of cell addr; OP_LOAD then sets
+//     every cell's state from its gene (spec section 4). Genes persist: OP_LOAD restarts them.
+//   - step control: OP_GROW and OP_SIGNAL run one step of the whole array; changed_o is 1
+//     after an OP_GROW in which some cell grew, 0 after one in which none did, and after OP_LOAD.
+//   - inject: OP_INJECT writes the inject bits of cells 64*addr .. 64*addr+63 from data[63:0]
+//     (bit j is cell 64*addr+j); the next OP_SIGNAL uses and clears them. They act on NEURON
+//     cells only.
+//   - config: OP_CONFIG sets the threshold (data[2:0]) and the dendrite mode (data[3]).
+//   - readout: rd_word_o is the canonical 10-bit word (spec section 3) of cell rd_addr_i, read
+//     combinationally from the state registers (an asynchronous read port); 0 beyond the array.
+`resetall
+`timescale 1ns / 1ps
+`default_nettype none
+
+module codi_machine #(
+  // Array size in cells along x, y and z, each 1..64.
+  parameter integer X = 5,
+  parameter integer Y = 5,
+  parameter integer Z = 5,
+  // Reset value of the neuron threshold T (0..6): a neuron fires when its sum exceeds T.
+  parameter integer Threshold = 2,
+  // Reset value of the dendrite combine mode: 0 XOR (CoDi-1Bit), 1 OR.
+  parameter integer DendriteOr = 0,
+  // Width of a cell address (derived; do not override).
+  parameter integer AddrW = (X * Y * Z > 1) ? $clog2(X * Y * Z) : 1
+) (
+  input  wire             clk_i,
+  input  wire             rst_i,      // synchronous, active high
+  input  wire [2:0]       op_i,
+  input  wire [AddrW-1:0] addr_i,
+  input  wire [63:0]      data_i,
+  output wire             changed_o,
+  input  wire [AddrW-1:0] rd_addr_i,
+  output reg  [9:0]       rd_word_o
+);
+`include "codi_defs.vh"
+
+  localparam integer N = X * Y * Z;       // cells
+  localparam integer NW = (N + 63) / 64;  // words per plane
+  localparam integer XY = X * Y;          // cells per z slice
+  localparam integer PAD = XY / 64 + 2;   // zero words on each side of a sent plane
+  localparam integer NWP = NW + 2 * PAD;  // words per sent plane
+  localparam integer WordW = (NW > 1) ? $clog2(NW) : 1;  // width of a word index
+  // Offset k = 64*q + r (0 <= r < 64) of each neighbour, as word and bit parts.
+  localparam integer QX = 0, RX = 1;
+  localparam integer QMX = -1, RMX = 63;
+  localparam integer QY = X / 64, RY = X % 64;
+  localparam integer QMY = -((X + 63) / 64), RMY = (64 - X % 64) % 64;
+  localparam integer QZ = XY / 64, RZ = XY % 64;
+  localparam integer QMZ = -((XY + 63) / 64), RMZ = (64 - XY % 64) % 64;
+
+`ifdef VERILATOR
+  generate
+    if (X < 1 || X > 64 || Y < 1 || Y > 64 || Z < 1 || Z > 64) begin : g_bad_size
+      $error("codi_machine: X, Y and Z must each be 1..64");
+    end
+    if (Threshold < 0 || Threshold > 6) begin : g_bad_threshold
+      $error("codi_machine: Threshold must be 0..6");
+    end
+    if (DendriteOr < 0 || DendriteOr > 1) begin : g_bad_dendrite
+      $error("codi_machine: DendriteOr must be 0 or 1");
+    end
+  endgenerate
+`endif
+
+  // Cells of word w whose neighbour toward face f (0 +x, 1 -x, 2 +y, 3 -y) is in the grid.
+  function [63:0] face_mask(input integer w, input integer f);
+    integer b, i, cx, cy;
+    begin
+      face_mask = 64'd0;
+      for (b = 0; b < 64; b = b + 1) begin
+        i = 64 * w + b;
+        cx = i % X;
+        cy = (i / X) % Y;
+        if (i < N) begin
+          case (f)
+            0: face_mask[b] = (cx != X - 1);
+            1: face_mask[b] = (cx != 0);
+            2: face_mask[b] = (cy != Y - 1);
+            default: face_mask[b] = (cy != 0);
+          endcase
+        end
+      end
+    end
+  endfunction
+
+  ///////////////////////////////
+  // Command and config state  //
+  ///////////////////////////////
+  reg [2:0]       op_q, op_d;
+  reg [AddrW-1:0] addr_q, addr_d;
+  reg [63:0]      data_q, data_d;
+  reg [2:0]       threshold_q, threshold_d;
+  reg             dendrite_or_q, dendrite_or_d;
+  reg             changed_q, changed_d;
+  reg             grew;
+
+  always @* begin
+    op_d = op_i;
+    addr_d = addr_i;
+    data_d = data_i;
+    threshold_d = threshold_q;
+    dendrite_or_d = dendrite_or_q;
+    changed_d = changed_q;
+    case (op_q)
+      OP_CONFIG: begin
+        threshold_d = data_q[2:0];
+        dendrite_or_d = data_q[3];
+      end
+      OP_LOAD: changed_d = 1'b0;
+      OP_GROW: changed_d = grew;
+      default: ;
+    endcase
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_i) begin
+      op_q <= OP_NOP;
+      addr_q <= {AddrW{1'b0}};
+      data_q <= 64'd0;
+      threshold_q <= Threshold[2:0];
+      dendrite_or_q <= (DendriteOr != 0);
+      changed_q <= 1'b0;
+    end else begin
+      op_q <= op_d;
+      addr_q <= addr_d;
+      data_q <= data_d;
+      threshold_q <= threshold_d;
+      dendrite_or_q <= dendrite_or_d;
+      changed_q <= changed_d;
+    end
+  end
+
+  assign changed_o = changed_q;
+
+  wire [31:0] op_addr = {{(32 - AddrW) {1'b0}}, addr_q};
+  wire [31:0] rd_addr = {{(32 - AddrW) {1'b0}}, rd_addr_i};
+
+  /////////////////////
+  // Cell state      //
+  /////////////////////
+  // type t1:t0 (0 BLANK, 1 NEURON, 2 AXON, 3 DENDRITE), gate g2:g0, sig, acc a3:a0,
+  // gene mask m0..m5, gene seed k1:k0, inject bit inj.
+  reg [63:0] t0_q [0:NW-1], t1_q [0:NW-1], g0_q [0:NW-1], g1_q [0:NW-1], g2_q [0:NW-1], sig_q [0:NW-1], a0_q [0:NW-1], a1_q [0:NW-1], a2_q [0:NW-1], a3_q [0:NW-1];
+  reg [63:0] m0_q [0:NW-1], m1_q [0:NW-1], m2_q [0:NW-1], m3_q [0:NW-1], m4_q [0:NW-1], m5_q [0:NW-1], k0_q [0:NW-1], k1_q [0:NW-1], inj_q [0:NW-1];
+  reg [63:0] t0_d [0:NW-1], t1_d [0:NW-1], g0_d [0:NW-1], g1_d [0:NW-1], g2_d [0:NW-1], sig_d [0:NW-1], a0_d [0:NW-1], a1_d [0:NW-1], a2_d [0:NW-1], a3_d [0:NW-1];
+  wire [63:0] mask_px [0:NW-1];
+  wire [63:0] mask_mx [0:NW-1];
+  wire [63:0] mask_py [0:NW-1];
+  wire [63:0] mask_my [0:NW-1];
+
+  // One register block per word, generated in blocks of 64 words to keep each loop short.
+  genvar gb, gi;
+  generate
+    for (gb = 0; gb < (NW + 63) / 64; gb = gb + 1) begin : g_block
+      for (gi = 0; gi < 64; gi = gi + 1) begin : g_word
+        if (gb * 64 + gi < NW) begin : g_used
+          localparam integer W = gb * 64 + gi;
+          assign mask_px[W] = face_mask(W, 0);
+          assign mask_mx[W] = face_mask(W, 1);
+          assign mask_py[W] = face_mask(W, 2);
+          assign mask_my[W] = face_mask(W, 3);
+          // the state planes, from the next-state logic
+          always @(posedge clk_i) begin
+            if (rst_i) begin
+              t0_q[W] <= 64'd0;
+              t1_q[W] <= 64'd0;
+              g0_q[W] <= 64'd0;
+              g1_q[W] <= 64'd0;
+              g2_q[W] <= 64'd0;
+              sig_q[W] <= 64'd0;
+              a0_q[W] <= 64'd0;
+              a1_q[W] <= 64'd0;
+              a2_q[W] <= 64'd0;
+              a3_q[W] <= 64'd0;
+            end else begin
+              t0_q[W] <= t0_d[W];
+              t1_q[W] <= t1_d[W];
+              g0_q[W] <= g0_d[W];
+              g1_q[W] <= g1_d[W];
+              g2_q[W] <= g2_d[W];
+              sig_q[W] <= sig_d[W];
+              a0_q[W] <= a0_d[W];
+              a1_q[W] <= a1_d[W];
+              a2_q[W] <= a2_d[W];
+              a3_q[W] <= a3_d[W];
+            end
+          end
+          // the gene memory: one cell written per OP_GENE
+          wire [63:0] lane = 64'd1 << op_addr[5:0];
+          always @(posedge clk_i) begin
+            if (rst_i) begin
+              m0_q[W] <= 64'd0;
+              m1_q[W] <= 64'd0;
+              m2_q[W] <= 64'd0;
+              m3_q[W] <= 64'd0;
+              m4_q[W] <= 64'd0;
+              m5_q[W] <= 64'd0;
+              k0_q[W] <= 64'd0;
+              k1_q[W] <= 64'd0;
+            end else if (op_q == OP_GENE && op_addr < N && (op_addr >> 6) == W) begin
+              m0_q[W] <= (m0_q[W] & ~lane) | (lane & {64{data_q[0]}});
+              m1_q[W] <= (m1_q[W] & ~lane) | (lane & {64{data_q[1]}});
+              m2_q[W] <= (m2_q[W] & ~lane) | (lane & {64{data_q[2]}});
+              m3_q[W] <= (m3_q[W] & ~lane) | (lane & {64{data_q[3]}});
+              m4_q[W] <= (m4_q[W] & ~lane) | (lane & {64{data_q[4]}});
+              m5_q[W] <= (m5_q[W] & ~lane) | (lane & {64{data_q[5]}});
+              k0_q[W] <= (k0_q[W] & ~lane) | (lane & {64{data_q[6]}});
+              k1_q[W] <= (k1_q[W] & ~lane) | (lane & {64{data_q[7]}});
+            end
+          end
+          // the inject bits: written per word, used and cleared by OP_SIGNAL
+          always @(posedge clk_i) begin
+            if (rst_i || op_q == OP_LOAD || op_q == OP_SIGNAL) inj_q[W] <= 64'd0;
+            else if (op_q == OP_INJECT && op_addr == W) inj_q[W] <= data_q;
+          end
+        end
+      end
+    end
+  endgenerate
+
+  //////////////////////////////////////
+  // What each cell sends, per face   //
+  //////////////////////////////////////
+  reg [63:0] txa0 [0:NWP-1], txa1 [0:NWP-1], txa2 [0:NWP-1], txa3 [0:NWP-1], txa4 [0:NWP-1], txa5 [0:NWP-1];
+  reg [63:0] txd0 [0:NWP-1], txd1 [0:NWP-1], txd2 [0:NWP-1], txd3 [0:NWP-1], txd4 [0:NWP-1], txd5 [0:NWP-1];
+  reg [63:0] is_neuron, is_axon, is_dend, ax_x, ax_y, ax_z;
+  integer w;
+  always @* begin
+    for (w = 0; w < NWP; w = w + 1) begin
+      if (w < PAD || w >= PAD + NW) begin
+        txa0[w] = 64'd0;
+        txa1[w] = 64'd0;
+        txa2[w] = 64'd0;
+        txa3[w] = 64'd0;
+        txa4[w] = 64'd0;
+        txa5[w] = 64'd0;
+        txd0[w] = 64'd0;
+        txd1[w] = 64'd0;
+        txd2[w] = 64'd0;
+        txd3[w] = 64'd0;
+        txd4[w] = 64'd0;
+        txd5[w] = 64'd0;
+      end
+    end
+    for (w = 0; w < NW; w = w + 1) begin
+      is_neuron = ~t1_q[w] & t0_q[w];
+      is_axon = t1_q[w] & ~t0_q[w];
+      is_dend = t1_q[w] & t0_q[w];
+      ax_x = is_neuron & ~g2_q[w] & ~g1_q[w];
+      ax_y = is_neuron & g1_q[w];
+      ax_z = is_neuron & g2_q[w];
+      txa0[w + PAD] = 64'd0;
+      txa1[w + PAD] = 64'd0;
+      txa2[w + PAD] = 64'd0;
+      txa3[w + PAD] = 64'd0;
+      txa4[w + PAD] = 64'd0;
+      txa5[w + PAD] = 64'd0;
+      txd0[w + PAD] = 64'd0;
+      txd1[w + PAD] = 64'd0;
+      txd2[w + PAD] = 64'd0;
+      txd3[w + PAD] = 64'd0;
+      txd4[w + PAD] = 64'd0;
+      txd5[w + PAD] = 64'd0;
+      if (op_q == OP_GROW) begin
+        txa0[w + PAD] = (is_axon & m0_q[w]) | ax_x;
+        txa1[w + PAD] = (is_axon & m1_q[w]) | ax_x;
+        txa2[w + PAD] = (is_axon & m2_q[w]) | ax_y;
+        txa3[w + PAD] = (is_axon & m3_q[w]) | ax_y;
+        txa4[w + PAD] = (is_axon & m4_q[w]) | ax_z;
+        txa5[w + PAD] = (is_axon & m5_q[w]) | ax_z;
+        txd0[w + PAD] = (is_dend & m0_q[w]) | (is_neuron & ~ax_x);
+        txd1[w + PAD] = (is_dend & m1_q[w]) | (is_neuron & ~ax_x);
+        txd2[w + PAD] = (is_dend & m2_q[w]) | (is_neuron & ~ax_y);
+        txd3[w + PAD] = (is_dend & m3_q[w]) | (is_neuron & ~ax_y);
+        txd4[w + PAD] = (is_dend & m4_q[w]) | (is_neuron & ~ax_z);
+        txd5[w + PAD] = (is_dend & m5_q[w]) | (is_neuron & ~ax_z);
+      end else if (op_q == OP_SIGNAL) begin
+        // an axon sends to all its neighbours, a dendrite to its parent (gate), a neuron
+        // along its axon axis
+        txa0[w + PAD] = sig_q[w] & (is_axon | ax_x | (is_dend & ~g2_q[w] & ~g1_q[w] & ~g0_q[w]));
+        txa1[w + PAD] = sig_q[w] & (is_axon | ax_x | (is_dend & ~g2_q[w] & ~g1_q[w] & g0_q[w]));
+        txa2[w + PAD] = sig_q[w] & (is_axon | ax_y | (is_dend & ~g2_q[w] & g1_q[w] & ~g0_q[w]));
+        txa3[w + PAD] = sig_q[w] & (is_axon | ax_y | (is_dend & ~g2_q[w] & g1_q[w] & g0_q[w]));
+        txa4[w + PAD] = sig_q[w] & (is_axon | ax_z | (is_dend & g2_q[w] & ~g1_q[w] & ~g0_q[w]));
+        txa5[w + PAD] = sig_q[w] & (is_axon | ax_z | (is_dend & g2_q[w] & ~g1_q[w] & g0_q[w]));
+      end
+    end
+  end
+
+  /////////////////////
+  // Next state      //
+  /////////////////////
+  reg [63:0] blank, neuron, axon, dend, gi0, gi1, gi2, gi3, gi4, gi5, lat_x, lat_y, lat_z;
+  reg [63:0] ra0, ra1, ra2, ra3, ra4, ra5, rd0, rd1, rd2, rd3, rd4, rd5;
+  reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d, from_gate, dend_sig, spike;
+  reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
+  reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
+  integer v;
+
+  // Bit-sliced adder parts: sum and carry of three planes.
+  function [63:0] xor3(input [63:0] p, input [63:0] q, input [63:0] r);
+    xor3 = p ^ q ^ r;
+  endfunction
+  function [63:0] maj3(input [63:0] p, input [63:0] q, input [63:0] r);
+    maj3 = (p & q) | (r & (p ^ q));
+  endfunction
+
+  always @* begin
+    grew = 1'b0;
+    for (v = 0; v < NW; v = v + 1) begin
+      t0_d[v] = t0_q[v];
+      t1_d[v] = t1_q[v];
+      g0_d[v] = g0_q[v];
+      g1_d[v] = g1_q[v];
+      g2_d[v] = g2_q[v];
+      sig_d[v] = sig_q[v];
+      a0_d[v] = a0_q[v];
+      a1_d[v] = a1_q[v];
+      a2_d[v] = a2_q[v];
+      a3_d[v] = a3_q[v];
+      blank = ~t1_q[v] & ~t0_q[v];
+      neuron = ~t1_q[v] & t0_q[v];
+      axon = t1_q[v] & ~t0_q[v];
+      dend = t1_q[v] & t0_q[v];
+      // received from each direction: the neighbour's plane toward us, shifted into place
+      ra0 = ((txa1[v + PAD + QX] >> RX) | (txa1[v + PAD + QX + 1] << (64 - RX))) & mask_px[v];
+      ra1 = ((txa0[v + PAD + QMX] >> RMX) | (txa0[v + PAD + QMX + 1] << (64 - RMX))) & mask_mx[v];
+      ra2 = ((txa3[v + PAD + QY] >> RY) | (txa3[v + PAD + QY + 1] << (64 - RY))) & mask_py[v];
+      ra3 = ((txa2[v + PAD + QMY] >> RMY) | (txa2[v + PAD + QMY + 1] << (64 - RMY))) & mask_my[v];
+      ra4 = (txa5[v + PAD + QZ] >> RZ) | (txa5[v + PAD + QZ + 1] << (64 - RZ));
+      ra5 = (txa4[v + PAD + QMZ] >> RMZ) | (txa4[v + PAD + QMZ + 1] << (64 - RMZ));
+      case (op_q)
+        OP_LOAD: begin
+          // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0.
+          t0_d[v] = k0_q[v] | k1_q[v];
+          t1_d[v] = 64'd0;
+          g0_d[v] = 64'd0;
+          g1_d[v] = k1_q[v] & ~k0_q[v];
+          g2_d[v] = k1_q[v] & k0_q[v];
+          sig_d[v] = 64'd0;
+          a0_d[v] = 64'd0;
+          a1_d[v] = 64'd0;
+          a2_d[v] = 64'd0;
+          a3_d[v] = 64'd0;
+        end
+        OP_GROW: begin
+          rd0 = ((txd1[v + PAD + QX] >> RX) | (txd1[v + PAD + QX + 1] << (64 - RX))) & mask_px[v];
+          rd1 = ((txd0[v + PAD + QMX] >> RMX) | (txd0[v + PAD + QMX + 1] << (64 - RMX))) & mask_mx[v];
+          rd2 = ((txd3[v + PAD + QY] >> RY) | (txd3[v + PAD + QY + 1] << (64 - RY))) & mask_py[v];
+          rd3 = ((txd2[v + PAD + QMY] >> RMY) | (txd2[v + PAD + QMY + 1] << (64 - RMY))) & mask_my[v];
+          rd4 = (txd5[v + PAD + QZ] >> RZ) | (txd5[v + PAD + QZ + 1] << (64 - RZ));
+          rd5 = (txd4[v + PAD + QMZ] >> RMZ) | (txd4[v + PAD + QMZ + 1] << (64 - RMZ));
+          // A BLANK cell with exactly one axon signal becomes AXON; with no axon signal and
+          // exactly one dendrite signal, DENDRITE. Its gate is the signal's direction.
+          any_a = ra0 | ra1 | ra2 | ra3 | ra4 | ra5;
+          two_a = (ra0 & ra1) | ((ra0 | ra1) & ra2) | ((ra0 | ra1 | ra2) & ra3) |
+                  ((ra0 | ra1 | ra2 | ra3) & ra4) | ((ra0 | ra1 | ra2 | ra3 | ra4) & ra5);
+          any_d = rd0 | rd1 | rd2 | rd3 | rd4 | rd5;
+          two_d = (rd0 & rd1) | ((rd0 | rd1) & rd2) | ((rd0 | rd1 | rd2) & rd3) |
+                  ((rd0 | rd1 | rd2 | rd3) & rd4) | ((rd0 | rd1 | rd2 | rd3 | rd4) & rd5);
+          new_a = blank & any_a & ~two_a;
+          new_d = blank & ~any_a & any_d & ~two_d;
+          t1_d[v] = t1_q[v] | new_a | new_d;
+          t0_d[v] = t0_q[v] | new_d;
+          g0_d[v] = g0_q[v] | (new_a & (ra1 | ra3 | ra5)) | (new_d & (rd1 | rd3 | rd5));
+          g1_d[v] = g1_q[v] | (new_a & (ra2 | ra3)) | (new_d & (rd2 | rd3));
+          g2_d[v] = g2_q[v] | (new_a & (ra4 | ra5)) | (new_d & (rd4 | rd5));
+          grew = grew | (|(new_a | new_d));
+        end
+        OP_SIGNAL: begin
+          gi0 = ~g2_q[v] & ~g1_q[v] & ~g0_q[v];
+          gi1 = ~g2_q[v] & ~g1_q[v] & g0_q[v];
+          gi2 = ~g2_q[v] & g1_q[v] & ~g0_q[v];
+          gi3 = ~g2_q[v] & g1_q[v] & g0_q[v];
+          gi4 = g2_q[v] & ~g1_q[v] & ~g0_q[v];
+          gi5 = g2_q[v] & ~g1_q[v] & g0_q[v];
+          // AXON: its parent's signal. DENDRITE: XOR (or OR) of all inputs but the parent's.
+          from_gate = (gi0 & ra0) | (gi1 & ra1) | (gi2 & ra2) | (gi3 & ra3) | (gi4 & ra4) |
+                      (gi5 & ra5);
+          if (dendrite_or_q)
+            dend_sig = (~gi0 & ra0) | (~gi1 & ra1) | (~gi2 & ra2) | (~gi3 & ra3) |
+                       (~gi4 & ra4) | (~gi5 & ra5);
+          else dend_sig = ra0 ^ ra1 ^ ra2 ^ ra3 ^ ra4 ^ ra5 ^ from_gate;
+          // NEURON: s = acc + (excitatory inputs) - (inhibitory inputs) over the four faces
+          // off its axon axis; it fires when s > T and saturates at -8 when s < -8. An inject
+          // bit fires it.
+          spike = neuron & inj_q[v];
+          if (|neuron) begin
+            lat_x = neuron & (g2_q[v] | g1_q[v]);
+            lat_y = neuron & ~g1_q[v];
+            lat_z = neuron & ~g2_q[v];
+            e0 = ra0 & lat_x & m0_q[v];
+            e1 = ra1 & lat_x & m1_q[v];
+            e2 = ra2 & lat_y & m2_q[v];
+            e3 = ra3 & lat_y & m3_q[v];
+            e4 = ra4 & lat_z & m4_q[v];
+            e5 = ra5 & lat_z & m5_q[v];
+            i0 = ra0 & lat_x & ~m0_q[v];
+            i1 = ra1 & lat_x & ~m1_q[v];
+            i2 = ra2 & lat_y & ~m2_q[v];
+            i3 = ra3 & lat_y & ~m3_q[v];
+            i4 = ra4 & lat_z & ~m4_q[v];
+            i5 = ra5 & lat_z & ~m5_q[v];
+            // population counts (at most four are set): pe = #excitatory, pn = #inhibitory
+            {pe0, pe1, pe2} = count6(e0, e1, e2, e3, e4, e5);
+            {pn0, pn1, pn2} = count6(i0, i1, i2, i3, i4, i5);
+            // u = acc (sign-extended to five bits) + pe
+            u0 = a0_q[v] ^ pe0;
+            c = a0_q[v] & pe0;
+            u1 = xor3(a1_q[v], pe1, c);
+            c = maj3(a1_q[v], pe1, c);
+            u2 = xor3(a2_q[v], pe2, c);
+            c = maj3(a2_q[v], pe2, c);
+            u3 = a3_q[v] ^ c;
+            c = a3_q[v] & c;
+            u4 = a3_q[v] ^ c;
+            // s = u - pn = u + ~pn + 1, five bits
+            s0 = u0 ^ pn0;
+            c = u0 | ~pn0;
+            s1 = xor3(u1, ~pn1, c);
+            c = maj3(u1, ~pn1, c);
+            s2 = xor3(u2, ~pn2, c);
+            c = maj3(u2, ~pn2, c);
+            s3 = ~(u3 ^ c);
+            c = u3 | c;
+            s4 = ~(u4 ^ c);
+            // s > T: s is non-negative and its low four bits exceed {0, T}
+            gt = s0 & ~{64{threshold_q[0]}};
+            gt = (s1 & ~{64{threshold_q[1]}}) | (~(s1 ^ {64{threshold_q[1]}}) & gt);
+            gt = (s2 & ~{64{threshold_q[2]}}) | (~(s2 ^ {64{threshold_q[2]}}) & gt);
+            gt = s3 | gt;
+            fire = ~s4 & gt;
+            sat = s4 & ~s3;
+            spike = neuron & (inj_q[v] | fire);
+            keep = neuron & ~spike;
+            a0_d[v] = keep & ~sat & s0;
+            a1_d[v] = keep & ~sat & s1;
+            a2_d[v] = keep & ~sat & s2;
+            a3_d[v] = keep & (sat | s3);
+          end
+          sig_d[v] = (axon & from_gate) | (dend & dend_sig) | spike;
+        end
+        default: ;
+      endcase
+    end
+  end
+
+  // Bit-sliced population count of six planes of which at most four are set, as
+  // {ones, twos, fours}: two full adders, a half adder joining their sums and a full adder
+  // joining their carries.
+  function [191:0] count6(input [63:0] p0, input [63:0] p1, input [63:0] p2,
+                          input [63:0] p3, input [63:0] p4, input [63:0] p5);
+    reg [63:0] sa, ca, sb, cb, h;
+    begin
+      sa = xor3(p0, p1, p2);
+      ca = maj3(p0, p1, p2);
+      sb = xor3(p3, p4, p5);
+      cb = maj3(p3, p4, p5);
+      h = sa & sb;
+      count6 = {sa ^ sb, xor3(ca, cb, h), maj3(ca, cb, h)};
+    end
+  endfunction
+
+  //////////////
+  // Readout  //
+  //////////////
+  wire [WordW-1:0] rd_w = rd_addr[WordW+5:6];
+  always @* begin
+    rd_word_o = 10'd0;
+    if (rd_addr < N) begin
+      rd_word_o = {a3_q[rd_w][rd_addr[5:0]], a2_q[rd_w][rd_addr[5:0]],
+                   a1_q[rd_w][rd_addr[5:0]], a0_q[rd_w][rd_addr[5:0]],
+                   sig_q[rd_w][rd_addr[5:0]], g2_q[rd_w][rd_addr[5:0]],
+                   g1_q[rd_w][rd_addr[5:0]], g0_q[rd_w][rd_addr[5:0]],
+                   t1_q[rd_w][rd_addr[5:0]], t0_q[rd_w][rd_addr[5:0]]};
+    end
+  end
+
+endmodule
+
+`resetall

@@ -1,0 +1,55 @@
+// cell.h: the CoDi-1Bit grid size, directions and the canonical 10-bit cell word (spec 1-3).
+#ifndef CODI_SIM_CELL_H_
+#define CODI_SIM_CELL_H_
+
+#include <cstdint>
+#include <string>
+
+namespace codi {
+
+// Grid size; every dimension is 1..64 (spec section 1).
+struct Size {
+  int x = 5;
+  int y = 5;
+  int z = 5;
+
+  int cells() const { return x * y * z; }
+  int index(int cx, int cy, int cz) const { return cx + x * (cy + y * cz); }
+  bool operator==(const Size& o) const { return x == o.x && y == o.y && z == o.z; }
+  bool operator!=(const Size& o) const { return !(*this == o); }
+  std::string str() const;  // "XxYxZ"
+};
+
+inline constexpr int kMaxDim = 64;
+bool SizeIsValid(const Size& s);
+
+// Directions d: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z.
+inline constexpr int kDirections = 6;
+constexpr int Opp(int d) { return d ^ 1; }
+constexpr int Axis(int d) { return d >> 1; }
+
+enum CellType : std::uint8_t { kBlank = 0, kNeuron = 1, kAxon = 2, kDendrite = 3 };
+
+// The canonical cell word: type bits 1..0, gate 4..2, sig 5, acc 9..6 (two's complement).
+using CellWord = std::uint16_t;
+
+constexpr CellWord PackCell(int type, int gate, int sig, int acc) {
+  return static_cast<CellWord>((type & 3) | ((gate & 7) << 2) | ((sig & 1) << 5) |
+                               ((acc & 15) << 6));
+}
+constexpr int CellTypeOf(CellWord w) { return w & 3; }
+constexpr int CellGateOf(CellWord w) { return (w >> 2) & 7; }
+constexpr int CellSigOf(CellWord w) { return (w >> 5) & 1; }
+constexpr int CellAccOf(CellWord w) {
+  return static_cast<int>((w >> 6) & 15) - (((w >> 9) & 1) ? 16 : 0);
+}
+
+// Gene byte fields (spec section 2).
+constexpr int GeneMask(std::uint8_t g) { return g & 63; }
+constexpr int GeneSeed(std::uint8_t g) { return g >> 6; }
+
+const char* CellTypeName(int type);
+
+}  // namespace codi
+
+#endif  // CODI_SIM_CELL_H_

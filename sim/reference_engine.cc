@@ -1,0 +1,177 @@
+#include "sim/reference_engine.h"
+
+#include <stdexcept>
+
+namespace codi {
+
+ReferenceEngine::ReferenceEngine(const MachineParams& params) : params_(params) {
+  CheckParams(params_);
+  cells_.resize(static_cast<std::size_t>(params_.size.cells()));
+}
+
+int ReferenceEngine::Neighbour(int i, int d) const {
+  const Size& s = params_.size;
+  int x = i % s.x;
+  int y = (i / s.x) % s.y;
+  int z = i / (s.x * s.y);
+  switch (d) {
+    case 0: ++x; break;
+    case 1: --x; break;
+    case 2: ++y; break;
+    case 3: --y; break;
+    case 4: ++z; break;
+    default: --z; break;
+  }
+  if (x < 0 || x >= s.x || y < 0 || y >= s.y || z < 0 || z >= s.z) return -1;
+  return s.index(x, y, z);
+}
+
+// Section 4: neurons from seeds, everything else BLANK; signals and counters cleared.
+void ReferenceEngine::Load(const Genome& genome) {
+  if (genome.size != params_.size) {
+    throw std::invalid_argument("genome size " + genome.size.str() +
+                                " does not match the machine size " + params_.size.str());
+  }
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    const std::uint8_t gene = genome.genes[i];
+    CellState& c = cells_[i];
+    const int k = GeneSeed(gene);
+    c.type = k != 0 ? kNeuron : kBlank;
+    c.gate = k != 0 ? 2 * (k - 1) : 0;
+    c.sig = 0;
+    c.acc = 0;
+    c.mask = GeneMask(gene);
+  }
+}
+
+bool ReferenceEngine::SendsAxonGrowth(const CellState& n, int e) {
+  if (n.type == kAxon) return (n.mask >> e) & 1;
+  if (n.type == kNeuron) return Axis(e) == Axis(n.gate);
+  return false;
+}
+
+bool ReferenceEngine::SendsDendriteGrowth(const CellState& n, int e) {
+  if (n.type == kDendrite) return (n.mask >> e) & 1;
+  if (n.type == kNeuron) return Axis(e) != Axis(n.gate);
+  return false;
+}
+
+// Section 5: a BLANK cell takes the single axon signal it receives, else the single dendrite
+// signal; collisions of one kind annihilate. Nothing else changes.
+bool ReferenceEngine::Grow() {
+  std::vector<CellState> next = cells_;
+  bool changed = false;
+  for (int i = 0; i < static_cast<int>(cells_.size()); ++i) {
+    if (cells_[static_cast<std::size_t>(i)].type != kBlank) continue;
+    int axon_count = 0, axon_dir = 0, dend_count = 0, dend_dir = 0;
+    for (int d = 0; d < kDirections; ++d) {
+      const int n = Neighbour(i, d);
+      if (n < 0) continue;
+      const CellState& nc = cells_[static_cast<std::size_t>(n)];
+      const int e = Opp(d);  // where this cell lies, seen from n
+      if (SendsAxonGrowth(nc, e)) {
+        ++axon_count;
+        axon_dir = d;
+      }
+      if (SendsDendriteGrowth(nc, e)) {
+        ++dend_count;
+        dend_dir = d;
+      }
+    }
+    CellState& c = next[static_cast<std::size_t>(i)];
+    if (axon_count == 1) {
+      c.type = kAxon;
+      c.gate = axon_dir;
+      changed = true;
+    } else if (axon_count == 0 && dend_count == 1) {
+      c.type = kDendrite;
+      c.gate = dend_dir;
+      changed = true;
+    }
+  }
+  cells_.swap(next);
+  return changed;
+}
+
+int ReferenceEngine::Receive(int i, int d) const {
+  const int n = Neighbour(i, d);
+  if (n < 0) return 0;
+  const CellState& nc = cells_[static_cast<std::size_t>(n)];
+  const int e = Opp(d);
+  switch (nc.type) {
+    case kAxon:
+      return nc.sig;
+    case kDendrite:
+      return nc.gate == e ? nc.sig : 0;
+    case kNeuron:
+      return Axis(d) == Axis(nc.gate) ? nc.sig : 0;
+    default:
+      return 0;
+  }
+}
+
+// Sections 6 and 7.
+void ReferenceEngine::Signal(const std::vector<int>& inject) {
+  std::vector<bool> injected(cells_.size(), false);
+  for (int i : inject) {
+    if (i < 0 || i >= static_cast<int>(cells_.size())) {
+      throw std::out_of_range("inject cell " + std::to_string(i) + " is outside the grid");
+    }
+    injected[static_cast<std::size_t>(i)] = true;
+  }
+  std::vector<CellState> next = cells_;
+  for (int i = 0; i < static_cast<int>(cells_.size()); ++i) {
+    const CellState& c = cells_[static_cast<std::size_t>(i)];
+    CellState& out = next[static_cast<std::size_t>(i)];
+    int rx[kDirections];
+    for (int d = 0; d < kDirections; ++d) rx[d] = Receive(i, d);
+    switch (c.type) {
+      case kAxon:
+        out.sig = rx[c.gate];
+        break;
+      case kDendrite: {
+        int v = 0;
+        for (int d = 0; d < kDirections; ++d) {
+          if (d == c.gate) continue;
+          v = params_.dendrite == Dendrite::kXor ? (v ^ rx[d]) : (v | rx[d]);
+        }
+        out.sig = v;
+        break;
+      }
+      case kNeuron:
+        if (injected[static_cast<std::size_t>(i)]) {
+          out.sig = 1;
+          out.acc = 0;
+          break;
+        }
+        {
+          int s = c.acc;
+          for (int d = 0; d < kDirections; ++d) {
+            if (Axis(d) == Axis(c.gate)) continue;  // its own axon faces are not inputs
+            s += ((c.mask >> d) & 1) ? rx[d] : -rx[d];
+          }
+          if (s > params_.threshold) {
+            out.sig = 1;
+            out.acc = 0;
+          } else if (s < -8) {
+            out.sig = 0;
+            out.acc = -8;
+          } else {
+            out.sig = 0;
+            out.acc = s;
+          }
+        }
+        break;
+      default:
+        break;  // BLANK: sig stays 0
+    }
+  }
+  cells_.swap(next);
+}
+
+CellWord ReferenceEngine::Cell(int index) const {
+  const CellState& c = cells_.at(static_cast<std::size_t>(index));
+  return PackCell(c.type, c.gate, c.sig, c.acc);
+}
+
+}  // namespace codi

@@ -1,0 +1,47 @@
+// reference_engine.h: the oracle. Plain C++ that follows spec sections 4-7 clause by clause,
+// one cell at a time, double-buffered; written to be read, not to be fast.
+#ifndef CODI_SIM_REFERENCE_ENGINE_H_
+#define CODI_SIM_REFERENCE_ENGINE_H_
+
+#include <string>
+#include <vector>
+
+#include "sim/engine.h"
+
+namespace codi {
+
+class ReferenceEngine : public Engine {
+ public:
+  explicit ReferenceEngine(const MachineParams& params);
+
+  const MachineParams& params() const override { return params_; }
+  std::string name() const override { return "reference"; }
+  void Load(const Genome& genome) override;
+  bool Grow() override;
+  void Signal(const std::vector<int>& inject) override;
+  CellWord Cell(int index) const override;
+
+ private:
+  struct CellState {
+    int type = kBlank;
+    int gate = 0;
+    int sig = 0;
+    int acc = 0;
+    int mask = 0;  // the gene's M: growth mask, or a neuron's sign mask
+  };
+
+  // The neighbour of cell i in direction d, or -1 outside the grid.
+  int Neighbour(int i, int d) const;
+  // Spec section 5: does n send an axon (dendrite) growth signal toward direction e?
+  static bool SendsAxonGrowth(const CellState& n, int e);
+  static bool SendsDendriteGrowth(const CellState& n, int e);
+  // Spec section 6: what cell i receives from its neighbour in direction d.
+  int Receive(int i, int d) const;
+
+  MachineParams params_;
+  std::vector<CellState> cells_;
+};
+
+}  // namespace codi
+
+#endif  // CODI_SIM_REFERENCE_ENGINE_H_

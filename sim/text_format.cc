@@ -1,0 +1,229 @@
+#include "sim/text_format.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace codi {
+namespace {
+
+struct Token {
+  std::string text;
+  int line;
+};
+
+// Splits text into tokens, dropping comments; remembers each token's line.
+class TokenStream {
+ public:
+  TokenStream(const std::string& text, std::string name) : name_(std::move(name)) {
+    int line = 1;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      char c = text[i];
+      if (c == '\n') {
+        ++line;
+        ++i;
+      } else if (c == '#') {
+        while (i < text.size() && text[i] != '\n') ++i;
+      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+        ++i;
+      } else {
+        std::size_t start = i;
+        while (i < text.size() && !std::strchr(" \t\r\n\f\v#", text[i])) ++i;
+        tokens_.push_back({text.substr(start, i - start), line});
+      }
+    }
+    last_line_ = line;
+  }
+
+  bool done() const { return pos_ >= tokens_.size(); }
+  const Token& peek() const { return tokens_[pos_]; }
+  Token next(const char* expected) {
+    if (done()) Fail(last_line_, std::string("unexpected end of file, expected ") + expected);
+    return tokens_[pos_++];
+  }
+  // Tokens on the same line as the last one read.
+  bool more_on_line(int line) const { return !done() && tokens_[pos_].line == line; }
+
+  [[noreturn]] void Fail(int line, const std::string& what) const {
+    throw FormatError(name_ + ":" + std::to_string(line) + ": " + what);
+  }
+  int last_line() const { return last_line_; }
+
+ private:
+  std::string name_;
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+  int last_line_ = 1;
+};
+
+// A decimal integer in [lo, hi].
+int ParseInt(TokenStream& ts, const Token& t, long lo, long hi, const char* what) {
+  bool ok = !t.text.empty() && t.text.size() <= 9;
+  for (char c : t.text) ok = ok && c >= '0' && c <= '9';
+  long v = ok ? std::stol(t.text) : -1;
+  if (!ok || v < lo || v > hi) {
+    ts.Fail(t.line, std::string("expected ") + what + " (" + std::to_string(lo) + ".." +
+                        std::to_string(hi) + "), found '" + t.text + "'");
+  }
+  return static_cast<int>(v);
+}
+
+int HexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// Exactly `digits` hex digits with a value <= max.
+unsigned ParseHex(TokenStream& ts, const Token& t, int digits, unsigned max, const char* what) {
+  bool ok = static_cast<int>(t.text.size()) == digits;
+  unsigned v = 0;
+  for (char c : t.text) {
+    int d = HexDigit(c);
+    ok = ok && d >= 0;
+    v = v * 16 + static_cast<unsigned>(d < 0 ? 0 : d);
+  }
+  if (!ok || v > max) {
+    ts.Fail(t.line, std::string("expected ") + what + ", found '" + t.text + "'");
+  }
+  return v;
+}
+
+// The header line "<magic> 1" and the line "size X Y Z".
+Size ParseHeader(TokenStream& ts, const std::string& magic) {
+  Token m = ts.next(("'" + magic + " 1'").c_str());
+  if (m.text != magic) ts.Fail(m.line, "expected '" + magic + " 1', found '" + m.text + "'");
+  Token ver = ts.next("the format version 1");
+  if (ver.line != m.line || ver.text != "1") {
+    ts.Fail(ver.line, "expected format version 1 after '" + magic + "', found '" + ver.text + "'");
+  }
+  if (ts.more_on_line(m.line)) ts.Fail(m.line, "expected end of line after '" + magic + " 1'");
+  Token s = ts.next("'size X Y Z'");
+  if (s.text != "size") ts.Fail(s.line, "expected 'size X Y Z', found '" + s.text + "'");
+  Size size;
+  int* dims[3] = {&size.x, &size.y, &size.z};
+  for (int* d : dims) {
+    if (!ts.more_on_line(s.line)) ts.Fail(s.line, "expected 'size X Y Z' with three sizes");
+    *d = ParseInt(ts, ts.next("a size"), 1, kMaxDim, "a size");
+  }
+  if (ts.more_on_line(s.line)) ts.Fail(s.line, "expected end of line after 'size X Y Z'");
+  return size;
+}
+
+template <typename T>
+std::vector<T> ParseHexCells(TokenStream& ts, const Size& size, int digits, unsigned max,
+                             const char* what) {
+  std::vector<T> out;
+  const std::size_t n = static_cast<std::size_t>(size.cells());
+  out.reserve(n);
+  while (!ts.done()) {
+    Token t = ts.next(what);
+    if (out.size() == n) {
+      ts.Fail(t.line, "expected end of file after " + std::to_string(n) + " " + what +
+                          "s, found '" + t.text + "'");
+    }
+    out.push_back(static_cast<T>(ParseHex(ts, t, digits, max, what)));
+  }
+  if (out.size() != n) {
+    ts.Fail(ts.last_line(), "expected " + std::to_string(n) + " " + what + "s for size " +
+                                size.str() + ", found " + std::to_string(out.size()));
+  }
+  return out;
+}
+
+std::string FormatCells(const Size& size, const char* magic, int digits,
+                        const std::vector<unsigned>& values) {
+  static const char kHex[] = "0123456789abcdef";
+  std::string out = std::string(magic) + " 1\nsize " + std::to_string(size.x) + " " +
+                    std::to_string(size.y) + " " + std::to_string(size.z) + "\n";
+  out.reserve(out.size() + values.size() * static_cast<std::size_t>(digits + 1));
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (int d = digits - 1; d >= 0; --d) out += kHex[(values[i] >> (4 * d)) & 15];
+    bool row_end = (i + 1) % static_cast<std::size_t>(size.x) == 0;
+    out += row_end ? '\n' : ' ';
+  }
+  return out;
+}
+
+}  // namespace
+
+Genome ParseGenome(const std::string& text, const std::string& name) {
+  TokenStream ts(text, name);
+  Genome g;
+  g.size = ParseHeader(ts, "codi-genome");
+  g.genes = ParseHexCells<std::uint8_t>(ts, g.size, 2, 0xff, "gene (two hex digits)");
+  return g;
+}
+
+StateDump ParseStateDump(const std::string& text, const std::string& name) {
+  TokenStream ts(text, name);
+  StateDump d;
+  d.size = ParseHeader(ts, "codi-state");
+  d.cells = ParseHexCells<CellWord>(ts, d.size, 3, 0x3ff, "cell word (three hex digits, 000..3ff)");
+  return d;
+}
+
+InjectSchedule ParseInjectSchedule(const std::string& text, const std::string& name) {
+  TokenStream ts(text, name);
+  InjectSchedule s;
+  s.size = ParseHeader(ts, "codi-inject");
+  const int n = s.size.cells();
+  while (!ts.done()) {
+    Token st = ts.next("a step");
+    int step = ParseInt(ts, st, 0, 999999999, "a signaling step");
+    if (!ts.more_on_line(st.line)) {
+      ts.Fail(st.line, "expected '<step> <cell index> [<cell index> ...]': no cell after step " +
+                           std::to_string(step));
+    }
+    std::vector<int>& cells = s.steps[step];
+    while (ts.more_on_line(st.line)) {
+      cells.push_back(ParseInt(ts, ts.next("a cell index"), 0, n - 1, "a cell index"));
+    }
+  }
+  return s;
+}
+
+std::string FormatGenome(const Genome& genome) {
+  return FormatCells(genome.size, "codi-genome", 2,
+                     std::vector<unsigned>(genome.genes.begin(), genome.genes.end()));
+}
+
+std::string FormatStateDump(const StateDump& dump) {
+  return FormatCells(dump.size, "codi-state", 3,
+                     std::vector<unsigned>(dump.cells.begin(), dump.cells.end()));
+}
+
+std::string FormatInjectSchedule(const InjectSchedule& schedule) {
+  std::ostringstream out;
+  out << "codi-inject 1\nsize " << schedule.size.x << " " << schedule.size.y << " "
+      << schedule.size.z << "\n";
+  for (const auto& [step, cells] : schedule.steps) {
+    if (cells.empty()) continue;
+    out << step;
+    for (int c : cells) out << " " << c;
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path + ": cannot open: " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw FormatError(path + ": read error");
+  return s.str();
+}
+
+Genome ReadGenomeFile(const std::string& path) { return ParseGenome(ReadTextFile(path), path); }
+StateDump ReadStateDumpFile(const std::string& path) {
+  return ParseStateDump(ReadTextFile(path), path);
+}
+InjectSchedule ReadInjectFile(const std::string& path) {
+  return ParseInjectSchedule(ReadTextFile(path), path);
+}
+
+}  // namespace codi

@@ -1,0 +1,52 @@
+// text_format.h: readers and writers of the line-based text formats of spec section 9:
+// genome, state dump and inject schedule. '#' starts a comment; tokens are separated by
+// whitespace. A reader accepts a file only whole: anything malformed throws FormatError with
+// "FILE:LINE: what was expected" and nothing is returned.
+#ifndef CODI_SIM_TEXT_FORMAT_H_
+#define CODI_SIM_TEXT_FORMAT_H_
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/cell.h"
+#include "sim/genome.h"
+
+namespace codi {
+
+class FormatError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A machine state: every cell's word in index order.
+struct StateDump {
+  Size size;
+  std::vector<CellWord> cells;
+};
+
+// Inject schedule: signaling step (from 0 after growth) -> cells injected at that step.
+struct InjectSchedule {
+  Size size;
+  std::map<int, std::vector<int>> steps;
+};
+
+// `name` is the file name used in messages.
+Genome ParseGenome(const std::string& text, const std::string& name);
+StateDump ParseStateDump(const std::string& text, const std::string& name);
+InjectSchedule ParseInjectSchedule(const std::string& text, const std::string& name);
+
+std::string FormatGenome(const Genome& genome);
+std::string FormatStateDump(const StateDump& dump);
+std::string FormatInjectSchedule(const InjectSchedule& schedule);
+
+// Whole-file reading; a missing or unreadable file throws FormatError naming it.
+std::string ReadTextFile(const std::string& path);
+Genome ReadGenomeFile(const std::string& path);
+StateDump ReadStateDumpFile(const std::string& path);
+InjectSchedule ReadInjectFile(const std::string& path);
+
+}  // namespace codi
+
+#endif  // CODI_SIM_TEXT_FORMAT_H_

@@ -83,7 +83,8 @@ module codi_machine #(
   endgenerate
 `endif
 
-  // Cells of word w whose neighbour toward face f (0 +x, 1 -x, 2 +y, 3 -y) is in the grid.
+  // Cells of word w whose neighbour toward face f (0 +x, 1 -x, 2 +y, 3 -y) is in the grid;
+  // for f = 4, the cells of word w that are in the grid (the last word may be partly used).
   function [63:0] face_mask(input integer w, input integer f);
     integer b, i, cx, cy;
     begin
@@ -97,7 +98,8 @@ module codi_machine #(
             0: face_mask[b] = (cx != X - 1);
             1: face_mask[b] = (cx != 0);
             2: face_mask[b] = (cy != Y - 1);
-            default: face_mask[b] = (cy != 0);
+            3: face_mask[b] = (cy != 0);
+            default: face_mask[b] = 1'b1;
           endcase
         end
       end
@@ -168,6 +170,7 @@ module codi_machine #(
   wire [63:0] mask_mx [0:NW-1];
   wire [63:0] mask_py [0:NW-1];
   wire [63:0] mask_my [0:NW-1];
+  wire [63:0] mask_in [0:NW-1];
 
   // One register block per word, generated in blocks of 64 words to keep each loop short.
   genvar gb, gi;
@@ -180,6 +183,7 @@ module codi_machine #(
           assign mask_mx[W] = face_mask(W, 1);
           assign mask_py[W] = face_mask(W, 2);
           assign mask_my[W] = face_mask(W, 3);
+          assign mask_in[W] = face_mask(W, 4);
           // the state planes, from the next-state logic
           always @(posedge clk_i) begin
             if (rst_i) begin
@@ -339,7 +343,7 @@ module codi_machine #(
       a1_d[v] = a1_q[v];
       a2_d[v] = a2_q[v];
       a3_d[v] = a3_q[v];
-      blank = ~t1_q[v] & ~t0_q[v];
+      blank = ~t1_q[v] & ~t0_q[v] & mask_in[v];  // cells past the grid's end never grow
       neuron = ~t1_q[v] & t0_q[v];
       axon = t1_q[v] & ~t0_q[v];
       dend = t1_q[v] & t0_q[v];

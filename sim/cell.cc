@@ -7,8 +7,7 @@ std::string Size::str() const {
 }
 
 bool SizeIsValid(const Size& s) {
-  return s.x >= 1 && s.x <= kMaxDim && s.y >= 1 && s.y <= kMaxDim && s.z >= 1 &&
-         s.z <= kMaxDim;
+  return s.x >= 1 && s.x <= kMaxDim && s.y >= 1 && s.y <= kMaxDim && s.z >= 1 && s.z <= kMaxDim;
 }
 
 const char* CellTypeName(int type) {

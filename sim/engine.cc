@@ -20,15 +20,18 @@ std::vector<CellWord> Engine::Dump() const {
 }
 
 void Engine::StartTrace(const std::string& /*path*/) {
-  throw std::invalid_argument("the " + name() + " engine cannot write waveforms (use --engine verilator)");
+  throw std::invalid_argument("the " + name() +
+                              " engine cannot write waveforms (use --engine verilator)");
 }
 
 void CheckParams(const MachineParams& p) {
   if (!SizeIsValid(p.size)) {
-    throw std::invalid_argument("size " + p.size.str() + " is out of range (each of X Y Z must be 1..64)");
+    throw std::invalid_argument("size " + p.size.str() +
+                                " is out of range (each of X Y Z must be 1..64)");
   }
   if (p.threshold < 0 || p.threshold > 6) {
-    throw std::invalid_argument("threshold " + std::to_string(p.threshold) + " is out of range (0..6)");
+    throw std::invalid_argument("threshold " + std::to_string(p.threshold) +
+                                " is out of range (0..6)");
   }
 }
 

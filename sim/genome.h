@@ -15,7 +15,9 @@ struct Genome {
 
   Genome() = default;
   explicit Genome(const Size& s) : size(s), genes(static_cast<std::size_t>(s.cells()), 0) {}
-  std::uint8_t& at(int x, int y, int z) { return genes[static_cast<std::size_t>(size.index(x, y, z))]; }
+  std::uint8_t& at(int x, int y, int z) {
+    return genes[static_cast<std::size_t>(size.index(x, y, z))];
+  }
 };
 
 }  // namespace codi

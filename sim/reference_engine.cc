@@ -15,12 +15,24 @@ int ReferenceEngine::Neighbour(int i, int d) const {
   int y = (i / s.x) % s.y;
   int z = i / (s.x * s.y);
   switch (d) {
-    case 0: ++x; break;
-    case 1: --x; break;
-    case 2: ++y; break;
-    case 3: --y; break;
-    case 4: ++z; break;
-    default: --z; break;
+    case 0:
+      ++x;
+      break;
+    case 1:
+      --x;
+      break;
+    case 2:
+      ++y;
+      break;
+    case 3:
+      --y;
+      break;
+    case 4:
+      ++z;
+      break;
+    default:
+      --z;
+      break;
   }
   if (x < 0 || x >= s.x || y < 0 || y >= s.y || z < 0 || z >= s.z) return -1;
   return s.index(x, y, z);

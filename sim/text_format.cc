@@ -34,7 +34,7 @@ class TokenStream {
         tokens_.push_back({text.substr(start, i - start), line});
       }
     }
-    last_line_ = line;
+    last_line_ = tokens_.empty() ? 1 : tokens_.back().line;
   }
 
   bool done() const { return pos_ >= tokens_.size(); }
@@ -115,20 +115,20 @@ Size ParseHeader(TokenStream& ts, const std::string& magic) {
 
 template <typename T>
 std::vector<T> ParseHexCells(TokenStream& ts, const Size& size, int digits, unsigned max,
-                             const char* what) {
+                             const char* what, const char* plural) {
   std::vector<T> out;
   const std::size_t n = static_cast<std::size_t>(size.cells());
   out.reserve(n);
   while (!ts.done()) {
     Token t = ts.next(what);
     if (out.size() == n) {
-      ts.Fail(t.line, "expected end of file after " + std::to_string(n) + " " + what +
-                          "s, found '" + t.text + "'");
+      ts.Fail(t.line, "expected end of file after " + std::to_string(n) + " " + plural +
+                          ", found '" + t.text + "'");
     }
     out.push_back(static_cast<T>(ParseHex(ts, t, digits, max, what)));
   }
   if (out.size() != n) {
-    ts.Fail(ts.last_line(), "expected " + std::to_string(n) + " " + what + "s for size " +
+    ts.Fail(ts.last_line(), "expected " + std::to_string(n) + " " + plural + " for size " +
                                 size.str() + ", found " + std::to_string(out.size()));
   }
   return out;
@@ -154,7 +154,7 @@ Genome ParseGenome(const std::string& text, const std::string& name) {
   TokenStream ts(text, name);
   Genome g;
   g.size = ParseHeader(ts, "codi-genome");
-  g.genes = ParseHexCells<std::uint8_t>(ts, g.size, 2, 0xff, "gene (two hex digits)");
+  g.genes = ParseHexCells<std::uint8_t>(ts, g.size, 2, 0xff, "a gene (two hex digits)", "genes");
   return g;
 }
 
@@ -162,7 +162,8 @@ StateDump ParseStateDump(const std::string& text, const std::string& name) {
   TokenStream ts(text, name);
   StateDump d;
   d.size = ParseHeader(ts, "codi-state");
-  d.cells = ParseHexCells<CellWord>(ts, d.size, 3, 0x3ff, "cell word (three hex digits, 000..3ff)");
+  d.cells = ParseHexCells<CellWord>(ts, d.size, 3, 0x3ff,
+                                    "a cell word (three hex digits, 000..3ff)", "cell words");
   return d;
 }
 

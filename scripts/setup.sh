@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the project needs (only those missing) and configures and
+# builds it in build/. Used by run-example.sh and test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+packages=(g++ cmake make verilator yosys libgtest-dev libbenchmark-dev libeigen3-dev clang-format)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCODI_WERROR=ON >/dev/null
+cmake --build build -j "$(nproc)"

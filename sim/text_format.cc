@@ -38,7 +38,6 @@ class TokenStream {
   }
 
   bool done() const { return pos_ >= tokens_.size(); }
-  const Token& peek() const { return tokens_[pos_]; }
   Token next(const char* expected) {
     if (done()) Fail(last_line_, std::string("unexpected end of file, expected ") + expected);
     return tokens_[pos_++];

@@ -171,13 +171,6 @@ std::vector<Size> VerilatorSizes() {
   return out;
 }
 
-bool VerilatorHasSize(const Size& size) {
-  for (const ModelEntry& m : kModels) {
-    if (m.size == size) return true;
-  }
-  return false;
-}
-
 std::unique_ptr<Engine> MakeVerilatorEngine(const MachineParams& params) {
   for (const ModelEntry& m : kModels) {
     if (m.size == params.size) return m.make(params);

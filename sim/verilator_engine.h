@@ -13,7 +13,6 @@ namespace codi {
 
 // The sizes for which a model was built.
 std::vector<Size> VerilatorSizes();
-bool VerilatorHasSize(const Size& size);
 
 // Throws std::invalid_argument listing the sizes built when params.size is not one of them.
 std::unique_ptr<Engine> MakeVerilatorEngine(const MachineParams& params);

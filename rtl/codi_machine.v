@@ -45,7 +45,7 @@ module codi_machine #(
   parameter integer AddrW = (X * Y * Z > 1) ? $clog2(X * Y * Z) : 1
 ) (
   input  wire             clk_i,
-  input  wire             rst_i,      // synchronous, active high
+  input  wire             rst_i,      // synchronous, active high; clears all but the gene memory
   input  wire [2:0]       op_i,
   input  wire [AddrW-1:0] addr_i,
   input  wire [63:0]      data_i,
@@ -172,6 +172,23 @@ module codi_machine #(
   wire [63:0] mask_my [0:NW-1];
   wire [63:0] mask_in [0:NW-1];
 
+  // The gene memory: one cell written per OP_GENE. It has no reset: the host writes every
+  // cell's gene before OP_LOAD reads them.
+  wire [WordW-1:0] gene_w = op_addr[WordW+5:6];
+  wire [63:0] gene_lane = 64'd1 << op_addr[5:0];
+  always @(posedge clk_i) begin
+    if (op_q == OP_GENE && op_addr < N) begin
+      m0_q[gene_w] <= (m0_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[0]}});
+      m1_q[gene_w] <= (m1_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[1]}});
+      m2_q[gene_w] <= (m2_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[2]}});
+      m3_q[gene_w] <= (m3_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[3]}});
+      m4_q[gene_w] <= (m4_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[4]}});
+      m5_q[gene_w] <= (m5_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[5]}});
+      k0_q[gene_w] <= (k0_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[6]}});
+      k1_q[gene_w] <= (k1_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[7]}});
+    end
+  end
+
   // One register block per word, generated in blocks of 64 words to keep each loop short.
   genvar gb, gi;
   generate
@@ -210,29 +227,6 @@ module codi_machine #(
               a3_q[W] <= a3_d[W];
             end
           end
-          // the gene memory: one cell written per OP_GENE
-          wire [63:0] lane = 64'd1 << op_addr[5:0];
-          always @(posedge clk_i) begin
-            if (rst_i) begin
-              m0_q[W] <= 64'd0;
-              m1_q[W] <= 64'd0;
-              m2_q[W] <= 64'd0;
-              m3_q[W] <= 64'd0;
-              m4_q[W] <= 64'd0;
-              m5_q[W] <= 64'd0;
-              k0_q[W] <= 64'd0;
-              k1_q[W] <= 64'd0;
-            end else if (op_q == OP_GENE && op_addr < N && (op_addr >> 6) == W) begin
-              m0_q[W] <= (m0_q[W] & ~lane) | (lane & {64{data_q[0]}});
-              m1_q[W] <= (m1_q[W] & ~lane) | (lane & {64{data_q[1]}});
-              m2_q[W] <= (m2_q[W] & ~lane) | (lane & {64{data_q[2]}});
-              m3_q[W] <= (m3_q[W] & ~lane) | (lane & {64{data_q[3]}});
-              m4_q[W] <= (m4_q[W] & ~lane) | (lane & {64{data_q[4]}});
-              m5_q[W] <= (m5_q[W] & ~lane) | (lane & {64{data_q[5]}});
-              k0_q[W] <= (k0_q[W] & ~lane) | (lane & {64{data_q[6]}});
-              k1_q[W] <= (k1_q[W] & ~lane) | (lane & {64{data_q[7]}});
-            end
-          end
           // the inject bits: written per word, used and cleared by OP_SIGNAL
           always @(posedge clk_i) begin
             if (rst_i || op_q == OP_LOAD || op_q == OP_SIGNAL) inj_q[W] <= 64'd0;
@@ -248,8 +242,11 @@ module codi_machine #(
   //////////////////////////////////////
   reg [63:0] txa0 [0:NWP-1], txa1 [0:NWP-1], txa2 [0:NWP-1], txa3 [0:NWP-1], txa4 [0:NWP-1], txa5 [0:NWP-1];
   reg [63:0] txd0 [0:NWP-1], txd1 [0:NWP-1], txd2 [0:NWP-1], txd3 [0:NWP-1], txd4 [0:NWP-1], txd5 [0:NWP-1];
+  // Loop scratch values are left out of waveforms: they hold only the last word's value.
+  /* verilator tracing_off */
   reg [63:0] is_neuron, is_axon, is_dend, ax_x, ax_y, ax_z;
   integer w;
+  /* verilator tracing_on */
   always @* begin
     for (w = 0; w < NWP; w = w + 1) begin
       if (w < PAD || w >= PAD + NW) begin
@@ -315,12 +312,15 @@ module codi_machine #(
   /////////////////////
   // Next state      //
   /////////////////////
+  // Loop scratch values, left out of waveforms as above.
+  /* verilator tracing_off */
   reg [63:0] blank, neuron, axon, dend, gi0, gi1, gi2, gi3, gi4, gi5, lat_x, lat_y, lat_z;
   reg [63:0] ra0, ra1, ra2, ra3, ra4, ra5, rd0, rd1, rd2, rd3, rd4, rd5;
   reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d, from_gate, dend_sig, spike;
   reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
   reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
   integer v;
+  /* verilator tracing_on */
 
   // Bit-sliced adder parts: sum and carry of three planes.
   function [63:0] xor3(input [63:0] p, input [63:0] q, input [63:0] r);

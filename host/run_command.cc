@@ -11,7 +11,7 @@ namespace codi {
 
 namespace {
 const char kHelp[] =
-    R"(usage: codi run --genome G [--engine reference|verilator] [--threshold T]
+    R"(usage: codi run --genome G [--engine reference|verilator|packed] [--threshold T]
                 [--dendrite xor|or] [--grow auto|N] [--signal S] [--inject FILE]
                 [--dump OUT] [--vcd OUT.vcd]
 
@@ -21,8 +21,8 @@ output. A one-line summary goes to standard error: growth steps and the count of
 cell type. Every engine gives the same dump for the same inputs.
 
   --genome G          genome file (codi-genome 1)
-  --engine E          reference (plain C++) or verilator (the RTL, cycle-accurate);
-                      default reference
+  --engine E          reference (plain C++), verilator (the RTL, cycle-accurate) or
+                      packed (bit planes, SIMD); default reference
   --threshold T       neuron threshold, 0..6 (default 2)
   --dendrite M        dendrite combine: xor (CoDi-1Bit, default) or or
   --grow auto|N       auto (default): growth steps until a step changes nothing;

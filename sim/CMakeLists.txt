@@ -35,12 +35,25 @@ file(CONFIGURE OUTPUT ${gen_dir}/sim/verilator_models.inc CONTENT
 ${model_includes}#define CODI_MODEL_LIST${model_list}
 ")
 
+# The packed engine's kernels: one source compiled once per instruction set, picked at run time.
+set(packed_kernels packed_kernel_generic.cc)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  list(APPEND packed_kernels packed_kernel_avx2.cc packed_kernel_avx512.cc)
+  set_source_files_properties(packed_kernel_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(packed_kernel_avx512.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mprefer-vector-width=512")
+endif()
+
+find_package(Threads REQUIRED)
 add_library(codi_sim STATIC
   cell.cc
   engine.cc
+  packed_engine.cc
+  ${packed_kernels}
   reference_engine.cc
   text_format.cc
-  verilator_engine.cc)
+  verilator_engine.cc
+  worker_pool.cc)
 target_include_directories(codi_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${gen_dir})
-target_link_libraries(codi_sim PRIVATE codi_vmodels)
+target_link_libraries(codi_sim PRIVATE codi_vmodels PUBLIC Threads::Threads)
 codi_set_warnings(codi_sim)

@@ -2,20 +2,55 @@
 
 #include <stdexcept>
 
+#include "sim/packed_engine.h"
 #include "sim/reference_engine.h"
 #include "sim/verilator_engine.h"
 
 namespace codi {
+
+void CheckLane(int lane, int lanes) {
+  if (lane < 0 || lane >= lanes) {
+    throw std::out_of_range("lane " + std::to_string(lane) + " is outside the batch (0.." +
+                            std::to_string(lanes - 1) + ")");
+  }
+}
+
+void CheckCell(int index, int cells) {
+  if (index < 0 || index >= cells) {
+    throw std::out_of_range("cell " + std::to_string(index) + " is outside the grid");
+  }
+}
+
+void Engine::LoadLanes(const std::vector<Genome>& genomes) {
+  if (static_cast<int>(genomes.size()) != lanes()) {
+    throw std::invalid_argument(std::to_string(genomes.size()) + " genomes for " +
+                                std::to_string(lanes()) + " lanes");
+  }
+  Load(genomes[0]);
+}
+
+void Engine::SignalLanes(const LaneInject& inject, int steps) {
+  if (static_cast<int>(inject.size()) != lanes()) {
+    throw std::invalid_argument(std::to_string(inject.size()) + " inject lists for " +
+                                std::to_string(lanes()) + " lanes");
+  }
+  for (int i = 0; i < steps; ++i) Signal(inject[0]);
+}
 
 void Engine::SignalSteps(int n) {
   const std::vector<int> none;
   for (int i = 0; i < n; ++i) Signal(none);
 }
 
-std::vector<CellWord> Engine::Dump() const {
+CellWord Engine::LaneCell(int lane, int index) const {
+  CheckLane(lane, lanes());
+  return Cell(index);
+}
+
+std::vector<CellWord> Engine::Dump(int lane) const {
   const int n = params().size.cells();
   std::vector<CellWord> out(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = Cell(i);
+  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = LaneCell(lane, i);
   return out;
 }
 
@@ -35,13 +70,90 @@ void CheckParams(const MachineParams& p) {
   }
 }
 
-std::vector<std::string> EngineNames() { return {"reference", "verilator"}; }
+void CheckOptions(const EngineOptions& o) {
+  if (o.lanes < 1 || o.lanes > kMaxLanes) {
+    throw std::invalid_argument("lanes " + std::to_string(o.lanes) + " is out of range (1.." +
+                                std::to_string(kMaxLanes) + ")");
+  }
+  if (o.threads < 1 || o.threads > kMaxThreads) {
+    throw std::invalid_argument("threads " + std::to_string(o.threads) + " is out of range (1.." +
+                                std::to_string(kMaxThreads) + ")");
+  }
+}
 
-std::unique_ptr<Engine> MakeEngine(const std::string& name, const MachineParams& params) {
-  CheckParams(params);
+namespace {
+
+// A batch served by one single-machine engine per lane, stepped in turn.
+class LaneLoopEngine : public Engine {
+ public:
+  explicit LaneLoopEngine(std::vector<std::unique_ptr<Engine>> lanes) : lanes_(std::move(lanes)) {}
+
+  const MachineParams& params() const override { return lanes_[0]->params(); }
+  std::string name() const override { return lanes_[0]->name(); }
+  int lanes() const override { return static_cast<int>(lanes_.size()); }
+
+  void Load(const Genome& genome) override {
+    for (auto& e : lanes_) e->Load(genome);
+  }
+  void LoadLanes(const std::vector<Genome>& genomes) override {
+    if (genomes.size() != lanes_.size()) Engine::LoadLanes(genomes);  // throws
+    for (std::size_t l = 0; l < lanes_.size(); ++l) lanes_[l]->Load(genomes[l]);
+  }
+  bool Grow() override {
+    bool changed = false;
+    for (auto& e : lanes_) changed = e->Grow() || changed;
+    return changed;
+  }
+  void Signal(const std::vector<int>& inject) override {
+    for (auto& e : lanes_) e->Signal(inject);
+  }
+  void SignalLanes(const LaneInject& inject, int steps) override {
+    if (inject.size() != lanes_.size()) Engine::SignalLanes(inject, steps);  // throws
+    for (std::size_t l = 0; l < lanes_.size(); ++l) {
+      for (int i = 0; i < steps; ++i) lanes_[l]->Signal(inject[l]);
+    }
+  }
+  void SignalSteps(int n) override {
+    for (auto& e : lanes_) e->SignalSteps(n);
+  }
+  CellWord Cell(int index) const override { return lanes_[0]->Cell(index); }
+  CellWord LaneCell(int lane, int index) const override {
+    CheckLane(lane, lanes());
+    return lanes_[static_cast<std::size_t>(lane)]->Cell(index);
+  }
+  void StartTrace(const std::string& path) override {
+    if (lanes_.size() != 1) {
+      throw std::invalid_argument("waveforms are written for one lane only");
+    }
+    lanes_[0]->StartTrace(path);
+  }
+
+ private:
+  std::vector<std::unique_ptr<Engine>> lanes_;
+};
+
+std::unique_ptr<Engine> MakeSingle(const std::string& name, const MachineParams& params) {
   if (name == "reference") return std::make_unique<ReferenceEngine>(params);
-  if (name == "verilator") return MakeVerilatorEngine(params);
-  throw std::invalid_argument("unknown engine '" + name + "' (expected reference or verilator)");
+  return MakeVerilatorEngine(params);
+}
+
+}  // namespace
+
+std::vector<std::string> EngineNames() { return {"reference", "verilator", "packed"}; }
+
+std::unique_ptr<Engine> MakeEngine(const std::string& name, const MachineParams& params,
+                                   const EngineOptions& options) {
+  CheckParams(params);
+  CheckOptions(options);
+  if (name == "packed") return MakePackedEngine(params, options);
+  if (name != "reference" && name != "verilator") {
+    throw std::invalid_argument("unknown engine '" + name +
+                                "' (expected reference, verilator or packed)");
+  }
+  if (options.lanes == 1) return MakeSingle(name, params);
+  std::vector<std::unique_ptr<Engine>> lanes;
+  for (int l = 0; l < options.lanes; ++l) lanes.push_back(MakeSingle(name, params));
+  return std::make_unique<LaneLoopEngine>(std::move(lanes));
 }
 
 }  // namespace codi

@@ -13,6 +13,7 @@ endfunction()
 
 codi_add_test(rule_test rule_test.cc)
 codi_add_test(lockstep_test lockstep_test.cc)
+codi_add_test(packed_test packed_test.cc)
 codi_add_test(text_format_test text_format_test.cc)
 codi_add_test(cli_test cli_test.cc)
 add_dependencies(cli_test codi)

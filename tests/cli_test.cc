@@ -43,6 +43,7 @@ void Write(const std::string& path, const std::string& text) { std::ofstream(pat
 bool Exists(const std::string& path) { return std::ifstream(path).good(); }
 
 const std::string kExample = std::string(CODI_SOURCE_DIR) + "/examples/seed7-5x5x5.genome";
+const std::string kExampleInject = std::string(CODI_SOURCE_DIR) + "/examples/seed7-5x5x5.inject";
 
 void ExpectOneLineError(const Result& r, const std::string& words) {
   EXPECT_NE(r.status, 0);
@@ -59,13 +60,20 @@ TEST(Cli, EveryCommandHasHelp) {
   }
 }
 
-TEST(Cli, RunWritesTheSameDumpWithEitherEngine) {
-  const std::string a = TempDir() + "/a.state", b = TempDir() + "/b.state";
-  Result ra = RunCodi("run --genome " + kExample + " --signal 40 --dump " + a);
-  Result rb = RunCodi("run --genome " + kExample + " --engine verilator --signal 40 --dump " + b);
+TEST(Cli, RunWritesTheSameDumpWithEveryEngine) {
+  const std::string a = TempDir() + "/a.state", b = TempDir() + "/b.state",
+                    c = TempDir() + "/c.state";
+  const std::string inject = " --inject " + kExampleInject;
+  Result ra = RunCodi("run --genome " + kExample + inject + " --signal 40 --dump " + a);
+  Result rb =
+      RunCodi("run --genome " + kExample + inject + " --engine verilator --signal 40 --dump " + b);
+  Result rc =
+      RunCodi("run --genome " + kExample + inject + " --engine packed --signal 40 --dump " + c);
   ASSERT_EQ(ra.status, 0) << ra.err;
   ASSERT_EQ(rb.status, 0) << rb.err;
+  ASSERT_EQ(rc.status, 0) << rc.err;
   EXPECT_EQ(Slurp(a), Slurp(b));
+  EXPECT_EQ(Slurp(a), Slurp(c));
   EXPECT_EQ(Slurp(a).rfind("codi-state 1\nsize 5 5 5\n", 0), 0u);
   EXPECT_NE(ra.err.find("growth"), std::string::npos);
   EXPECT_NE(ra.err.find("neuron"), std::string::npos);

@@ -274,7 +274,7 @@ TEST_P(RuleTest, InjectIsIgnoredOnNonNeuronCells) {
   EXPECT_EQ(e->Dump(), before);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, RuleTest, ::testing::Values("reference", "verilator"),
+INSTANTIATE_TEST_SUITE_P(Engines, RuleTest, ::testing::Values("reference", "verilator", "packed"),
                          [](const auto& p) { return p.param; });
 
 }  // namespace

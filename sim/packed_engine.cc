@@ -1,0 +1,291 @@
+#include "sim/packed_engine.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "sim/packed_layout.h"
+#include "sim/worker_pool.h"
+
+namespace codi {
+namespace packed {
+
+Geometry::Geometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
+  px = x + 2;
+  pxy = px * (y + 2);
+  padded = pxy * (z + 2);
+  const int off[6] = {1, -1, px, -px, pxy, -pxy};
+  std::copy(off, off + 6, offset);
+}
+
+}  // namespace packed
+
+namespace {
+
+using packed::Block;
+using packed::Geometry;
+using packed::KernelTable;
+
+bool CpuHas(const std::string& isa) {
+  if (isa == "generic") return true;
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  if (isa == "avx2") return __builtin_cpu_supports("avx2");
+  if (isa == "avx512")
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+#endif
+  return false;
+}
+
+const KernelTable& Kernels(const std::string& isa) {
+#if defined(__x86_64__)
+  if (isa == "avx512") return packed::Avx512Kernels();
+  if (isa == "avx2") return packed::Avx2Kernels();
+#endif
+  return packed::GenericKernels();
+}
+
+struct AlignedFree {
+  void operator()(std::uint64_t* p) const { std::free(p); }
+};
+
+class PackedEngine : public Engine {
+ public:
+  PackedEngine(const MachineParams& params, const EngineOptions& options,
+               const KernelTable& kernels)
+      : params_(params),
+        lanes_(options.lanes),
+        geo_(params.size.x, params.size.y, params.size.z),
+        kernels_(kernels),
+        pool_(options.threads) {
+    // Block width: enough words that every thread has a block, at most 8 (512 lanes).
+    const int words = (lanes_ + 63) / 64;
+    const int per_thread = (words + options.threads - 1) / options.threads;
+    words_ = 1;
+    while (words_ < per_thread && words_ < 8) words_ *= 2;
+    level_ = words_ == 1 ? 0 : words_ == 2 ? 1 : words_ == 4 ? 2 : 3;
+    const int blocks = (words + words_ - 1) / words_;
+    const std::size_t plane_words = Index(geo_.padded, 0);
+    const std::size_t block_words = plane_words * (packed::kPlanes + packed::kStatic);
+    const std::size_t bytes =
+        block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks);
+    storage_.reset(static_cast<std::uint64_t*>(std::aligned_alloc(64, bytes)));
+    if (!storage_) throw std::bad_alloc();
+    std::memset(storage_.get(), 0, bytes);
+    blocks_.resize(static_cast<std::size_t>(blocks));
+    for (int bi = 0; bi < blocks; ++bi) {
+      Block& b = blocks_[static_cast<std::size_t>(bi)];
+      std::uint64_t* base = storage_.get() + block_words * static_cast<std::size_t>(bi);
+      b.words = words_;
+      for (int k = 0; k < packed::kPlanes; ++k) {
+        b.plane[k] = base + plane_words * static_cast<std::size_t>(k);
+      }
+      b.stat = base + plane_words * packed::kPlanes;
+    }
+    config_.threshold = params.threshold;
+    config_.dendrite_or = params.dendrite == Dendrite::kOr;
+  }
+
+  const MachineParams& params() const override { return params_; }
+  std::string name() const override { return "packed"; }
+  int lanes() const override { return lanes_; }
+  std::string isa() const { return kernels_.isa; }
+
+  void Load(const Genome& genome) override {
+    CheckGenome(genome);
+    for (int l = 0; l < lanes_; ++l) LoadLane(l, genome);
+    Loaded();
+  }
+
+  void LoadLanes(const std::vector<Genome>& genomes) override {
+    if (static_cast<int>(genomes.size()) != lanes_) Engine::LoadLanes(genomes);  // throws
+    for (const Genome& g : genomes) CheckGenome(g);
+    for (int l = 0; l < lanes_; ++l) LoadLane(l, genomes[static_cast<std::size_t>(l)]);
+    Loaded();
+  }
+
+  bool Grow() override {
+    static_ready_ = false;
+    std::vector<char> changed(blocks_.size(), 0);
+    pool_.Run(static_cast<int>(blocks_.size()), [&](int bi) {
+      bool c = false;
+      kernels_.grow[level_](blocks_[static_cast<std::size_t>(bi)], geo_, &c);
+      changed[static_cast<std::size_t>(bi)] = c ? 1 : 0;
+    });
+    return std::find(changed.begin(), changed.end(), 1) != changed.end();
+  }
+
+  void Signal(const std::vector<int>& inject) override {
+    for (int i : inject) CheckCell(i, params_.size.cells());
+    for (Block& b : blocks_) {
+      for (int i : inject) SetInjectWord(b, i, ~std::uint64_t{0}, -1);
+    }
+    Step(1);
+  }
+
+  void SignalLanes(const LaneInject& inject, int steps) override {
+    if (static_cast<int>(inject.size()) != lanes_) Engine::SignalLanes(inject, steps);  // throws
+    for (const std::vector<int>& cells : inject) {
+      for (int i : cells) CheckCell(i, params_.size.cells());
+    }
+    const int lanes_per_block = 64 * words_;
+    for (int l = 0; l < lanes_; ++l) {
+      Block& b = blocks_[static_cast<std::size_t>(l / lanes_per_block)];
+      const int in_block = l % lanes_per_block;
+      for (int i : inject[static_cast<std::size_t>(l)]) {
+        SetInjectWord(b, i, std::uint64_t{1} << (in_block % 64), in_block / 64);
+      }
+    }
+    Step(steps);
+  }
+
+  void SignalSteps(int n) override { Step(n); }
+
+  CellWord Cell(int index) const override { return LaneCell(0, index); }
+
+  CellWord LaneCell(int lane, int index) const override {
+    CheckLane(lane, lanes_);
+    CheckCell(index, params_.size.cells());
+    const int lanes_per_block = 64 * words_;
+    const Block& b = blocks_[static_cast<std::size_t>(lane / lanes_per_block)];
+    const int in_block = lane % lanes_per_block;
+    const std::size_t word = Index(Padded(index), in_block / 64);
+    const int bit = in_block % 64;
+    auto get = [&](int k) { return static_cast<int>((b.plane[k][word] >> bit) & 1); };
+    const int type = get(packed::kT0) | get(packed::kT1) << 1;
+    const int gate = get(packed::kG0) | get(packed::kG1) << 1 | get(packed::kG2) << 2;
+    const int acc =
+        get(packed::kA0) | get(packed::kA1) << 1 | get(packed::kA2) << 2 | get(packed::kA3) << 3;
+    return PackCell(type, gate, get(packed::kSig), acc);
+  }
+
+ private:
+  // Word w of padded cell p in a plane.
+  std::size_t Index(int p, int w) const {
+    return static_cast<std::size_t>(p) * static_cast<std::size_t>(words_) +
+           static_cast<std::size_t>(w);
+  }
+  int Padded(int index) const {
+    const Size& s = params_.size;
+    return geo_.Padded(index % s.x, (index / s.x) % s.y, index / (s.x * s.y));
+  }
+
+  void CheckGenome(const Genome& genome) const {
+    if (genome.size != params_.size) {
+      throw std::invalid_argument("genome size " + genome.size.str() +
+                                  " does not match the machine size " + params_.size.str());
+    }
+  }
+
+  // Spec 4 for one lane: neurons from seeds, everything else BLANK, signals and counters 0.
+  void LoadLane(int lane, const Genome& genome) {
+    const int lanes_per_block = 64 * words_;
+    Block& b = blocks_[static_cast<std::size_t>(lane / lanes_per_block)];
+    const int in_block = lane % lanes_per_block;
+    const std::uint64_t bit = std::uint64_t{1} << (in_block % 64);
+    const int n = params_.size.cells();
+    for (int i = 0; i < n; ++i) {
+      const std::size_t word = Index(Padded(i), in_block / 64);
+      const std::uint8_t gene = genome.genes[static_cast<std::size_t>(i)];
+      const int k = GeneSeed(gene);
+      auto put = [&](int plane, bool v) {
+        std::uint64_t& w = b.plane[plane][word];
+        w = v ? (w | bit) : (w & ~bit);
+      };
+      for (int d = 0; d < 6; ++d) put(packed::kM0 + d, (GeneMask(gene) >> d) & 1);
+      put(packed::kT0, k != 0);
+      put(packed::kT1, false);
+      put(packed::kG0, false);
+      put(packed::kG1, k == 2);
+      put(packed::kG2, k == 3);
+      put(packed::kSig, false);
+      for (int a = 0; a < 4; ++a) put(packed::kA0 + a, false);
+    }
+  }
+
+  void Loaded() {
+    static_ready_ = false;
+    for (Block& b : blocks_) ClearInject(b);
+  }
+
+  void SetInjectWord(Block& b, int index, std::uint64_t bits, int word) {
+    const int p = Padded(index);
+    std::uint64_t* v = b.plane[packed::kInj] + Index(p, 0);
+    if (word < 0) {
+      for (int w = 0; w < words_; ++w) v[w] |= bits;
+    } else {
+      v[word] |= bits;
+    }
+    b.injected.push_back(p);
+  }
+
+  void ClearInject(Block& b) {
+    for (int p : b.injected) {
+      std::fill_n(b.plane[packed::kInj] + Index(p, 0), words_, 0);
+    }
+    b.injected.clear();
+  }
+
+  void Step(int steps) {
+    if (!static_ready_) {
+      pool_.Run(static_cast<int>(blocks_.size()), [&](int bi) {
+        kernels_.build[level_](blocks_[static_cast<std::size_t>(bi)], geo_);
+      });
+      static_ready_ = true;
+    }
+    for (Block& b : blocks_) {
+      std::sort(b.injected.begin(), b.injected.end());
+      b.injected.erase(std::unique(b.injected.begin(), b.injected.end()), b.injected.end());
+    }
+    if (steps > 0) {
+      pool_.Run(static_cast<int>(blocks_.size()), [&](int bi) {
+        kernels_.signal[level_](blocks_[static_cast<std::size_t>(bi)], geo_, config_, steps);
+      });
+    }
+    for (Block& b : blocks_) ClearInject(b);
+  }
+
+  MachineParams params_;
+  int lanes_;
+  Geometry geo_;
+  const KernelTable& kernels_;
+  WorkerPool pool_;
+  packed::SignalConfig config_;
+  int words_ = 1;
+  int level_ = 0;
+  std::unique_ptr<std::uint64_t, AlignedFree> storage_;
+  std::vector<Block> blocks_;
+  bool static_ready_ = false;
+};
+
+}  // namespace
+
+std::vector<std::string> PackedIsas() {
+  std::vector<std::string> out;
+  for (const char* isa : {"avx512", "avx2", "generic"}) {
+    if (CpuHas(isa)) out.push_back(isa);
+  }
+  return out;
+}
+
+std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
+                                         const EngineOptions& options) {
+  CheckParams(params);
+  CheckOptions(options);
+  std::string isa = options.isa;
+  if (isa == "auto") isa = PackedIsas().front();
+  if (isa != "avx512" && isa != "avx2" && isa != "generic") {
+    throw std::invalid_argument("unknown kernel '" + options.isa +
+                                "' (expected auto, avx512, avx2 or generic)");
+  }
+  if (!CpuHas(isa)) throw std::invalid_argument("this CPU cannot run the " + isa + " kernel");
+  return std::make_unique<PackedEngine>(params, options, Kernels(isa));
+}
+
+std::string PackedIsaOf(const Engine& engine) {
+  const auto* p = dynamic_cast<const PackedEngine*>(&engine);
+  return p ? p->isa() : std::string();
+}
+
+}  // namespace codi

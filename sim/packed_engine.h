@@ -1,0 +1,27 @@
+// packed_engine.h: the bit-packed engine. Many machines (lanes) with the same size and rule
+// parameters step together, one bit lane per machine in every bit plane (packed_layout.h), with
+// kernels for AVX-512, AVX2 or the compiler's baseline chosen at run time and lane blocks spread
+// over worker threads. Results do not depend on the kernel, the block size or the threads.
+#ifndef CODI_SIM_PACKED_ENGINE_H_
+#define CODI_SIM_PACKED_ENGINE_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/engine.h"
+
+namespace codi {
+
+// The kernels this machine can run, best first ("avx512", "avx2", "generic").
+std::vector<std::string> PackedIsas();
+
+// Throws std::invalid_argument when options.isa is unknown or this CPU cannot run it.
+std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params, const EngineOptions& options);
+
+// The kernel a packed engine runs ("avx512", ...); "" for other engines.
+std::string PackedIsaOf(const Engine& engine);
+
+}  // namespace codi
+
+#endif  // CODI_SIM_PACKED_ENGINE_H_

@@ -1,0 +1,96 @@
+// packed_layout.h: the storage the packed engine's kernels work on, independent of the
+// instruction set they are compiled for.
+//
+// A batch of lanes is cut into blocks of 64*K lanes (K = 1, 2, 4 or 8 words). In a block, every
+// field of the cell state is a bit plane: one K-word vector per cell, bit j of the vector being
+// lane j of the block. Cells are stored on a grid padded by one BLANK cell on every side, so the
+// neighbour of a cell in direction d is always at the fixed index offset Geometry::offset[d] and
+// the padding cells, which are never written, stand for the outside of the grid (spec 1).
+#ifndef CODI_SIM_PACKED_LAYOUT_H_
+#define CODI_SIM_PACKED_LAYOUT_H_
+
+#include <cstdint>
+#include <vector>
+
+namespace codi::packed {
+
+struct Geometry {
+  int x = 0, y = 0, z = 0;  // the grid
+  int px = 0, pxy = 0;      // padded row and slice lengths: x + 2, (x + 2) * (y + 2)
+  int padded = 0;           // padded cells: (x + 2) * (y + 2) * (z + 2)
+  int offset[6] = {};       // index offset of the neighbour in direction d
+
+  explicit Geometry(int gx = 1, int gy = 1, int gz = 1);
+  int Padded(int cx, int cy, int cz) const {
+    return (cx + 1) + px * ((cy + 1) + (y + 2) * (cz + 1));
+  }
+};
+
+// The planes of a block, each `padded` vectors of K words. The growth step reads the current
+// type/gate planes and writes the next ones; a signaling step reads kSig and writes kSigNext.
+// The kernels swap the pointers, not the data.
+enum Plane : int {
+  kT0,
+  kT1,
+  kG0,
+  kG1,
+  kG2,  // type and gate (spec 3)
+  kM0,
+  kM1,
+  kM2,
+  kM3,
+  kM4,
+  kM5,  // gene mask M, bit d in plane kM0 + d
+  kNextT0,
+  kNextT1,
+  kNextG0,
+  kNextG1,
+  kNextG2,
+  kSig,
+  kSigNext,  // signal, current and next
+  kA0,
+  kA1,
+  kA2,
+  kA3,   // activation counter, two's complement
+  kInj,  // inject bits of the coming steps
+  kPlanes
+};
+
+// What a cell receives, derived from the grown structure (spec 6) before signaling: per cell
+// kStatic vectors. kPass + d: lanes in which the cell takes the signal from direction d and, for
+// a neuron, as excitatory. kInhibit + d: neuron lanes with an inhibitory input from d. kNeuron:
+// lanes in which the cell is a NEURON.
+inline constexpr int kPass = 0;
+inline constexpr int kInhibit = 6;
+inline constexpr int kNeuron = 12;
+inline constexpr int kStatic = 13;
+
+struct Block {
+  int words = 1;                       // K
+  std::uint64_t* plane[kPlanes] = {};  // each padded * K words, 64-byte aligned
+  std::uint64_t* stat = nullptr;       // padded * kStatic * K words
+  std::vector<int> injected;           // padded cells whose kInj vector may be non-zero
+};
+
+struct SignalConfig {
+  int threshold = 2;
+  bool dendrite_or = false;
+};
+
+// One instruction set's kernels, for K = 1, 2, 4, 8 (index log2 K).
+struct KernelTable {
+  const char* isa;
+  void (*grow[4])(Block& b, const Geometry& g, bool* changed);
+  void (*build[4])(Block& b, const Geometry& g);
+  void (*signal[4])(Block& b, const Geometry& g, const SignalConfig& c, int steps);
+};
+
+const KernelTable& GenericKernels();
+#if defined(__x86_64__)
+const KernelTable& Avx2Kernels();
+const KernelTable& Avx512Kernels();
+#endif
+
+}  // namespace codi::packed
+
+#endif  // CODI_SIM_PACKED_LAYOUT_H_

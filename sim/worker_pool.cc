@@ -1,0 +1,72 @@
+#include "sim/worker_pool.h"
+
+namespace codi {
+namespace {
+
+// Spins this many times on a new job before sleeping: a job follows the last within
+// microseconds while the engine steps, and waking a sleeping thread costs more than that.
+constexpr int kSpins = 1 << 16;
+
+inline void Relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads) {
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { Work(t); });
+}
+
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    generation_.fetch_add(1, std::memory_order_release);
+  }
+  wake_.notify_all();
+  for (std::thread& w : workers_) w.join();
+}
+
+void WorkerPool::Share(int t) {
+  for (int i = t; i < tasks_; i += threads_) (*task_)(i);
+}
+
+void WorkerPool::Run(int tasks, const std::function<void(int)>& task) {
+  if (threads_ == 1 || tasks <= 1) {
+    for (int i = 0; i < tasks; ++i) task(i);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tasks_ = tasks;
+    task_ = &task;
+    pending_.store(threads_ - 1, std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
+  }
+  wake_.notify_all();
+  Share(0);
+  while (pending_.load(std::memory_order_acquire) != 0) Relax();
+}
+
+void WorkerPool::Work(int t) {
+  unsigned seen = 0;
+  for (;;) {
+    int spins = 0;
+    while (generation_.load(std::memory_order_acquire) == seen && spins < kSpins) {
+      Relax();
+      ++spins;
+    }
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
+      seen = generation_.load(std::memory_order_acquire);
+      if (stop_) return;
+    }
+    Share(t);
+    pending_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+}
+
+}  // namespace codi

@@ -1,0 +1,205 @@
+// The packed engine in lock-step with the reference (and the verilator) engine: a different
+// random genome in every lane of one batch, random inject schedules per lane, the state of every
+// lane compared after every growth and signaling step, for each kernel this CPU runs.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "host/random_genome.h"
+#include "sim/engine.h"
+#include "sim/packed_engine.h"
+
+namespace codi {
+namespace {
+
+std::string Describe(CellWord w) {
+  std::ostringstream s;
+  s << CellTypeName(CellTypeOf(w)) << " gate " << CellGateOf(w) << " sig " << CellSigOf(w)
+    << " acc " << CellAccOf(w);
+  return s.str();
+}
+
+::testing::AssertionResult SameLanes(const Engine& a, const Engine& b, const std::string& when) {
+  const Size& s = a.params().size;
+  for (int lane = 0; lane < a.lanes(); ++lane) {
+    const std::vector<CellWord> da = a.Dump(lane), db = b.Dump(lane);
+    for (std::size_t i = 0; i < da.size(); ++i) {
+      if (da[i] != db[i]) {
+        const int c = static_cast<int>(i);
+        return ::testing::AssertionFailure()
+               << when << ": lane " << lane << ", first difference at cell " << c << " (" << c % s.x
+               << "," << (c / s.x) % s.y << "," << c / (s.x * s.y) << "): " << a.name() << " "
+               << Describe(da[i]) << ", " << b.name() << " " << Describe(db[i]);
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+struct Case {
+  std::string isa;
+  int lanes;
+  int threads;
+  Size size;
+  Dendrite dendrite;
+  int threshold;
+  std::uint64_t seed;
+  int signal_steps;
+};
+
+// Runs both engines from the same genomes and injects, comparing after every step.
+void RunLockstep(const Case& c, const std::string& oracle) {
+  MachineParams p;
+  p.size = c.size;
+  p.threshold = c.threshold;
+  p.dendrite = c.dendrite;
+  EngineOptions po;
+  po.lanes = c.lanes;
+  po.threads = c.threads;
+  po.isa = c.isa;
+  EngineOptions ro;
+  ro.lanes = c.lanes;
+  auto packed = MakeEngine("packed", p, po);
+  auto ref = MakeEngine(oracle, p, ro);
+  ASSERT_EQ(PackedIsaOf(*packed), c.isa);
+  SplitMix64 rng(c.seed * 104729 + 3);
+  std::vector<Genome> genomes;
+  for (int l = 0; l < c.lanes; ++l) {
+    const double density = 0.02 + 0.3 * rng.uniform();
+    genomes.push_back(RandomGenome(c.size, c.seed * 1000 + static_cast<std::uint64_t>(l), density));
+  }
+  packed->LoadLanes(genomes);
+  ref->LoadLanes(genomes);
+  ASSERT_TRUE(SameLanes(*ref, *packed, "after load"));
+  int steps = 0;
+  bool changed = true;
+  while (changed) {
+    changed = ref->Grow();
+    ASSERT_EQ(packed->Grow(), changed) << "growth step " << steps;
+    ASSERT_TRUE(SameLanes(*ref, *packed, "after growth step " + std::to_string(steps)));
+    ASSERT_LE(++steps, c.size.cells() + 1);
+  }
+  const int n = c.size.cells();
+  for (int step = 0; step < c.signal_steps;) {
+    LaneInject inject(static_cast<std::size_t>(c.lanes));
+    for (std::vector<int>& cells : inject) {
+      const int count = rng.below(3) == 0 ? 0 : static_cast<int>(rng.below(5));
+      for (int k = 0; k < count; ++k) {
+        cells.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
+      }
+    }
+    const int repeat = 1 + static_cast<int>(rng.below(3));  // the host's settle steps
+    ref->SignalLanes(inject, repeat);
+    packed->SignalLanes(inject, repeat);
+    step += repeat;
+    ASSERT_TRUE(SameLanes(*ref, *packed, "after signaling step " + std::to_string(step)));
+    if (rng.below(4) == 0) {
+      ref->SignalSteps(1);
+      packed->SignalSteps(1);
+      ++step;
+      ASSERT_TRUE(SameLanes(*ref, *packed, "after signaling step " + std::to_string(step)));
+    }
+  }
+}
+
+class PackedLockstep : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PackedLockstep, AgreesWithReferenceInEveryLaneOnEveryStep) {
+  RunLockstep(GetParam(), "reference");
+}
+
+std::vector<Case> Cases() {
+  std::vector<Case> out;
+  std::uint64_t seed = 1;
+  const int lane_counts[] = {1, 63, 64, 65, 500, 512};
+  for (const std::string& isa : PackedIsas()) {
+    int combo = 0;
+    for (int lanes : lane_counts) {
+      const Dendrite d = combo % 2 ? Dendrite::kOr : Dendrite::kXor;
+      const int t = (combo / 2) % 3 == 0 ? 0 : ((combo / 2) % 3 == 1 ? 2 : 6);
+      ++combo;
+      const int steps = lanes >= 500 ? 24 : 48;
+      out.push_back({isa, lanes, 2, {5, 5, 5}, d, t, seed++, steps});
+    }
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int t : {0, 2, 6}) out.push_back({isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
+    }
+    out.push_back({isa, 3, 1, {1, 1, 1}, Dendrite::kXor, 2, seed++, 10});
+    out.push_back({isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
+  }
+  return out;
+}
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
+  const Case& c = info.param;
+  return c.isa + "Lanes" + std::to_string(c.lanes) + "Threads" + std::to_string(c.threads) + "_" +
+         std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
+         std::to_string(c.size.z) + (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" +
+         std::to_string(c.threshold);
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
+
+TEST(PackedEngine, AgreesWithVerilatorAt5x5x5And24x24x24) {
+  const std::string isa = PackedIsas().front();
+  RunLockstep({isa, 4, 2, {5, 5, 5}, Dendrite::kXor, 2, 77, 40}, "verilator");
+  RunLockstep({isa, 2, 1, {24, 24, 24}, Dendrite::kOr, 0, 78, 10}, "verilator");
+}
+
+TEST(PackedEngine, EveryKernelGivesTheSameBits) {
+  // One batch, run on each kernel; the dumps of all lanes must be equal.
+  MachineParams p;
+  p.size = {6, 5, 4};
+  std::vector<Genome> genomes;
+  for (int l = 0; l < 200; ++l)
+    genomes.push_back(RandomGenome(p.size, 500 + static_cast<std::uint64_t>(l), 0.1));
+  std::vector<std::vector<CellWord>> first;
+  for (const std::string& isa : PackedIsas()) {
+    EngineOptions o;
+    o.lanes = 200;
+    o.isa = isa;
+    auto e = MakeEngine("packed", p, o);
+    e->LoadLanes(genomes);
+    while (e->Grow()) {
+    }
+    LaneInject inject(200);
+    for (int l = 0; l < 200; ++l) inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
+    e->SignalLanes(inject, 5);
+    e->SignalSteps(20);
+    std::vector<std::vector<CellWord>> dumps;
+    for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
+    if (first.empty()) {
+      first = dumps;
+    } else {
+      EXPECT_EQ(dumps, first) << isa;
+    }
+  }
+}
+
+TEST(PackedEngine, RejectsBadOptionsAndIndices) {
+  MachineParams p;
+  EngineOptions o;
+  o.isa = "sse9";
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.isa = "auto";
+  o.lanes = 0;
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.lanes = 10;
+  o.threads = 0;
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.threads = 1;
+  auto e = MakeEngine("packed", p, o);
+  EXPECT_EQ(e->lanes(), 10);
+  EXPECT_THROW(e->LaneCell(10, 0), std::out_of_range);
+  EXPECT_THROW(e->LaneCell(0, 125), std::out_of_range);
+  EXPECT_THROW(e->Signal({125}), std::out_of_range);
+  EXPECT_THROW(e->LoadLanes(std::vector<Genome>(3, RandomGenome(p.size, 1, 0.1))),
+               std::invalid_argument);
+  Genome wrong = RandomGenome(Size{4, 5, 5}, 1, 0.1);
+  EXPECT_THROW(e->Load(wrong), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace codi

@@ -67,7 +67,7 @@ class PackedEngine : public Engine {
     level_ = words_ == 1 ? 0 : words_ == 2 ? 1 : words_ == 4 ? 2 : 3;
     const int blocks = (words + words_ - 1) / words_;
     const std::size_t plane_words = Index(geo_.padded, 0);
-    const std::size_t block_words = plane_words * (packed::kPlanes + packed::kStatic);
+    const std::size_t block_words = plane_words * (packed::kPlanes + packed::kRecord);
     const std::size_t bytes =
         block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks);
     storage_.reset(static_cast<std::uint64_t*>(std::aligned_alloc(64, bytes)));
@@ -81,7 +81,7 @@ class PackedEngine : public Engine {
       for (int k = 0; k < packed::kPlanes; ++k) {
         b.plane[k] = base + plane_words * static_cast<std::size_t>(k);
       }
-      b.stat = base + plane_words * packed::kPlanes;
+      b.record = base + plane_words * packed::kPlanes;
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
@@ -153,11 +153,12 @@ class PackedEngine : public Engine {
     const std::size_t word = Index(Padded(index), in_block / 64);
     const int bit = in_block % 64;
     auto get = [&](int k) { return static_cast<int>((b.plane[k][word] >> bit) & 1); };
+    const std::uint64_t* acc = Acc(b, Padded(index), in_block / 64);
+    auto acc_bit = [&](int k) { return static_cast<int>((acc[k * words_] >> bit) & 1); };
     const int type = get(packed::kT0) | get(packed::kT1) << 1;
     const int gate = get(packed::kG0) | get(packed::kG1) << 1 | get(packed::kG2) << 2;
-    const int acc =
-        get(packed::kA0) | get(packed::kA1) << 1 | get(packed::kA2) << 2 | get(packed::kA3) << 3;
-    return PackCell(type, gate, get(packed::kSig), acc);
+    const int acc_value = acc_bit(0) | acc_bit(1) << 1 | acc_bit(2) << 2 | acc_bit(3) << 3;
+    return PackCell(type, gate, get(packed::kSig), acc_value);
   }
 
  private:
@@ -165,6 +166,10 @@ class PackedEngine : public Engine {
   std::size_t Index(int p, int w) const {
     return static_cast<std::size_t>(p) * static_cast<std::size_t>(words_) +
            static_cast<std::size_t>(w);
+  }
+  // Word w of counter bit 0 of padded cell p; bit k is k * words_ further.
+  std::uint64_t* Acc(const Block& b, int p, int w) const {
+    return b.record + Index(p * packed::kRecord + packed::kAcc, w);
   }
   int Padded(int index) const {
     const Size& s = params_.size;
@@ -200,7 +205,8 @@ class PackedEngine : public Engine {
       put(packed::kG1, k == 2);
       put(packed::kG2, k == 3);
       put(packed::kSig, false);
-      for (int a = 0; a < 4; ++a) put(packed::kA0 + a, false);
+      std::uint64_t* acc = Acc(b, Padded(i), in_block / 64);
+      for (int a = 0; a < 4; ++a) acc[a * words_] &= ~bit;
     }
   }
 

@@ -216,12 +216,12 @@ void BuildBlock(Block& b, const Geometry& g) {
   auto P = [&b](int k) { return reinterpret_cast<V*>(b.plane[k]); };
   V *t0 = P(kT0), *t1 = P(kT1), *g0 = P(kG0), *g1 = P(kG1), *g2 = P(kG2);
   V* m[6] = {P(kM0), P(kM1), P(kM2), P(kM3), P(kM4), P(kM5)};
-  V* stat = reinterpret_cast<V*>(b.stat);
+  V* rec = reinterpret_cast<V*>(b.record);
   for (int cz = 0; cz < g.z; ++cz) {
     for (int cy = 0; cy < g.y; ++cy) {
       int p = g.Padded(0, cy, cz);
       for (int cx = 0; cx < g.x; ++cx, ++p) {
-        V* st = stat + static_cast<std::ptrdiff_t>(p) * kStatic;
+        V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
         const V axon = t1[p] & ~t0[p], dend = t1[p] & t0[p], neuron = t0[p] & ~t1[p];
         for (int d = 0; d < 6; ++d) {
           const int n = p + g.offset[d];
@@ -253,9 +253,7 @@ void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps)
   const V tb0 = (c.threshold & 1) ? ones : zero;
   const V tb1 = (c.threshold & 2) ? ones : zero;
   const V tb2 = (c.threshold & 4) ? ones : zero;
-  const V* stat = reinterpret_cast<const V*>(b.stat);
-  V* acc[4] = {reinterpret_cast<V*>(b.plane[kA0]), reinterpret_cast<V*>(b.plane[kA1]),
-               reinterpret_cast<V*>(b.plane[kA2]), reinterpret_cast<V*>(b.plane[kA3])};
+  V* rec = reinterpret_cast<V*>(b.record);
   const V* inj = reinterpret_cast<const V*>(b.plane[kInj]);
   const int o0 = g.offset[0], o1 = g.offset[1], o2 = g.offset[2], o3 = g.offset[3],
             o4 = g.offset[4], o5 = g.offset[5];
@@ -266,7 +264,7 @@ void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps)
       for (int cy = 0; cy < g.y; ++cy) {
         int p = g.Padded(0, cy, cz);
         for (int cx = 0; cx < g.x; ++cx, ++p) {
-          const V* st = stat + static_cast<std::ptrdiff_t>(p) * kStatic;
+          V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
           const V s0 = sig[p + o0], s1 = sig[p + o1], s2 = sig[p + o2], s3 = sig[p + o3],
                   s4 = sig[p + o4], s5 = sig[p + o5];
           const V e0 = s0 & st[kPass + 0], e1 = s1 & st[kPass + 1], e2 = s2 & st[kPass + 2],
@@ -290,7 +288,7 @@ void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps)
           h = sa & sb;
           const V pn0 = sa ^ sb, pn1 = Xor3(ca, cb, h), pn2 = Maj3(ca, cb, h);
           // u = acc + pe (five bits), then s = u - pn = u + ~pn + 1.
-          const V a0 = acc[0][p], a1 = acc[1][p], a2 = acc[2][p], a3 = acc[3][p];
+          const V a0 = st[kAcc], a1 = st[kAcc + 1], a2 = st[kAcc + 2], a3 = st[kAcc + 3];
           const V u0 = a0 ^ pe0;
           V cr = a0 & pe0;
           const V u1 = Xor3(a1, pe1, cr);
@@ -317,19 +315,20 @@ void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps)
           const V fire = ~q4 & gt;
           const V sat = q4 & ~q3;  // s < -8
           const V keep = neuron & ~fire;
-          acc[0][p] = AndNotAnd(keep, sat, q0);
-          acc[1][p] = AndNotAnd(keep, sat, q1);
-          acc[2][p] = AndNotAnd(keep, sat, q2);
-          acc[3][p] = AndOr(keep, sat, q3);
+          st[kAcc] = AndNotAnd(keep, sat, q0);
+          st[kAcc + 1] = AndNotAnd(keep, sat, q1);
+          st[kAcc + 2] = AndNotAnd(keep, sat, q2);
+          st[kAcc + 3] = AndOr(keep, sat, q3);
           out[p] = Mux(neuron, fire, comb);
         }
       }
     }
     // Injected neurons fire and reset, whatever their inputs.
     for (int p : b.injected) {
-      const V fire = inj[p] & stat[static_cast<std::ptrdiff_t>(p) * kStatic + kNeuron];
+      V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
+      const V fire = inj[p] & st[kNeuron];
       out[p] |= fire;
-      for (V* a : acc) a[p] &= ~fire;
+      for (int k = 0; k < 4; ++k) st[kAcc + k] &= ~fire;
     }
     std::swap(b.plane[kSig], b.plane[kSigNext]);
   }

@@ -48,27 +48,26 @@ enum Plane : int {
   kNextG2,
   kSig,
   kSigNext,  // signal, current and next
-  kA0,
-  kA1,
-  kA2,
-  kA3,   // activation counter, two's complement
-  kInj,  // inject bits of the coming steps
+  kInj,      // inject bits of the coming steps
   kPlanes
 };
 
-// What a cell receives, derived from the grown structure (spec 6) before signaling: per cell
-// kStatic vectors. kPass + d: lanes in which the cell takes the signal from direction d and, for
-// a neuron, as excitatory. kInhibit + d: neuron lanes with an inhibitory input from d. kNeuron:
-// lanes in which the cell is a NEURON.
+// The cell record: what the signaling step reads and writes of a cell besides the signals, kept
+// together so that one pointer reaches all of it. The first 13 vectors are derived from the
+// grown structure (spec 6) before signaling: kPass + d, the lanes in which the cell takes the
+// signal from direction d and, for a neuron, as excitatory; kInhibit + d, the neuron lanes with
+// an inhibitory input from d (a neighbour that sends to it); kNeuron, the lanes in which the cell
+// is a NEURON. kAcc + k: bit k of the activation counter (two's complement).
 inline constexpr int kPass = 0;
 inline constexpr int kInhibit = 6;
 inline constexpr int kNeuron = 12;
-inline constexpr int kStatic = 13;
+inline constexpr int kAcc = 13;
+inline constexpr int kRecord = 17;
 
 struct Block {
   int words = 1;                       // K
   std::uint64_t* plane[kPlanes] = {};  // each padded * K words, 64-byte aligned
-  std::uint64_t* stat = nullptr;       // padded * kStatic * K words
+  std::uint64_t* record = nullptr;     // padded * kRecord * K words
   std::vector<int> injected;           // padded cells whose kInj vector may be non-zero
 };
 

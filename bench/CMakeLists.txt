@@ -2,3 +2,8 @@ find_package(benchmark REQUIRED)
 add_executable(codi-bench codi_bench.cc)
 target_link_libraries(codi-bench PRIVATE codi_host benchmark::benchmark)
 codi_set_warnings(codi-bench)
+
+add_executable(robot-bench robot_bench.cc)
+target_link_libraries(robot-bench PRIVATE codi_robot benchmark::benchmark)
+target_compile_definitions(robot-bench PRIVATE CODI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+codi_set_warnings(robot-bench)

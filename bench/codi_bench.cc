@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,9 +91,15 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+      if (r.error_occurred) continue;
+      // With repetitions the median stands for the benchmark; without, the one run.
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if (!median && r.run_type != Run::RT_Iteration) continue;
       const auto it = r.counters.find("items_per_second");
-      if (it != r.counters.end()) rate_[r.benchmark_name()] = it->second.value;
+      if (it == r.counters.end()) continue;
+      const std::string name = r.run_name.str();
+      if (median || has_median_.count(name) == 0) rate_[name] = it->second.value;
+      if (median) has_median_.insert(name);
     }
   }
 
@@ -125,6 +132,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   }
 
   std::map<std::string, double> rate_;
+  std::set<std::string> has_median_;
 };
 
 std::string CpuModel() {

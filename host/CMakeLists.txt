@@ -3,8 +3,9 @@ add_library(codi_host STATIC
   file_util.cc
   random_genome.cc
   random_genome_command.cc
+  robot_commands.cc
   run_command.cc)
-target_link_libraries(codi_host PUBLIC codi_sim)
+target_link_libraries(codi_host PUBLIC codi_sim codi_robot)
 codi_set_warnings(codi_host)
 
 add_executable(codi main.cc)

@@ -68,6 +68,18 @@ double Args::real(const std::string& flag, const std::string& text, double lo, d
   return v;
 }
 
+std::uint64_t Args::seed(const std::string& flag, const std::string& text) const {
+  bool digits = !text.empty() && text.size() <= 20;
+  for (char c : text) digits = digits && c >= '0' && c <= '9';
+  errno = 0;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno != 0) {
+    throw UsageError("--" + flag + ": expected an integer 0..18446744073709551615, found '" + text +
+                     "'");
+  }
+  return v;
+}
+
 std::string Args::choice(const std::string& flag, const std::string& text,
                          const std::vector<std::string>& options) const {
   std::string list;

@@ -3,6 +3,7 @@
 #ifndef CODI_HOST_CLI_H_
 #define CODI_HOST_CLI_H_
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,8 @@ class Args {
   double real(const std::string& flag, const std::string& text, double lo, double hi) const;
   std::string choice(const std::string& flag, const std::string& text,
                      const std::vector<std::string>& options) const;
+  // A generator seed, 0..2^64-1.
+  std::uint64_t seed(const std::string& flag, const std::string& text) const;
 
  private:
   std::map<std::string, std::vector<std::string>> values_;

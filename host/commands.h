@@ -11,6 +11,8 @@ namespace codi {
 
 int RunCommand(const std::vector<std::string>& args);
 int RandomGenomeCommand(const std::vector<std::string>& args);
+int SenseCommand(const std::vector<std::string>& args);
+int DriveCommand(const std::vector<std::string>& args);
 
 }  // namespace codi
 

@@ -12,11 +12,14 @@ namespace {
 const char kHelp[] = R"(usage: codi COMMAND [OPTIONS]
 
 The CoDi-1Bit CAM-Brain machine: grows and runs CoDi-1Bit neural modules on a
-reference engine or on the cycle-accurate Verilator model of the RTL.
+reference engine, the cycle-accurate Verilator model of the RTL or the bit-packed
+engine, and drives a simulated Khepera robot in 2-D worlds.
 
 commands:
   run             load a genome, grow it, run signaling steps, write the state dump
   random-genome   write a seeded random genome
+  sense           the Khepera's 8 IR readings at a pose in a world
+  drive           drive the Khepera with fixed motor values, one line per step
 
 'codi COMMAND --help' describes a command.
 )";
@@ -34,6 +37,8 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return codi::RunCommand(words);
     if (cmd == "random-genome") return codi::RandomGenomeCommand(words);
+    if (cmd == "sense") return codi::SenseCommand(words);
+    if (cmd == "drive") return codi::DriveCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
     return 2;
   } catch (const codi::UsageError& e) {

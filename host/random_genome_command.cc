@@ -36,15 +36,7 @@ int RandomGenomeCommand(const std::vector<std::string>& words) {
   Size size{static_cast<int>(args.integer("size", dims[0], 1, kMaxDim)),
             static_cast<int>(args.integer("size", dims[1], 1, kMaxDim)),
             static_cast<int>(args.integer("size", dims[2], 1, kMaxDim))};
-  const std::string seed_text = args.get("seed", "");
-  bool digits = !seed_text.empty() && seed_text.size() <= 20;
-  for (char c : seed_text) digits = digits && c >= '0' && c <= '9';
-  errno = 0;
-  const unsigned long long seed = digits ? std::strtoull(seed_text.c_str(), nullptr, 10) : 0;
-  if (!digits || errno != 0) {
-    throw UsageError("--seed: expected an integer 0..18446744073709551615, found '" + seed_text +
-                     "'");
-  }
+  const std::uint64_t seed = args.seed("seed", args.get("seed", ""));
   const double density = args.real("neuron-density", args.get("neuron-density", "0.05"), 0, 1);
   const std::string text = FormatGenome(RandomGenome(size, seed, density));
   if (args.has("out")) {

@@ -59,9 +59,12 @@ class PackedEngine : public Engine {
         geo_(params.size.x, params.size.y, params.size.z),
         kernels_(kernels),
         pool_(options.threads) {
-    // Block width: enough words that every thread has a block, at most 8 (512 lanes).
+    // Block width: enough words that every thread has a block, at most 8 (512 lanes), and at
+    // least 2 when there are that many: one-word blocks run scalar code, and two threads on
+    // one-word blocks are slower than one thread on a two-word block (bench/README.md).
     const int words = (lanes_ + 63) / 64;
-    const int per_thread = (words + options.threads - 1) / options.threads;
+    const int per_thread =
+        std::max(std::min(words, 2), (words + options.threads - 1) / options.threads);
     words_ = 1;
     while (words_ < per_thread && words_ < 8) words_ *= 2;
     level_ = words_ == 1 ? 0 : words_ == 2 ? 1 : words_ == 4 ? 2 : 3;

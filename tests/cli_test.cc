@@ -53,7 +53,8 @@ void ExpectOneLineError(const Result& r, const std::string& words) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "run --help", "random-genome --help"}) {
+  for (const char* cmd :
+       {"--help", "run --help", "random-genome --help", "sense --help", "drive --help"}) {
     Result r = RunCodi(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("usage: codi"), std::string::npos) << cmd;
@@ -154,6 +155,84 @@ TEST(Cli, InjectScheduleDrivesTheRun) {
   Result one =
       RunCodi("run --genome " + dir + "/g.genome --signal 1 --inject " + dir + "/i.inject");
   EXPECT_EQ(one.out, "codi-state 1\nsize 3 1 1\n021 006 000\n");
+}
+
+}  // namespace
+
+namespace {
+
+const std::string kWorld = std::string(CODI_SOURCE_DIR) + "/worlds/default.world";
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(Cli, SensePrintsEightReadings) {
+  // Heading west in the bottom corridor, the robot's right side faces north, toward the block
+  // at y = 250; its left side faces the south wall, 190 mm away.
+  Result r = RunCodi("sense --world " + kWorld + " --pose 500 190 180");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  std::vector<int> v;
+  for (int x; in >> x;) v.push_back(x);
+  ASSERT_EQ(v.size(), 8u) << r.out;
+  // Sensor 5 (right 90) is 60 - 23 = 37 mm from the block: 280 on the flat-wall curve.
+  EXPECT_EQ(v[5], 280) << r.out;
+  EXPECT_EQ(v[0], 0) << r.out;
+  Result again = RunCodi("sense --world " + kWorld + " --pose 500 190 180 --noise on --seed 9");
+  Result same = RunCodi("sense --world " + kWorld + " --pose 500 190 180 --noise on --seed 9");
+  EXPECT_EQ(again.out, same.out);
+}
+
+TEST(Cli, DriveStopsAtTheCrashAndDrawsThePath) {
+  const std::string svg = TempDir() + "/drive.svg";
+  Result r = RunCodi("drive --world " + kWorld + " --speeds 5 5 --steps 1000 --svg " + svg);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> lines = Lines(r.out);
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "# step x y heading_deg s0 s1 s2 s3 s4 s5 s6 s7 fitness crashed");
+  EXPECT_EQ(lines[1].rfind("0 500.000 125.000 180.000 ", 0), 0u) << lines[1];
+  // West from x = 500 at 2.5 mm per step; the body touches the wall at x = 27.5.
+  EXPECT_EQ(lines.back().rfind("189 30.000 125.000", 0), 0u) << lines.back();
+  EXPECT_EQ(lines.back().substr(lines.back().size() - 2), " 1");
+  EXPECT_EQ(lines.size(), 191u);
+  EXPECT_NE(Slurp(svg).find("<polyline"), std::string::npos);
+  Result few = RunCodi("drive --world " + kWorld + " --speeds 5 -5 --steps 10");
+  EXPECT_EQ(Lines(few.out).size(), 12u);
+  EXPECT_EQ(Lines(few.out).back().rfind("10 500.000 125.000 122.704", 0), 0u) << few.out;
+}
+
+TEST(Cli, RobotCommandsRejectBadInput) {
+  const std::string bad = TempDir() + "/bad.world", svg = TempDir() + "/never.svg";
+  Write(bad, "codi-world 1\nsize 1000 1000\nbox 400 400 200 200\nstart 500 500 0\n");
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"drive --world " + kWorld + " --speeds 11 5", 2, "--speeds"},
+      {"drive --world " + kWorld, 2, "--speeds"},
+      {"drive --world " + kWorld + " --speeds 5 5 --steps -1", 2, "--steps"},
+      {"drive --world " + kWorld + " --speeds 5 5 --noise maybe", 2, "--noise"},
+      {"drive --world /nonexistent.world --speeds 5 5 --svg " + svg, 1, "cannot open"},
+      {"drive --world " + bad + " --speeds 5 5 --svg " + svg, 1, "bad.world:4:"},
+      {"sense --world " + kWorld + " --pose 500 500 0", 1, "inside or against"},
+      {"sense --world " + kWorld + " --pose 500 x 0", 2, "--pose"},
+      {"sense --world " + kWorld, 2, "--pose"},
+      {"sense --world " + kWorld + " --pose 500 125 0 --seed -3", 2, "--seed"},
+  };
+  for (const Case& c : cases) {
+    Result r = RunCodi(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err).size(), 1u) << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  EXPECT_FALSE(Exists(svg));
 }
 
 }  // namespace

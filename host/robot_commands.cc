@@ -1,0 +1,135 @@
+// codi sense and codi drive: the Khepera arena on its own, without a controller.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "host/cli.h"
+#include "host/commands.h"
+#include "host/file_util.h"
+#include "robot/khepera.h"
+#include "robot/svg.h"
+
+namespace codi {
+
+namespace {
+
+const char kSenseHelp[] =
+    R"(usage: codi sense --world W --pose X Y HEADING_DEG [--noise on|off] [--seed N]
+
+Prints the 8 IR proximity readings (0 nothing seen .. 1023 touching) of a Khepera at
+the given pose in world W, on one line, sensor 0 first: 0 left 90, 1 left 45,
+2 front left, 3 front right, 4 right 45, 5 right 90, 6 back right, 7 back left.
+
+  --world W             world file (codi-world 1)
+  --pose X Y H          position in mm (x right, y up) and heading in degrees,
+                        counter-clockwise from +x
+  --noise on|off        sensor noise: +-10 %, readings under 7 become 0..6 (default off)
+  --seed N              seed of the noise (default 1)
+)";
+
+const char kDriveHelp[] =
+    R"(usage: codi drive --world W --speeds L R [--steps N] [--noise on|off] [--seed N]
+                  [--svg OUT.svg]
+
+Drives a Khepera from the world's start pose with fixed motor values and prints,
+after a '#' header, one line per step (step 0 is the start pose):
+  step x y heading_deg s0 .. s7 fitness crashed
+Each step travels (L+R)/4 mm and turns (R-L)/100 rad. fitness is the clockwise lap
+fraction round the world's centre (0..1); crashed is 1 on the step whose move would
+have made the body touch a wall; the robot stays where it was and the run stops.
+
+  --world W             world file (codi-world 1)
+  --speeds L R          left and right motor values, -10..10
+  --steps N             steps to drive, 0..10000000 (default 100)
+  --noise on|off        sensor and motor noise (default off)
+  --seed N              seed of the noise (default 1)
+  --svg OUT.svg         draw the world and the trajectory, written atomically
+)";
+
+double Degrees(double radians) {
+  double d = std::fmod(radians * 180 / M_PI, 360.0);
+  if (d < 0) d += 360;
+  return d;
+}
+
+}  // namespace
+
+int SenseCommand(const std::vector<std::string>& words) {
+  Args args(words, {{"world", 1}, {"pose", 3}, {"noise", 1}, {"seed", 1}});
+  if (args.help()) {
+    std::cout << kSenseHelp;
+    return 0;
+  }
+  args.require("world");
+  args.require("pose");
+  const auto& pose_text = args.all("pose");
+  robot::Pose pose;
+  pose.p = robot::Vec2(args.real("pose", pose_text[0], -1e6, 1e6),
+                       args.real("pose", pose_text[1], -1e6, 1e6));
+  pose.heading = args.real("pose", pose_text[2], -1e6, 1e6) * M_PI / 180;
+  const bool noisy = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
+  SplitMix64 rng(args.seed("seed", args.get("seed", "1")));
+  const robot::World world = robot::ReadWorldFile(args.get("world", ""));
+  if (world.Clearance(pose.p) <= robot::kBodyRadius) {
+    throw std::runtime_error("--pose: the robot would be inside or against a wall or box");
+  }
+  std::string line;
+  for (int i = 0; i < robot::kSensorCount; ++i) {
+    line +=
+        (i ? " " : "") + std::to_string(robot::ReadSensor(world, pose, i, noisy ? &rng : nullptr));
+  }
+  std::cout << line << "\n";
+  return 0;
+}
+
+int DriveCommand(const std::vector<std::string>& words) {
+  Args args(words,
+            {{"world", 1}, {"speeds", 2}, {"steps", 1}, {"noise", 1}, {"seed", 1}, {"svg", 1}});
+  if (args.help()) {
+    std::cout << kDriveHelp;
+    return 0;
+  }
+  args.require("world");
+  args.require("speeds");
+  const int left = static_cast<int>(args.integer("speeds", args.all("speeds")[0], -10, 10));
+  const int right = static_cast<int>(args.integer("speeds", args.all("speeds")[1], -10, 10));
+  const long steps = args.integer("steps", args.get("steps", "100"), 0, 10000000);
+  const bool noisy = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
+  SplitMix64 rng(args.seed("seed", args.get("seed", "1")));
+  SplitMix64* noise = noisy ? &rng : nullptr;
+  const robot::World world = robot::ReadWorldFile(args.get("world", ""));
+
+  robot::Pose pose = world.start();
+  robot::LapFitness fitness(world.centre(), pose.p);
+  std::vector<robot::Pose> path{pose};
+  std::string out = "# step x y heading_deg s0 s1 s2 s3 s4 s5 s6 s7 fitness crashed\n";
+  bool crashed = false;
+  for (long step = 0;; ++step) {
+    char buf[160];
+    int n = std::snprintf(buf, sizeof buf, "%ld %.3f %.3f %.3f", step, pose.p.x(), pose.p.y(),
+                          Degrees(pose.heading));
+    out.append(buf, static_cast<std::size_t>(n));
+    for (int i = 0; i < robot::kSensorCount; ++i) {
+      out += " " + std::to_string(robot::ReadSensor(world, pose, i, noise));
+    }
+    n = std::snprintf(buf, sizeof buf, " %.6f %d\n", fitness.fitness(), crashed ? 1 : 0);
+    out.append(buf, static_cast<std::size_t>(n));
+    if (crashed || step == steps) break;
+    crashed = robot::Move(world, &pose, left, right, noise);
+    if (!crashed) {
+      fitness.Update(pose.p);
+      path.push_back(pose);
+    }
+    if (out.size() > (1 << 20)) {
+      std::cout << out;
+      out.clear();
+    }
+  }
+  std::cout << out;
+  if (args.has("svg"))
+    WriteFileAtomic(args.get("svg", ""), robot::TrajectorySvg(world, path, crashed));
+  return 0;
+}
+
+}  // namespace codi

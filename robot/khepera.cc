@@ -1,0 +1,121 @@
+#include "robot/khepera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace codi::robot {
+
+namespace {
+constexpr double kDeg = M_PI / 180;
+// The side rays, 30 degrees off the axis. A side ray's reach is the along-axis distance of
+// Michel's side probes (4, 8, 16, 26, 40 mm) over cos 30, so that a wall square to the sensor
+// reads his curve.
+constexpr double kSide = 30 * kDeg;
+const double kCosSide = std::cos(kSide);
+}  // namespace
+
+const std::array<SensorMount, kSensorCount> kSensorMounts = {{
+    {9.5, 23.0, 90 * kDeg},
+    {18.0, 17.5, 45 * kDeg},
+    {24.5, 5.5, 0},
+    {24.5, -5.5, 0},
+    {18.0, -17.5, -45 * kDeg},
+    {9.5, -23.0, -90 * kDeg},
+    {-23.0, -9.5, 180 * kDeg},
+    {-23.0, 9.5, 180 * kDeg},
+}};
+
+const std::array<RayResponse, 3> kRays = {{
+    {kSide,
+     {4 / kCosSide, 8 / kCosSide, 16 / kCosSide, 26 / kCosSide, 40 / kCosSide},
+     {1023, 800, 600, 400, 60}},
+    {0, {12, 20, 32, 44, 58}, {900, 750, 650, 160, 40}},
+    {-kSide,
+     {4 / kCosSide, 8 / kCosSide, 16 / kCosSide, 26 / kCosSide, 40 / kCosSide},
+     {1023, 800, 600, 400, 60}},
+}};
+
+namespace {
+
+// Unit vectors of every sensor's rays in the robot frame.
+struct RayDirs {
+  Vec2 dir[kSensorCount][3];
+  RayDirs() {
+    for (int i = 0; i < kSensorCount; ++i) {
+      for (int r = 0; r < 3; ++r) {
+        const double a = kSensorMounts[static_cast<std::size_t>(i)].facing +
+                         kRays[static_cast<std::size_t>(r)].angle;
+        dir[i][r] = Vec2(std::cos(a), std::sin(a));
+      }
+    }
+  }
+};
+
+int Read(const World& world, const Pose& pose, double c, double s, int index, SplitMix64* noise) {
+  static const RayDirs dirs;
+  const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
+  const Vec2 at = pose.p + Vec2(c * m.x - s * m.y, s * m.x + c * m.y);
+  int sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const RayResponse& r = kRays[static_cast<std::size_t>(k)];
+    const Vec2& u = dirs.dir[index][k];
+    const double t = world.Cast(at, Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y()), r.reach[4]);
+    for (int j = 0; j < 5; ++j) {
+      if (t <= r.reach[j]) {
+        sum += r.value[j];
+        break;
+      }
+    }
+  }
+  if (noise == nullptr) return std::min(sum, 1023);
+  if (sum < 7) return static_cast<int>(noise->below(7));
+  if (sum > 1022) return 1023;
+  return std::min(1023, static_cast<int>(sum * (0.9 + 0.2 * noise->uniform())));
+}
+
+}  // namespace
+
+int ReadSensor(const World& world, const Pose& pose, int index, SplitMix64* noise) {
+  return Read(world, pose, std::cos(pose.heading), std::sin(pose.heading), index, noise);
+}
+
+void ReadSensors(const World& world, const Pose& pose, const int* indices, int count, int* out,
+                 SplitMix64* noise) {
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  for (int i = 0; i < count; ++i) out[i] = Read(world, pose, c, s, indices[i], noise);
+}
+
+bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise) {
+  double travel = (left + right) / 4.0;
+  double turn = (right - left) / 200.0;  // half the step's rotation
+  if (noise != nullptr) {
+    travel *= 0.9 + 0.2 * noise->uniform();
+    turn *= 0.95 + 0.1 * noise->uniform();
+  }
+  const double mid = pose->heading + turn;
+  const Vec2 p = pose->p + travel * Vec2(std::cos(mid), std::sin(mid));
+  for (int i : world.Near(p)) {
+    if (SegmentDistance(p, world.segments()[static_cast<std::size_t>(i)]) <= kBodyRadius) {
+      return true;
+    }
+  }
+  pose->p = p;
+  pose->heading = mid + turn;
+  return false;
+}
+
+LapFitness::LapFitness(const Vec2& centre, const Vec2& start)
+    : centre_(centre), last_(std::atan2(start.y() - centre.y(), start.x() - centre.x())) {}
+
+void LapFitness::Update(const Vec2& p) {
+  const double now = std::atan2(p.y() - centre_.y(), p.x() - centre_.x());
+  double d = last_ - now;  // clockwise is a falling bearing
+  if (d > M_PI) d -= 2 * M_PI;
+  if (d <= -M_PI) d += 2 * M_PI;
+  angle_ += d;
+  last_ = now;
+}
+
+double LapFitness::fitness() const { return std::clamp(angle_ / (2 * M_PI), 0.0, 1.0); }
+
+}  // namespace codi::robot

@@ -1,0 +1,145 @@
+#include "robot/svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "robot/khepera.h"
+
+namespace codi::robot {
+
+namespace {
+
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') {
+      out += "&lt;";
+    } else if (c == '>') {
+      out += "&gt;";
+    } else if (c == '&') {
+      out += "&amp;";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                                "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+
+}  // namespace
+
+std::string TrajectorySvg(const World& world, const std::vector<Pose>& path, bool crashed) {
+  const double w = world.width(), h = world.height(), m = 20;
+  // World y is up; SVG y is down.
+  auto X = [&](double x) { return Fmt(x + m); };
+  auto Y = [&](double y) { return Fmt(h - y + m); };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Fmt(w + 2 * m) << "\" height=\""
+    << Fmt(h + 2 * m) << "\" viewBox=\"0 0 " << Fmt(w + 2 * m) << " " << Fmt(h + 2 * m)
+    << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<rect x=\"" << X(0) << "\" y=\"" << Y(h) << "\" width=\"" << Fmt(w) << "\" height=\""
+    << Fmt(h) << "\" fill=\"none\" stroke=\"black\" stroke-width=\"4\"/>\n";
+  for (const Box& b : world.boxes()) {
+    s << "<rect x=\"" << X(b.x) << "\" y=\"" << Y(b.y + b.h) << "\" width=\"" << Fmt(b.w)
+      << "\" height=\"" << Fmt(b.h) << "\" fill=\"#888\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  }
+  for (const Segment& g : world.walls()) {
+    s << "<line x1=\"" << X(g.a.x()) << "\" y1=\"" << Y(g.a.y()) << "\" x2=\"" << X(g.b.x())
+      << "\" y2=\"" << Y(g.b.y()) << "\" stroke=\"black\" stroke-width=\"4\"/>\n";
+  }
+  const Vec2& o = world.centre();
+  s << "<circle cx=\"" << X(o.x()) << "\" cy=\"" << Y(o.y())
+    << "\" r=\"6\" fill=\"none\" stroke=\"#555\"/><text x=\"" << X(o.x() + 10) << "\" y=\""
+    << Y(o.y() - 4) << "\" font-size=\"16\">O</text>\n";
+  if (!path.empty()) {
+    s << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"2\" points=\"";
+    std::size_t stride = std::max<std::size_t>(1, path.size() / 20000);
+    for (std::size_t i = 0; i < path.size(); i += stride) {
+      s << X(path[i].p.x()) << "," << Y(path[i].p.y()) << " ";
+    }
+    s << X(path.back().p.x()) << "," << Y(path.back().p.y()) << "\"/>\n";
+    const Pose& st = path.front();
+    s << "<circle cx=\"" << X(st.p.x()) << "\" cy=\"" << Y(st.p.y()) << "\" r=\""
+      << Fmt(kBodyRadius) << "\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"3\"/>\n";
+    s << "<line x1=\"" << X(st.p.x()) << "\" y1=\"" << Y(st.p.y()) << "\" x2=\""
+      << X(st.p.x() + kBodyRadius * std::cos(st.heading)) << "\" y2=\""
+      << Y(st.p.y() + kBodyRadius * std::sin(st.heading))
+      << "\" stroke=\"#2ca02c\" stroke-width=\"3\"/><text x=\"" << X(st.p.x() + 32) << "\" y=\""
+      << Y(st.p.y() + 32) << "\" font-size=\"16\">S</text>\n";
+    const Pose& end = path.back();
+    if (crashed) {
+      const double r = 14;
+      s << "<path d=\"M" << X(end.p.x() - r) << " " << Y(end.p.y() - r) << " L" << X(end.p.x() + r)
+        << " " << Y(end.p.y() + r) << " M" << X(end.p.x() - r) << " " << Y(end.p.y() + r) << " L"
+        << X(end.p.x() + r) << " " << Y(end.p.y() - r)
+        << "\" stroke=\"#d62728\" stroke-width=\"4\"/>\n";
+    } else {
+      s << "<circle cx=\"" << X(end.p.x()) << "\" cy=\"" << Y(end.p.y()) << "\" r=\""
+        << Fmt(kBodyRadius) << "\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>\n";
+    }
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked) {
+  std::size_t steps = 1;
+  double lo = 0, hi = 0;
+  for (const Series& se : series) {
+    steps = std::max(steps, se.values.size());
+    for (double v : se.values) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (hi == lo) hi = lo + 1;
+  const double left = 90, right = 20, top = 40, plot_w = 900;
+  const double band = stacked ? 40 : 300;
+  const std::size_t bands = stacked ? std::max<std::size_t>(series.size(), 1) : 1;
+  const double plot_h = band * static_cast<double>(bands);
+  const double width = left + plot_w + right, height = top + plot_h + 40;
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Fmt(width) << "\" height=\""
+    << Fmt(height) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<text x=\"" << Fmt(left) << "\" y=\"24\" font-size=\"18\">" << Escape(title) << "</text>\n";
+  const std::size_t stride = std::max<std::size_t>(1, steps / 4000);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Series& se = series[k];
+    const double y0 = top + (stacked ? band * static_cast<double>(k) : 0);
+    const double bh = stacked ? band * 0.8 : band;
+    const char* colour = kColours[k % (sizeof kColours / sizeof kColours[0])];
+    s << "<rect x=\"" << Fmt(left) << "\" y=\"" << Fmt(y0) << "\" width=\"" << Fmt(plot_w)
+      << "\" height=\"" << Fmt(bh) << "\" fill=\"none\" stroke=\"#ccc\"/>\n";
+    if (stacked || k == 0) {
+      s << "<text x=\"4\" y=\"" << Fmt(y0 + bh / 2 + 5) << "\" font-size=\"12\">"
+        << (stacked ? Escape(se.name) : Fmt(hi) + " .. " + Fmt(lo)) << "</text>\n";
+    }
+    if (!stacked) {
+      s << "<text x=\"" << Fmt(left + 10 + 160 * static_cast<double>(k)) << "\" y=\""
+        << Fmt(top + plot_h + 30) << "\" font-size=\"14\" fill=\"" << colour << "\">"
+        << Escape(se.name) << "</text>\n";
+    }
+    s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1\" points=\"";
+    for (std::size_t i = 0; i < se.values.size(); i += stride) {
+      const double x = left + plot_w * static_cast<double>(i) / static_cast<double>(steps);
+      const double y = y0 + bh - bh * (se.values[i] - lo) / (hi - lo);
+      s << Fmt(x) << "," << Fmt(y) << " ";
+    }
+    s << "\"/>\n";
+  }
+  s << "<text x=\"" << Fmt(left) << "\" y=\"" << Fmt(height - 4) << "\" font-size=\"12\">step 0 .. "
+    << steps << "</text>\n</svg>\n";
+  return s.str();
+}
+
+}  // namespace codi::robot

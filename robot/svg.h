@@ -1,0 +1,28 @@
+// svg.h: pictures as SVG text: the world with a trajectory (the seed paper's Fig. 7) and
+// simple line plots of values over time (its Figs. 5 and 6).
+#ifndef CODI_ROBOT_SVG_H_
+#define CODI_ROBOT_SVG_H_
+
+#include <string>
+#include <vector>
+
+#include "robot/world.h"
+
+namespace codi::robot {
+
+// The walls and boxes, the fitness centre, the start pose, the path through the given poses
+// and, when crashed, a cross where the robot stopped.
+std::string TrajectorySvg(const World& world, const std::vector<Pose>& path, bool crashed);
+
+struct Series {
+  std::string name;
+  std::vector<double> values;  // one per step
+};
+
+// Each series as a line over the step axis, stacked in its own band when stacked is true
+// (activations of many neurons), else all in one frame with a legend (wheel speeds).
+std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked);
+
+}  // namespace codi::robot
+
+#endif  // CODI_ROBOT_SVG_H_

@@ -1,0 +1,93 @@
+// world.h: the 2-D arena the Khepera drives in: walls as line segments, solid boxes, the start
+// pose and the centre O for fitness, read from a codi-world file. Coordinates are mm, x to the
+// right and y up; headings are radians counter-clockwise from +x.
+#ifndef CODI_ROBOT_WORLD_H_
+#define CODI_ROBOT_WORLD_H_
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace codi::robot {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Segment {
+  Vec2 a, b;
+};
+
+struct Box {
+  double x, y, w, h;  // lower-left corner and size
+  bool Contains(const Vec2& p) const {
+    return p.x() > x && p.x() < x + w && p.y() > y && p.y() < y + h;
+  }
+};
+
+struct Pose {
+  Vec2 p = Vec2::Zero();
+  double heading = 0;  // radians, counter-clockwise from +x
+};
+
+// A malformed world file: "FILE:LINE: what was expected".
+class WorldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Every query the robot makes (sensors and body) reaches at most kReach mm from its centre.
+inline constexpr double kReach = 90.0;
+
+class World {
+ public:
+  World(double width, double height);
+
+  void AddWall(const Vec2& a, const Vec2& b);
+  void AddBox(const Box& box);
+  void SetStart(const Pose& start) { start_ = start; }
+  void SetCentre(const Vec2& c) { centre_ = c; }
+
+  double width() const { return width_; }
+  double height() const { return height_; }
+  const Pose& start() const { return start_; }
+  const Vec2& centre() const { return centre_; }
+  const std::vector<Segment>& walls() const { return walls_; }  // as given, without border
+  const std::vector<Box>& boxes() const { return boxes_; }
+  // Every wall segment: the border, the walls, the boxes' edges.
+  const std::vector<Segment>& segments() const { return segments_; }
+
+  // Indices into segments() of every segment that can lie within kReach of a point in p's
+  // grid cell (p inside the world).
+  const std::vector<int>& Near(const Vec2& p) const;
+  // Distance from p to the nearest wall; negative inside a box or outside the world.
+  double Clearance(const Vec2& p) const;
+  // The nearest hit of the ray o + t*u (u unit), 0 <= t <= max_t, or a value > max_t.
+  double Cast(const Vec2& o, const Vec2& u, double max_t) const;
+
+ private:
+  void AddSegment(const Vec2& a, const Vec2& b);
+  void Index();
+
+  double width_, height_;
+  Pose start_;
+  Vec2 centre_;
+  std::vector<Segment> walls_;
+  std::vector<Box> boxes_;
+  std::vector<Segment> segments_;
+  // Uniform grid of kCell-mm cells over the world; per cell, the segments near it.
+  static constexpr double kCell = 25.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::vector<int>> near_;
+  std::vector<int> all_;
+};
+
+// Distance from p to the segment s.
+double SegmentDistance(const Vec2& p, const Segment& s);
+
+// Parses a codi-world 1 file (see README); name is used in error messages.
+World ParseWorld(const std::string& text, const std::string& name);
+World ReadWorldFile(const std::string& path);
+
+}  // namespace codi::robot
+
+#endif  // CODI_ROBOT_WORLD_H_

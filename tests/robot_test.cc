@@ -1,0 +1,287 @@
+// The Khepera arena: sensor response, rays at a corner, kinematics in closed form, collisions,
+// lap fitness and world files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "robot/khepera.h"
+#include "robot/svg.h"
+#include "robot/world.h"
+
+namespace codi::robot {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+World Room() { return ParseWorld("codi-world 1\nsize 1000 1000\nstart 500 500 0\n", "room"); }
+
+// The robot faces +x with sensor `index` looking at the east wall from distance d.
+Pose FacingEastWall(int index, double d) {
+  const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
+  // Turn the robot so that the sensor faces +x, then place the sensor d from x = 1000.
+  Pose pose;
+  pose.heading = -m.facing;
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double sx = c * m.x - s * m.y, sy = s * m.x + c * m.y;
+  pose.p = Vec2(1000 - d - sx, 500 - sy);
+  return pose;
+}
+
+TEST(Sensors, FlatWallReadsMichelsCurve) {
+  const World w = Room();
+  struct Point {
+    double d;
+    int value;
+  };
+  const Point curve[] = {{2, 1023}, {10, 1023}, {20, 1023}, {25, 1023}, {28, 770}, {30, 770},
+                         {32, 770}, {34, 280},  {37, 280},  {40, 280},  {42, 160}, {44, 160},
+                         {46, 40},  {50, 40},   {58, 40},   {60, 0},    {80, 0},   {200, 0}};
+  for (int sensor : {0, 2, 3, 5, 6}) {
+    for (const Point& pt : curve) {
+      EXPECT_EQ(ReadSensor(w, FacingEastWall(sensor, pt.d), sensor, nullptr), pt.value)
+          << "sensor " << sensor << " at " << pt.d << " mm";
+    }
+  }
+}
+
+// The robot pose that puts sensor `index` at s, facing the world direction `facing`.
+Pose SensorAt(int index, const Vec2& s, double facing) {
+  const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
+  Pose pose;
+  pose.heading = facing - m.facing;
+  const double c = std::cos(pose.heading), sn = std::sin(pose.heading);
+  pose.p = s - Vec2(c * m.x - sn * m.y, sn * m.x + c * m.y);
+  return pose;
+}
+
+TEST(Sensors, SlantedWallReachesOnlyTheNearSideRay) {
+  // 30 mm from the east wall, the axis turned 60 degrees off square: the centre ray meets the
+  // wall at 60 mm (beyond its reach), the left ray runs parallel to it, and the right ray, 30
+  // degrees off square, meets it at 34.6 mm, inside its last probe (40 / cos 30): 60.
+  const World w = Room();
+  for (int sensor = 0; sensor < kSensorCount; ++sensor) {
+    EXPECT_EQ(ReadSensor(w, SensorAt(sensor, Vec2(970, 500), 60 * kDeg), sensor, nullptr), 60);
+    EXPECT_EQ(ReadSensor(w, SensorAt(sensor, Vec2(970, 500), -60 * kDeg), sensor, nullptr), 60);
+  }
+}
+
+TEST(Sensors, ThreeRaysSeeAWallCorner) {
+  // The end of a wall lies across one side ray only: that ray alone counts.
+  // Sensor 2 at the origin of its rays, facing +x; the wall from (sx + 20, sy + 5) up to
+  // (sx + 20, sy + 100) is crossed by the left ray (30 degrees left, y = x tan 30 = 11.5 at
+  // x = 20) but not by the centre ray (y = 0) or the right ray (y < 0).
+  const Pose base = FacingEastWall(2, 300);
+  const SensorMount& m = kSensorMounts[2];
+  const Vec2 sensor = base.p + Vec2(m.x, m.y);  // heading 0: the robot frame is the world's
+  const double x = sensor.x() + 20, y = sensor.y();
+  auto world_with = [&](double y1, double y2) {
+    return ParseWorld("codi-world 1\nsize 1000 1000\nwall " + std::to_string(x) + " " +
+                          std::to_string(y + y1) + " " + std::to_string(x) + " " +
+                          std::to_string(y + y2) + "\nstart 100 500 0\n",
+                      "corner");
+  };
+  // Left ray: hit at 20 / cos 30 = 23.1 mm, within the reach of its 4th probe (26 / cos 30).
+  EXPECT_EQ(ReadSensor(world_with(5, 100), base, 2, nullptr), 400);
+  // The mirror image: only the right ray.
+  EXPECT_EQ(ReadSensor(world_with(-100, -5), base, 2, nullptr), 400);
+  // Across the centre ray only (|y| < 11.5 at x = 20 but the side rays pass beyond its ends).
+  EXPECT_EQ(ReadSensor(world_with(-3, 3), base, 2, nullptr), 750);
+  // Across all three, farther out (36 mm): 160 on the centre ray, 60 on each side ray.
+  const World wide =
+      ParseWorld("codi-world 1\nsize 1000 1000\nwall " + std::to_string(sensor.x() + 36) + " 400 " +
+                     std::to_string(sensor.x() + 36) + " 600\nstart 100 500 0\n",
+                 "wide");
+  EXPECT_EQ(ReadSensor(wide, base, 2, nullptr), 60 + 160 + 60);
+}
+
+TEST(Sensors, NoiseStaysNearTheValueAndFloorsSmallReadings) {
+  const World w = Room();
+  SplitMix64 rng(7);
+  const Pose near = FacingEastWall(2, 30), far = FacingEastWall(2, 300);
+  for (int i = 0; i < 200; ++i) {
+    const int v = ReadSensor(w, near, 2, &rng);
+    EXPECT_GE(v, 693);
+    EXPECT_LE(v, 847);
+    const int f = ReadSensor(w, far, 2, &rng);
+    EXPECT_GE(f, 0);
+    EXPECT_LE(f, 6);
+  }
+}
+
+TEST(Kinematics, StraightRunSpinAndArcMatchClosedForm) {
+  const World w = Room();
+  Pose p;
+  p.p = Vec2(300, 400);
+  p.heading = 30 * kDeg;
+  Pose straight = p;
+  for (int i = 0; i < 40; ++i) ASSERT_FALSE(Move(w, &straight, 5, 5, nullptr));
+  EXPECT_NEAR(straight.p.x(), 300 + 100 * std::cos(30 * kDeg), 1e-9);
+  EXPECT_NEAR(straight.p.y(), 400 + 100 * std::sin(30 * kDeg), 1e-9);
+  EXPECT_NEAR(straight.heading, p.heading, 1e-12);
+
+  Pose spin = p;
+  for (int i = 0; i < 10; ++i) ASSERT_FALSE(Move(w, &spin, 5, -5, nullptr));
+  EXPECT_NEAR((spin.p - p.p).norm(), 0, 1e-12);
+  EXPECT_NEAR(spin.heading, p.heading - 1.0, 1e-12);  // (R - L)/100 = -0.1 rad per step
+
+  // One wheel at 5: 1.25 mm per step at the mid heading, turning -0.05 rad per step. After n
+  // steps the sum of cos(a + (k + 1/2) q) is sin(n q / 2) / sin(q / 2) cos(a + n q / 2).
+  Pose arc = p;
+  const int n = 60;
+  for (int i = 0; i < n; ++i) ASSERT_FALSE(Move(w, &arc, 5, 0, nullptr));
+  const double q = -0.05, a = p.heading, k = std::sin(n * q / 2) / std::sin(q / 2);
+  EXPECT_NEAR(arc.p.x(), 300 + 1.25 * k * std::cos(a + n * q / 2), 1e-9);
+  EXPECT_NEAR(arc.p.y(), 400 + 1.25 * k * std::sin(a + n * q / 2), 1e-9);
+  EXPECT_NEAR(arc.heading, a + n * q, 1e-12);
+}
+
+TEST(Kinematics, MotorNoiseIsSeededAndBounded) {
+  const World w = Room();
+  Pose a, b;
+  a.p = b.p = Vec2(500, 500);
+  SplitMix64 ra(3), rb(3);
+  for (int i = 0; i < 50; ++i) {
+    Move(w, &a, 5, 5, &ra);
+    Move(w, &b, 5, 5, &rb);
+  }
+  EXPECT_EQ(a.p, b.p);
+  EXPECT_GT(a.p.x(), 500 + 50 * 2.5 * 0.9);
+  EXPECT_LT(a.p.x(), 500 + 50 * 2.5 * 1.1);
+}
+
+// Drives until a crash; returns the steps taken (-1 if none within max).
+int StepsToCrash(const World& w, Pose* p, int left, int right, int max = 1000) {
+  for (int i = 0; i < max; ++i) {
+    const Pose before = *p;
+    if (Move(w, p, left, right, nullptr)) {
+      EXPECT_EQ(p->p, before.p);  // a crashing step leaves the robot where it was
+      return i;
+    }
+  }
+  return -1;
+}
+
+TEST(Collisions, FrontSideAndBack) {
+  const World w = Room();
+  Pose front;
+  front.p = Vec2(900, 500);                      // 100 mm from the east wall, heading east
+  EXPECT_EQ(StepsToCrash(w, &front, 5, 5), 28);  // stops at x = 970 (27.5 + 2.5 would touch)
+  EXPECT_NEAR(front.p.x(), 970, 1e-9);
+
+  Pose back;
+  back.p = Vec2(100, 500);  // heading east, reversing toward the west wall
+  EXPECT_EQ(StepsToCrash(w, &back, -5, -5), 28);
+  EXPECT_NEAR(back.p.x(), 30, 1e-9);
+
+  // A wall end beside the path: the left side of the body hits it, not the front.
+  const World post =
+      ParseWorld("codi-world 1\nsize 1000 1000\nwall 400 520 400 900\nstart 100 500 0\n", "post");
+  Pose side;
+  side.p = Vec2(100, 500);
+  const int steps = StepsToCrash(post, &side, 5, 5);
+  ASSERT_GT(steps, 0);
+  // Contact when the distance to (400, 520) reaches 27.5: x = 400 - sqrt(27.5^2 - 20^2).
+  EXPECT_GT(side.p.x() + 2.5, 400 - std::sqrt(27.5 * 27.5 - 400.0));
+  EXPECT_LE(side.p.x(), 400 - std::sqrt(27.5 * 27.5 - 400.0));
+  // Spinning in place never crashes.
+  Pose spin;
+  spin.p = Vec2(31, 500);
+  EXPECT_EQ(StepsToCrash(w, &spin, 5, -5, 200), -1);
+}
+
+TEST(Fitness, ClockwiseLapAcrossTheWrapAndCounterClockwiseScoresZero) {
+  const Vec2 o(500, 500);
+  auto at = [&](double deg) {
+    return Vec2(500 + 300 * std::cos(deg * kDeg), 500 + 300 * std::sin(deg * kDeg));
+  };
+  // Clockwise from 170 degrees through 180 (the atan2 wrap) down to -190 = one full lap.
+  LapFitness cw(o, at(170));
+  for (int deg = 169; deg >= -190; --deg) cw.Update(at(deg));
+  EXPECT_NEAR(cw.angle(), 2 * M_PI, 1e-9);
+  EXPECT_NEAR(cw.fitness(), 1.0, 1e-9);
+  cw.Update(at(-191));
+  EXPECT_EQ(cw.fitness(), 1.0);  // clamped
+  LapFitness half(o, at(-170));
+  for (int deg = -171; deg >= -350; --deg) half.Update(at(deg));
+  EXPECT_NEAR(half.fitness(), 0.5, 1e-9);
+  LapFitness ccw(o, at(170));
+  for (int deg = 171; deg <= 400; ++deg) ccw.Update(at(deg));
+  EXPECT_LT(ccw.angle(), 0);
+  EXPECT_DOUBLE_EQ(ccw.fitness(), 0.0);
+}
+
+TEST(Worlds, BundledWorldsLoadAndStartClear) {
+  for (const char* name : {"default", "narrow", "wide", "rect", "octagon"}) {
+    const World w = ReadWorldFile(std::string(CODI_SOURCE_DIR) + "/worlds/" + name + ".world");
+    EXPECT_GT(w.Clearance(w.start().p), kBodyRadius + 50) << name;
+    // Clockwise round the centre: the heading's direction turns the bearing from O down.
+    const Vec2 r = w.start().p - w.centre();
+    const Vec2 h(std::cos(w.start().heading), std::sin(w.start().heading));
+    EXPECT_LT(r.x() * h.y() - r.y() * h.x(), 0) << name;
+  }
+}
+
+TEST(Worlds, MalformedFilesAreRejectedNamingTheLine) {
+  struct Bad {
+    const char* text;
+    const char* where;
+    const char* what;
+  };
+  const Bad cases[] = {
+      {"", "w:0", "header"},
+      {"codi-world 2\n", "w:1", "header"},
+      {"codi-world 1\nstart 1 1 0\n", "w:2", "'size W H' before"},
+      {"codi-world 1\nsize 1000\n", "w:2", "takes 2 numbers"},
+      {"codi-world 1\nsize 1000 1000\nsize 1000 1000\n", "w:3", "twice"},
+      {"codi-world 1\nsize 10 1000\n", "w:2", "100..100000"},
+      {"codi-world 1\nsize 1000 1000\nwall 0 0 1 x\n", "w:3", "expected a number"},
+      {"codi-world 1\nsize 1000 1000\nwall 0 0 1\n", "w:3", "takes 4 numbers"},
+      {"codi-world 1\nsize 1000 1000\nwall 5 5 5 5\n", "w:3", "zero length"},
+      {"codi-world 1\nsize 1000 1000\nwall 0 0 2000 5\n", "w:3", "leaves the world"},
+      {"codi-world 1\nsize 1000 1000\nbox 10 10 -5 5\n", "w:3", "w > 0"},
+      {"codi-world 1\nsize 1000 1000\nbox 900 900 200 50\n", "w:3", "leaves the world"},
+      {"codi-world 1\nsize 1000 1000\ndoor 1 2\n", "w:3", "unknown keyword 'door'"},
+      {"codi-world 1\nsize 1000 1000\nstart 1 2 nan\n", "w:3", "expected a number"},
+      {"codi-world 1\nsize 1000 1000\n", "w:2", "missing 'start"},
+      {"codi-world 1\nsize 1000 1000\nstart 500 500 0\nstart 500 500 0\n", "w:4", "twice"},
+      {"codi-world 1\nsize 1000 1000\nbox 400 400 200 200\nstart 500 500 0\n", "w:4",
+       "inside or against"},
+      {"codi-world 1\nsize 1000 1000\nstart 20 500 0\n", "w:3", "inside or against"},
+      {"codi-world 1\nsize 1000 1000\nwall 500 400 500 600\nstart 510 500 0\n", "w:4",
+       "inside or against"},
+      {"codi-world 1\nsize 1000 1000\nstart 2000 500 0\n", "w:3", "inside or against"},
+      {"codi-world 1\nsize 1000 1000\ncentre 5000 5\nstart 500 500 0\n", "w:3", "centre"},
+  };
+  for (const Bad& b : cases) {
+    try {
+      ParseWorld(b.text, "w");
+      ADD_FAILURE() << "accepted: " << b.text;
+    } catch (const WorldError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(std::string(b.where) + ":", 0), 0u) << msg;
+      EXPECT_NE(msg.find(b.what), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  }
+  EXPECT_THROW(ReadWorldFile("/nonexistent/x.world"), WorldError);
+}
+
+TEST(Pictures, TrajectoryAndPlotsAreSvg) {
+  const World w = ReadWorldFile(std::string(CODI_SOURCE_DIR) + "/worlds/default.world");
+  std::vector<Pose> path{w.start()};
+  Pose p = w.start();
+  while (!Move(w, &p, 5, 5, nullptr)) path.push_back(p);
+  const std::string svg = TrajectorySvg(w, path, true);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  EXPECT_NE(svg.find("#d62728"), std::string::npos);  // the crash mark
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  const std::string plot =
+      LinePlotSvg("wheels", {{"left", {0, 5, -5}}, {"right", {5, 5, 0}}}, false);
+  EXPECT_NE(plot.find("left"), std::string::npos);
+  EXPECT_NE(plot.find("</svg>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace codi::robot

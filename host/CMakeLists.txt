@@ -1,5 +1,8 @@
 add_library(codi_host STATIC
   cli.cc
+  controller.cc
+  evolution.cc
+  evolve_command.cc
   file_util.cc
   random_genome.cc
   random_genome_command.cc

@@ -13,6 +13,8 @@ int RunCommand(const std::vector<std::string>& args);
 int RandomGenomeCommand(const std::vector<std::string>& args);
 int SenseCommand(const std::vector<std::string>& args);
 int DriveCommand(const std::vector<std::string>& args);
+int EvolveCommand(const std::vector<std::string>& args);
+int ReplayCommand(const std::vector<std::string>& args);
 
 }  // namespace codi
 

@@ -20,6 +20,8 @@ commands:
   random-genome   write a seeded random genome
   sense           the Khepera's 8 IR readings at a pose in a world
   drive           drive the Khepera with fixed motor values, one line per step
+  evolve          evolve controllers that drive the Khepera clockwise round a world
+  replay          run one controller episode and draw its trajectory and signals
 
 'codi COMMAND --help' describes a command.
 )";
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
     if (cmd == "random-genome") return codi::RandomGenomeCommand(words);
     if (cmd == "sense") return codi::SenseCommand(words);
     if (cmd == "drive") return codi::DriveCommand(words);
+    if (cmd == "evolve") return codi::EvolveCommand(words);
+    if (cmd == "replay") return codi::ReplayCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
     return 2;
   } catch (const codi::UsageError& e) {

@@ -55,13 +55,19 @@ int Read(const World& world, const Pose& pose, double c, double s, int index, Sp
   static const RayDirs dirs;
   const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
   const Vec2 at = pose.p + Vec2(c * m.x - s * m.y, s * m.x + c * m.y);
+  Vec2 u[3];
+  double reach[3], t[3];
+  for (int k = 0; k < 3; ++k) {
+    const Vec2& d = dirs.dir[index][k];
+    u[k] = Vec2(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+    reach[k] = kRays[static_cast<std::size_t>(k)].reach[4];
+  }
+  world.Cast3(at, u, reach, t);
   int sum = 0;
   for (int k = 0; k < 3; ++k) {
     const RayResponse& r = kRays[static_cast<std::size_t>(k)];
-    const Vec2& u = dirs.dir[index][k];
-    const double t = world.Cast(at, Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y()), r.reach[4]);
     for (int j = 0; j < 5; ++j) {
-      if (t <= r.reach[j]) {
+      if (t[k] <= r.reach[j]) {
         sum += r.value[j];
         break;
       }

@@ -85,19 +85,33 @@ double World::Clearance(const Vec2& p) const {
 }
 
 double World::Cast(const Vec2& o, const Vec2& u, double max_t) const {
-  double best = max_t + 1;
+  const Vec2 dirs[3] = {u, u, u};
+  const double max3[3] = {max_t, max_t, max_t};
+  double t[3];
+  Cast3(o, dirs, max3, t);
+  return t[0];
+}
+
+void World::Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double t[3]) const {
+  for (int k = 0; k < 3; ++k) t[k] = max_t[k] + 1;
   for (int i : Near(o)) {
     const Segment& s = segments_[static_cast<std::size_t>(i)];
-    // o + t u = a + k (b - a): solve with 2-D cross products.
-    const Vec2 e = s.b - s.a;
-    const double den = u.x() * e.y() - u.y() * e.x();
-    if (den == 0) continue;  // parallel
-    const Vec2 w = s.a - o;
-    const double t = (w.x() * e.y() - w.y() * e.x()) / den;
-    const double k = (w.x() * u.y() - w.y() * u.x()) / den;
-    if (t >= 0 && t < best && k >= 0 && k <= 1) best = t;
+    // o + t u = a + q (b - a), with 2-D cross products; t = tn / den and q = qn / den are
+    // tested without dividing.
+    const Vec2 e = s.b - s.a, w = s.a - o;
+    const double we = w.x() * e.y() - w.y() * e.x();
+    for (int k = 0; k < 3; ++k) {
+      double den = u[k].x() * e.y() - u[k].y() * e.x();
+      double tn = we;
+      double qn = w.x() * u[k].y() - w.y() * u[k].x();
+      if (den < 0) {
+        den = -den;
+        tn = -tn;
+        qn = -qn;
+      }
+      if (den > 0 && tn >= 0 && qn >= 0 && qn <= den && tn < t[k] * den) t[k] = tn / den;
+    }
   }
-  return best;
 }
 
 namespace {

@@ -63,6 +63,8 @@ class World {
   double Clearance(const Vec2& p) const;
   // The nearest hit of the ray o + t*u (u unit), 0 <= t <= max_t, or a value > max_t.
   double Cast(const Vec2& o, const Vec2& u, double max_t) const;
+  // The same for three rays from one point: t[k] for direction u[k].
+  void Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double t[3]) const;
 
  private:
   void AddSegment(const Vec2& a, const Vec2& b);

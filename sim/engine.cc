@@ -37,6 +37,27 @@ void Engine::SignalLanes(const LaneInject& inject, int steps) {
   for (int i = 0; i < steps; ++i) Signal(inject[0]);
 }
 
+void Engine::SignalMasked(const CellLanes& inject, int steps) {
+  const std::size_t words = static_cast<std::size_t>((lanes() + 63) / 64);
+  if (inject.masks.size() != inject.cells.size() * words) {
+    throw std::invalid_argument("inject masks: expected " + std::to_string(words) +
+                                " words per cell");
+  }
+  LaneInject lists(static_cast<std::size_t>(lanes()));
+  for (std::size_t k = 0; k < inject.cells.size(); ++k) {
+    for (int l = 0; l < lanes(); ++l) {
+      const std::uint64_t w = inject.masks[k * words + static_cast<std::size_t>(l / 64)];
+      if ((w >> (l % 64)) & 1) lists[static_cast<std::size_t>(l)].push_back(inject.cells[k]);
+    }
+  }
+  SignalLanes(lists, steps);
+}
+
+void Engine::CellInLanes(int index, std::vector<CellWord>* out) const {
+  out->resize(static_cast<std::size_t>(lanes()));
+  for (int l = 0; l < lanes(); ++l) (*out)[static_cast<std::size_t>(l)] = LaneCell(l, index);
+}
+
 void Engine::SignalSteps(int n) {
   const std::vector<int> none;
   for (int i = 0; i < n; ++i) Signal(none);

@@ -8,6 +8,7 @@
 #ifndef CODI_SIM_ENGINE_H_
 #define CODI_SIM_ENGINE_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,13 @@ inline constexpr int kMaxThreads = 64;
 // Cells to inject in each lane: inject[lane] lists cell indices (any order, repeats allowed).
 using LaneInject = std::vector<std::vector<int>>;
 
+// Cells to inject as lane masks: cells[k] is injected in lane l when bit l % 64 of
+// masks[k * words + l / 64] is set, words = (lanes + 63) / 64.
+struct CellLanes {
+  std::vector<int> cells;
+  std::vector<std::uint64_t> masks;
+};
+
 class Engine {
  public:
   virtual ~Engine() = default;
@@ -58,12 +66,16 @@ class Engine {
   // steps signaling steps, each with the same inject bits: inject[lane] for each lane
   // (inject.size() == lanes()).
   virtual void SignalLanes(const LaneInject& inject, int steps);
+  // The same with the inject bits given per cell as lane masks.
+  virtual void SignalMasked(const CellLanes& inject, int steps);
   // n signaling steps without inject.
   virtual void SignalSteps(int n);
 
   // The word of a cell of lane 0, or of the given lane.
   virtual CellWord Cell(int index) const = 0;
   virtual CellWord LaneCell(int lane, int index) const;
+  // The word of one cell in every lane: out->at(lane).
+  virtual void CellInLanes(int index, std::vector<CellWord>* out) const;
   // Every cell's word of a lane, in index order.
   std::vector<CellWord> Dump(int lane = 0) const;
 

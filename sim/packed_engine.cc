@@ -143,7 +143,58 @@ class PackedEngine : public Engine {
     Step(steps);
   }
 
+  void SignalMasked(const CellLanes& inject, int steps) override {
+    const std::size_t words = static_cast<std::size_t>((lanes_ + 63) / 64);
+    if (inject.masks.size() != inject.cells.size() * words) {
+      Engine::SignalMasked(inject, steps);  // throws
+    }
+    for (int i : inject.cells) CheckCell(i, params_.size.cells());
+    for (std::size_t k = 0; k < inject.cells.size(); ++k) {
+      const int p = Padded(inject.cells[k]);
+      for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+        Block& b = blocks_[bi];
+        std::uint64_t* v = b.plane[packed::kInj] + Index(p, 0);
+        bool any = false;
+        for (int w = 0; w < words_; ++w) {
+          const std::size_t src =
+              bi * static_cast<std::size_t>(words_) + static_cast<std::size_t>(w);
+          if (src < words && inject.masks[k * words + src] != 0) {
+            v[w] |= inject.masks[k * words + src];
+            any = true;
+          }
+        }
+        if (any) b.injected.push_back(p);
+      }
+    }
+    Step(steps);
+  }
+
   void SignalSteps(int n) override { Step(n); }
+
+  void CellInLanes(int index, std::vector<CellWord>* out) const override {
+    CheckCell(index, params_.size.cells());
+    out->resize(static_cast<std::size_t>(lanes_));
+    const int p = Padded(index);
+    const int lanes_per_block = 64 * words_;
+    for (int l0 = 0; l0 < lanes_; l0 += 64) {
+      const Block& b = blocks_[static_cast<std::size_t>(l0 / lanes_per_block)];
+      const int w = (l0 % lanes_per_block) / 64;
+      const std::size_t word = Index(p, w);
+      std::uint64_t pl[10];
+      const int planes[6] = {packed::kT0, packed::kT1, packed::kG0,
+                             packed::kG1, packed::kG2, packed::kSig};
+      for (int k = 0; k < 6; ++k) pl[k] = b.plane[planes[k]][word];
+      const std::uint64_t* acc = Acc(b, p, w);
+      for (int k = 0; k < 4; ++k) pl[6 + k] = acc[k * words_];
+      const int n = std::min(64, lanes_ - l0);
+      for (int j = 0; j < n; ++j) {
+        int v = 0;
+        for (int k = 0; k < 10; ++k) v |= static_cast<int>((pl[k] >> j) & 1) << k;
+        // planes t0 t1 g0 g1 g2 sig a0..a3 are bits 0..9 of the canonical word
+        (*out)[static_cast<std::size_t>(l0 + j)] = static_cast<CellWord>(v);
+      }
+    }
+  }
 
   CellWord Cell(int index) const override { return LaneCell(0, index); }
 

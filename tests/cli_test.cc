@@ -236,3 +236,88 @@ TEST(Cli, RobotCommandsRejectBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// log.csv without the timing columns.
+std::string LogResults(const std::string& csv) {
+  std::string out;
+  for (const std::string& line : Lines(csv)) {
+    std::size_t cut = 0;
+    for (int commas = 0; commas < 5 && cut != std::string::npos; ++commas) {
+      cut = line.find(',', cut + 1);
+    }
+    out += line.substr(0, cut) + "\n";
+  }
+  return out;
+}
+
+TEST(Cli, EvolveWritesItsRunResumesAndReplays) {
+  const std::string dir = TempDir() + "/ev", straight = TempDir() + "/ev-straight";
+  const std::string common =
+      "evolve --world " + kWorld + " --population 8 --max-samples 300 --density 0.1 --seed 5";
+  Result r = RunCodi(common + " --generations 2 --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("best fitness"), std::string::npos) << r.out;
+  for (const char* f : {"params.txt", "log.csv", "log.json", "best.genome", "checkpoint"}) {
+    EXPECT_TRUE(Exists(dir + "/" + f)) << f;
+  }
+  EXPECT_EQ(Lines(Slurp(dir + "/log.csv")).size(), 3u);
+  EXPECT_EQ(Slurp(dir + "/best.genome").rfind("codi-genome 1\nsize 5 5 5\n", 0), 0u);
+  EXPECT_NE(Slurp(dir + "/log.json").find("\"best_so_far\""), std::string::npos);
+  // The same --out again would overwrite the run: refused.
+  Result again = RunCodi(common + " --generations 2 --out " + dir);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
+  // Resume to 4 generations = 4 generations straight.
+  Result resumed = RunCodi("evolve --resume " + dir + " --generations 4");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  Result full = RunCodi(common + " --generations 4 --out " + straight);
+  ASSERT_EQ(full.status, 0) << full.err;
+  EXPECT_EQ(LogResults(Slurp(dir + "/log.csv")), LogResults(Slurp(straight + "/log.csv")));
+  EXPECT_EQ(Slurp(dir + "/best.genome"), Slurp(straight + "/best.genome"));
+
+  const std::string out = TempDir() + "/replay";
+  Result rep = RunCodi("replay --genome " + dir + "/best.genome --params " + dir +
+                       "/params.txt --out " + out);
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  EXPECT_NE(rep.out.find("fitness "), std::string::npos) << rep.out;
+  EXPECT_NE(rep.out.find("ended by "), std::string::npos) << rep.out;
+  for (const char* f : {"trajectory.svg", "steps.csv", "activations.svg", "wheels.svg"}) {
+    EXPECT_TRUE(Exists(out + "/" + f)) << f;
+  }
+  const std::vector<std::string> steps = Lines(Slurp(out + "/steps.csv"));
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[0].rfind("sample,x,y,heading_deg,in0,in2,in3,in5,acc", 0), 0u) << steps[0];
+  EXPECT_NE(steps[0].find(",out_left,out_right,speed_left,speed_right"), std::string::npos);
+}
+
+TEST(Cli, EvolveAndReplayRejectBadInput) {
+  const std::string small = TempDir() + "/small.genome";
+  Write(small, "codi-genome 1\nsize 1 1 1\n00\n");
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"evolve --population 1", 2, "--population"},
+      {"evolve --engine foo", 2, "--engine"},
+      {"evolve --settle 0", 2, "--settle"},
+      {"evolve --resume /nonexistent-run", 1, "params.txt"},
+      {"evolve --resume /nonexistent-run --seed 3", 2, "--seed"},
+      {"evolve --world /nonexistent.world --out " + TempDir() + "/never", 1, "cannot open"},
+      {"replay", 2, "--genome"},
+      {"replay --genome " + small + " --out " + TempDir() + "/never", 1, "5x5x5"},
+      {"replay --genome /nonexistent.genome", 1, "nonexistent.genome"},
+  };
+  for (const Case& c : cases) {
+    Result r = RunCodi(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err).size(), 1u) << r.err;
+  }
+  EXPECT_FALSE(Exists(TempDir() + "/never"));
+}
+
+}  // namespace

@@ -92,7 +92,37 @@ void RunLockstep(const Case& c, const std::string& oracle) {
     }
     const int repeat = 1 + static_cast<int>(rng.below(3));  // the host's settle steps
     ref->SignalLanes(inject, repeat);
-    packed->SignalLanes(inject, repeat);
+    if (rng.below(2) == 0) {
+      packed->SignalLanes(inject, repeat);
+    } else {  // the same bits as lane masks per cell
+      const std::size_t words = static_cast<std::size_t>((c.lanes + 63) / 64);
+      CellLanes masked;
+      for (int cell = 0; cell < n; ++cell) {
+        std::vector<std::uint64_t> m(words, 0);
+        bool any = false;
+        for (int l = 0; l < c.lanes; ++l) {
+          for (int i : inject[static_cast<std::size_t>(l)]) {
+            if (i == cell) {
+              m[static_cast<std::size_t>(l / 64)] |= std::uint64_t{1} << (l % 64);
+              any = true;
+            }
+          }
+        }
+        if (any) {
+          masked.cells.push_back(cell);
+          masked.masks.insert(masked.masks.end(), m.begin(), m.end());
+        }
+      }
+      packed->SignalMasked(masked, repeat);
+    }
+    {
+      const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+      std::vector<CellWord> all;
+      packed->CellInLanes(cell, &all);
+      for (int l = 0; l < c.lanes; ++l) {
+        ASSERT_EQ(all[static_cast<std::size_t>(l)], ref->LaneCell(l, cell)) << "lane " << l;
+      }
+    }
     step += repeat;
     ASSERT_TRUE(SameLanes(*ref, *packed, "after signaling step " + std::to_string(step)));
     if (rng.below(4) == 0) {

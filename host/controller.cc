@@ -1,0 +1,206 @@
+#include "host/controller.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace codi {
+
+namespace {
+
+constexpr int kC = 2;  // face centre coordinate
+
+// Cell of the input face of slot at in-face offsets (u, v) from its centre.
+int FaceCell(int slot, int u, int v) {
+  const Size& s = kControllerSize;
+  switch (kInputSensors[static_cast<std::size_t>(slot)]) {
+    case 0:
+      return s.index(0, kC + u, kC + v);
+    case 5:
+      return s.index(s.x - 1, kC + u, kC + v);
+    case 2:
+      return s.index(kC + u, 0, kC + v);
+    default:  // 3
+      return s.index(kC + u, s.y - 1, kC + v);
+  }
+}
+
+// The 36 input cells: slot * 9 + (u + 1) * 3 + (v + 1).
+struct InputCells {
+  std::vector<int> cells;
+  std::vector<int> region[4][4];  // [slot][level]: indices into cells
+  InputCells() {
+    for (int slot = 0; slot < 4; ++slot) {
+      for (int u = -1; u <= 1; ++u) {
+        for (int v = -1; v <= 1; ++v) {
+          const int k = static_cast<int>(cells.size());
+          cells.push_back(FaceCell(slot, u, v));
+          const int dist = (u != 0) + (v != 0);
+          for (int level = 1; level <= 3; ++level) {
+            if (dist < level) region[slot][level].push_back(k);
+          }
+        }
+      }
+    }
+  }
+};
+
+const InputCells& Inputs() {
+  static const InputCells inputs;
+  return inputs;
+}
+
+}  // namespace
+
+int ScaleSensor(int v) { return 32 - (v >> 5); }
+
+int RegionLevel(int scaled) { return scaled <= 10 ? 1 : (scaled <= 21 ? 2 : 3); }
+
+std::vector<int> RegionCells(int slot, int level) {
+  std::vector<int> out;
+  for (int k : Inputs().region[slot][level])
+    out.push_back(Inputs().cells[static_cast<std::size_t>(k)]);
+  return out;
+}
+
+int InputCentre(int slot) { return FaceCell(slot, 0, 0); }
+int LeftOutput() { return kControllerSize.index(kC, kC, kControllerSize.z - 1); }
+int RightOutput() { return kControllerSize.index(kC, kC, 0); }
+
+Genome ForceIoNeurons(const Genome& genome) {
+  if (genome.size != kControllerSize) {
+    throw std::invalid_argument("the controller module is " + kControllerSize.str() +
+                                ", the genome is " + genome.size.str());
+  }
+  Genome g = genome;
+  auto force = [&g](int cell, int axis) {
+    std::uint8_t& gene = g.genes[static_cast<std::size_t>(cell)];
+    gene = static_cast<std::uint8_t>((gene & 63) | ((axis + 1) << 6));
+  };
+  for (int slot = 0; slot < 4; ++slot) {
+    const int sensor = kInputSensors[static_cast<std::size_t>(slot)];
+    force(InputCentre(slot), sensor == 0 || sensor == 5 ? 0 : 1);
+  }
+  force(LeftOutput(), 2);
+  force(RightOutput(), 2);
+  return g;
+}
+
+int MotorSpeed(CellWord output) {
+  const int acc = CellAccOf(output);
+  return acc > 0 ? 5 : (acc < 0 ? -5 : 0);
+}
+
+const char* EpisodeEndName(EpisodeEnd end) {
+  switch (end) {
+    case EpisodeEnd::kCrash:
+      return "crash";
+    case EpisodeEnd::kLap:
+      return "lap";
+    default:
+      return "sample-limit";
+  }
+}
+
+std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
+                                       const robot::World& world,
+                                       const std::vector<LaneStart>& starts,
+                                       const EpisodeParams& params, EpisodeTrace* trace) {
+  const int lanes = engine.lanes();
+  if (static_cast<int>(genomes.size()) != lanes || static_cast<int>(starts.size()) != lanes) {
+    throw std::invalid_argument("RunEpisodes: one genome and one start per lane");
+  }
+  if (engine.params().size != kControllerSize) {
+    throw std::invalid_argument("the controller needs a " + kControllerSize.str() + " engine");
+  }
+  std::vector<Genome> forced;
+  forced.reserve(genomes.size());
+  for (const Genome& g : genomes) forced.push_back(ForceIoNeurons(g));
+  engine.LoadLanes(forced);
+  for (int step = 0; engine.Grow(); ++step) {
+    if (step > kControllerSize.cells()) throw std::logic_error("growth did not complete");
+  }
+
+  const std::size_t n = static_cast<std::size_t>(lanes);
+  const std::size_t words = (n + 63) / 64;
+  std::vector<robot::Pose> pose(n);
+  std::vector<robot::LapFitness> fitness;
+  std::vector<SplitMix64> noise;
+  for (std::size_t l = 0; l < n; ++l) {
+    pose[l] = starts[l].pose;
+    fitness.emplace_back(world.centre(), pose[l].p);
+    noise.emplace_back(starts[l].noise_seed);
+  }
+  std::vector<EpisodeResult> result(n);
+  std::vector<char> active(n, 1);
+  std::size_t running = n;
+  const InputCells& in = Inputs();
+  CellLanes plan;
+  plan.cells = in.cells;
+  std::vector<CellWord> left, right;
+  if (trace) {
+    *trace = EpisodeTrace();
+    for (int i = 0; i < kControllerSize.cells(); ++i) {
+      if (CellTypeOf(engine.LaneCell(0, i)) == kNeuron) trace->neurons.push_back(i);
+    }
+  }
+  while (running > 0) {
+    plan.masks.assign(in.cells.size() * words, 0);
+    std::array<int, 4> scaled0{};
+    for (std::size_t l = 0; l < n; ++l) {
+      if (!active[l]) continue;
+      int v[4];
+      robot::ReadSensors(world, pose[l], kInputSensors.data(), 4, v,
+                         params.noise ? &noise[l] : nullptr);
+      for (int slot = 0; slot < 4; ++slot) {
+        const int s = ScaleSensor(v[slot]);
+        if (l == 0) scaled0[static_cast<std::size_t>(slot)] = s;
+        for (int k : in.region[slot][RegionLevel(s)]) {
+          plan.masks[static_cast<std::size_t>(k) * words + l / 64] |= std::uint64_t{1} << (l % 64);
+        }
+      }
+    }
+    engine.SignalMasked(plan, params.settle);
+    engine.CellInLanes(LeftOutput(), &left);
+    engine.CellInLanes(RightOutput(), &right);
+    if (trace && active[0]) {
+      trace->poses.push_back(pose[0]);
+      trace->scaled.push_back(scaled0);
+      std::vector<int> acc;
+      for (int i : trace->neurons) acc.push_back(CellAccOf(engine.LaneCell(0, i)));
+      trace->acc.push_back(acc);
+      trace->outputs.push_back({CellAccOf(left[0]), CellAccOf(right[0])});
+      trace->speeds.push_back({MotorSpeed(left[0]), MotorSpeed(right[0])});
+    }
+    for (std::size_t l = 0; l < n; ++l) {
+      if (!active[l]) continue;
+      EpisodeResult& r = result[l];
+      ++r.samples;
+      const bool crashed = robot::Move(world, &pose[l], MotorSpeed(left[l]), MotorSpeed(right[l]),
+                                       params.noise ? &noise[l] : nullptr);
+      bool done = false;
+      if (crashed) {
+        r.end = EpisodeEnd::kCrash;
+        done = true;
+      } else {
+        fitness[l].Update(pose[l].p);
+        if (fitness[l].fitness() >= 1.0) {
+          r.end = EpisodeEnd::kLap;
+          done = true;
+        }
+      }
+      r.fitness = fitness[l].fitness();
+      if (!done && r.samples >= params.max_samples) {
+        r.end = EpisodeEnd::kSampleLimit;
+        done = true;
+      }
+      if (done) {
+        active[l] = 0;
+        --running;
+      }
+    }
+  }
+  if (trace) trace->poses.push_back(pose[0]);
+  return result;
+}
+
+}  // namespace codi

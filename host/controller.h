@@ -1,0 +1,79 @@
+// controller.h: the robot controller of spec section 8. The 5x5x5 module takes Khepera sensors
+// 0, 2, 3 and 5 on its four side faces and drives the wheels from the neurons at the centres of
+// its top (left wheel) and bottom (right wheel) faces. The host runs episodes of many lanes at
+// once through the engine interface only, so they run unchanged, and give the same results, on
+// every engine.
+#ifndef CODI_HOST_CONTROLLER_H_
+#define CODI_HOST_CONTROLLER_H_
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "robot/khepera.h"
+#include "sim/engine.h"
+
+namespace codi {
+
+inline constexpr Size kControllerSize{5, 5, 5};
+// The Khepera sensors the controller reads, and the face each feeds: 0 -> x = 0,
+// 5 -> x = X-1, 2 -> y = 0, 3 -> y = Y-1.
+inline constexpr std::array<int, 4> kInputSensors = {0, 2, 3, 5};
+
+// 32 - (v >> 5): 1 (near) .. 32 (far) for a reading v in 0..1023.
+int ScaleSensor(int v);
+// The input region level of a scaled value: <= 10 -> 1, 11..21 -> 2, >= 22 -> 3.
+int RegionLevel(int scaled);
+// The cells of the input face of kInputSensors[slot] injected at a level: 1 the face centre,
+// 2 the centre and its four in-face neighbours, 3 the 3x3 block round the centre.
+std::vector<int> RegionCells(int slot, int level);
+// The face centre cells: inputs (in kInputSensors order) and the two outputs.
+int InputCentre(int slot);
+int LeftOutput();
+int RightOutput();
+// The genome with the six face centres forced to neuron seeds on the face's normal axis.
+Genome ForceIoNeurons(const Genome& genome);
+// Wheel speed from an output neuron's counter: +5 if > 0, -5 if < 0, 0 if 0.
+int MotorSpeed(CellWord output);
+
+enum class EpisodeEnd { kCrash, kLap, kSampleLimit };
+const char* EpisodeEndName(EpisodeEnd end);
+
+struct EpisodeParams {
+  int settle = 4;           // signaling steps per sensor sample
+  int max_samples = 30000;  // samples (robot steps) before the episode ends
+  bool noise = false;       // sensor and motor noise
+};
+
+struct LaneStart {
+  robot::Pose pose;
+  std::uint64_t noise_seed = 0;
+};
+
+struct EpisodeResult {
+  double fitness = 0;
+  EpisodeEnd end = EpisodeEnd::kSampleLimit;
+  int samples = 0;
+};
+
+// What lane 0 did at every sample, for codi replay.
+struct EpisodeTrace {
+  std::vector<int> neurons;                 // neuron cells after growth (index order)
+  std::vector<robot::Pose> poses;           // before each sample's move; then the last pose
+  std::vector<std::array<int, 4>> scaled;   // scaled inputs, kInputSensors order
+  std::vector<std::vector<int>> acc;        // counter of every neuron, after the settle steps
+  std::vector<std::array<int, 2>> outputs;  // counters of the left and right output neurons
+  std::vector<std::array<int, 2>> speeds;   // wheel speeds left, right
+};
+
+// Loads genomes[lane] (with the I/O neurons forced) into the engine's lanes, grows them to
+// completion and runs one episode per lane from starts[lane] in world. Lanes whose episode has
+// ended get no more input and are ignored. trace, when not null, records lane 0.
+std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
+                                       const robot::World& world,
+                                       const std::vector<LaneStart>& starts,
+                                       const EpisodeParams& params, EpisodeTrace* trace);
+
+}  // namespace codi
+
+#endif  // CODI_HOST_CONTROLLER_H_

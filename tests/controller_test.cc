@@ -1,0 +1,313 @@
+// The robot controller (spec 8) and the GA: the I/O mapping, a hand-built genome whose
+// behaviour is known, episodes that agree on every engine, GA determinism and resume.
+#include "host/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "host/evolution.h"
+
+namespace codi {
+namespace {
+
+const Size k5 = kControllerSize;
+const std::string kWorldFile = std::string(CODI_SOURCE_DIR) + "/worlds/default.world";
+
+TEST(IoMapping, ScalingAndLevels) {
+  EXPECT_EQ(ScaleSensor(0), 32);
+  EXPECT_EQ(ScaleSensor(31), 32);
+  EXPECT_EQ(ScaleSensor(32), 31);
+  EXPECT_EQ(ScaleSensor(1023), 1);
+  EXPECT_EQ(ScaleSensor(770), 8);
+  EXPECT_EQ(RegionLevel(1), 1);
+  EXPECT_EQ(RegionLevel(10), 1);
+  EXPECT_EQ(RegionLevel(11), 2);
+  EXPECT_EQ(RegionLevel(21), 2);
+  EXPECT_EQ(RegionLevel(22), 3);
+  EXPECT_EQ(RegionLevel(32), 3);
+}
+
+TEST(IoMapping, RegionsLieOnTheirFacesRoundTheCentre) {
+  // Slots follow kInputSensors = {0, 2, 3, 5}: faces x = 0, y = 0, y = 4, x = 4.
+  const int centre[4][3] = {{0, 2, 2}, {2, 0, 2}, {2, 4, 2}, {4, 2, 2}};
+  for (int slot = 0; slot < 4; ++slot) {
+    const int cx = centre[slot][0], cy = centre[slot][1], cz = centre[slot][2];
+    EXPECT_EQ(InputCentre(slot), k5.index(cx, cy, cz));
+    EXPECT_EQ(RegionCells(slot, 1), std::vector<int>{k5.index(cx, cy, cz)});
+    for (int level = 2; level <= 3; ++level) {
+      const std::vector<int> cells = RegionCells(slot, level);
+      EXPECT_EQ(cells.size(), level == 2 ? 5u : 9u);
+      for (int i : cells) {
+        const int x = i % 5, y = i / 5 % 5, z = i / 25;
+        const int dx = std::abs(x - cx), dy = std::abs(y - cy), dz = std::abs(z - cz);
+        // on the face, within the 3x3 block, and for level 2 not on a diagonal
+        EXPECT_EQ(slot == 0 || slot == 3 ? dx : dy, 0) << i;
+        EXPECT_LE(std::max({dx, dy, dz}), 1) << i;
+        if (level == 2) {
+          EXPECT_LE(dx + dy + dz, 1) << i;
+        }
+      }
+      EXPECT_EQ(std::set<int>(cells.begin(), cells.end()).size(), cells.size());
+    }
+  }
+  EXPECT_EQ(LeftOutput(), k5.index(2, 2, 4));
+  EXPECT_EQ(RightOutput(), k5.index(2, 2, 0));
+}
+
+TEST(IoMapping, FaceCentresAreForcedToNeuronsOnTheNormalAxis) {
+  Genome g;
+  g.size = k5;
+  g.genes.assign(125, 0x2a);  // mask bits only, no seeds
+  const Genome f = ForceIoNeurons(g);
+  struct Expect {
+    int x, y, z, k;
+  };
+  const Expect faces[] = {{0, 2, 2, 1}, {4, 2, 2, 1}, {2, 0, 2, 2},
+                          {2, 4, 2, 2}, {2, 2, 0, 3}, {2, 2, 4, 3}};
+  int changed = 0;
+  for (const Expect& e : faces) {
+    EXPECT_EQ(f.genes[static_cast<std::size_t>(k5.index(e.x, e.y, e.z))], (e.k << 6) | 0x2a);
+  }
+  for (std::size_t i = 0; i < 125; ++i) changed += f.genes[i] != g.genes[i];
+  EXPECT_EQ(changed, 6);
+  g.size = Size{4, 5, 5};
+  EXPECT_THROW(ForceIoNeurons(g), std::invalid_argument);
+}
+
+TEST(IoMapping, MotorSpeedFollowsTheCounterSign) {
+  EXPECT_EQ(MotorSpeed(PackCell(kNeuron, 4, 0, 3)), 5);
+  EXPECT_EQ(MotorSpeed(PackCell(kNeuron, 4, 1, 0)), 0);
+  EXPECT_EQ(MotorSpeed(PackCell(kNeuron, 4, 0, -1)), -5);
+  EXPECT_EQ(MotorSpeed(PackCell(kNeuron, 4, 0, -8)), -5);
+}
+
+// An engine that records what the host injects and answers with fixed output counters.
+class ScriptedEngine : public Engine {
+ public:
+  ScriptedEngine(int left_acc, int right_acc) : left_(left_acc), right_(right_acc) {
+    params_.size = k5;
+  }
+  const MachineParams& params() const override { return params_; }
+  std::string name() const override { return "scripted"; }
+  void Load(const Genome&) override {}
+  bool Grow() override { return false; }
+  void Signal(const std::vector<int>&) override {}
+  void SignalMasked(const CellLanes& inject, int steps) override {
+    std::vector<int> cells;
+    for (std::size_t k = 0; k < inject.cells.size(); ++k) {
+      if (inject.masks[k] & 1) cells.push_back(inject.cells[k]);
+    }
+    std::sort(cells.begin(), cells.end());
+    injected.push_back(cells);
+    settle.push_back(steps);
+  }
+  CellWord Cell(int index) const override {
+    if (index == LeftOutput()) return PackCell(kNeuron, 4, 0, left_);
+    if (index == RightOutput()) return PackCell(kNeuron, 4, 0, right_);
+    return 0;
+  }
+  std::vector<std::vector<int>> injected;
+  std::vector<int> settle;
+
+ private:
+  MachineParams params_;
+  int left_, right_;
+};
+
+std::vector<int> Sorted(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+TEST(Episode, SensorValuesChooseTheInjectedRegionsAndOutputsDriveTheWheels) {
+  // A room with one wall 30 mm in front of sensor 0 (left 90): it reads 770 -> scaled 8 ->
+  // level 1; the other three see nothing -> scaled 32 -> level 3.
+  const robot::World w = robot::ParseWorld(
+      "codi-world 1\nsize 1000 1000\nwall 100 551 900 551\nstart 500 500 0\n", "w");
+  // Sensor 0 sits at (9.5, 23) facing +y: the wall at y = 551 is 551 - 523 = 28 mm away.
+  ScriptedEngine e(1, -1);  // left +5, right -5: a clockwise spin in place
+  EpisodeParams p;
+  p.settle = 3;
+  p.max_samples = 4;
+  Genome g;
+  g.size = k5;
+  g.genes.assign(125, 0);
+  const auto r = RunEpisodes(e, {g}, w, {{w.start(), 0}}, p, nullptr);
+  ASSERT_EQ(e.injected.size(), 4u);
+  std::vector<int> expect = RegionCells(0, 1);
+  for (int slot = 1; slot < 4; ++slot) {
+    for (int c : RegionCells(slot, 3)) expect.push_back(c);
+  }
+  EXPECT_EQ(e.injected[0], Sorted(expect));
+  EXPECT_EQ(e.settle[0], 3);
+  EXPECT_EQ(r[0].end, EpisodeEnd::kSampleLimit);
+  EXPECT_EQ(r[0].samples, 4);
+  // The spin turns the robot clockwise in place; after 4 samples the left sensor no longer
+  // faces the wall squarely but still sees it at a slant.
+  EXPECT_NE(e.injected[3], e.injected[0]);
+}
+
+// A hand-built genome: the left input neuron (0,2,2) grows an axon along +x into (1,2,2),
+// which passes it up (+z) to (1,2,3); the top output neuron (2,2,4) grows a dendrite into
+// (1,2,4), which takes the axon's signal and passes it to the neuron's -x face, excitatory.
+// Sensor 0's face centre is injected on every step, so the left output counts up and fires in
+// turn; nothing reaches the right output.
+Genome Wired() {
+  Genome g;
+  g.size = k5;
+  g.genes.assign(125, 0);
+  g.genes[static_cast<std::size_t>(k5.index(1, 2, 2))] = 1 << 4;  // AXON: pass growth to +z
+  g.genes[static_cast<std::size_t>(k5.index(2, 2, 4))] = 1 << 1;  // the -x input excites
+  return g;
+}
+
+TEST(Episode, HandBuiltGenomeTurnsClockwiseOnEveryEngine) {
+  const robot::World w = robot::ReadWorldFile(kWorldFile);
+  EpisodeParams p;
+  p.settle = 4;
+  p.max_samples = 300;
+  MachineParams m;
+  m.size = k5;
+  std::vector<EpisodeTrace> traces;
+  std::vector<EpisodeResult> results;
+  for (const char* name : {"reference", "packed", "verilator"}) {
+    auto e = MakeEngine(name, m);
+    EpisodeTrace t;
+    results.push_back(RunEpisodes(*e, {Wired()}, w, {{w.start(), 0}}, p, &t)[0]);
+    traces.push_back(t);
+    // Grown as designed.
+    EXPECT_EQ(CellTypeOf(e->Cell(k5.index(1, 2, 2))), kAxon) << name;
+    EXPECT_EQ(CellTypeOf(e->Cell(k5.index(1, 2, 3))), kAxon) << name;
+    EXPECT_EQ(CellTypeOf(e->Cell(k5.index(1, 2, 4))), kDendrite) << name;
+  }
+  const EpisodeTrace& t = traces[0];
+  ASSERT_FALSE(t.speeds.empty());
+  int left_on = 0;
+  for (const auto& s : t.speeds) {
+    EXPECT_EQ(s[1], 0);
+    EXPECT_TRUE(s[0] == 0 || s[0] == 5);
+    left_on += s[0] == 5;
+  }
+  EXPECT_GT(left_on, 0);
+  // Left wheel only: the heading falls (clockwise).
+  EXPECT_LT(t.poses.back().heading, t.poses.front().heading);
+  for (std::size_t i = 1; i < traces.size(); ++i) {
+    EXPECT_EQ(results[i].fitness, results[0].fitness);
+    EXPECT_EQ(results[i].samples, results[0].samples);
+    EXPECT_EQ(traces[i].speeds, traces[0].speeds);
+    EXPECT_EQ(traces[i].acc, traces[0].acc);
+  }
+}
+
+EvolutionParams Small(const std::string& engine) {
+  EvolutionParams p;
+  p.world = kWorldFile;
+  p.population = 10;
+  p.generations = 4;
+  p.seed = 42;
+  p.episode.max_samples = 400;
+  p.engine = engine;
+  p.density = 0.1;
+  p.mutation = 0.01;
+  return p;
+}
+
+// The run's results without the timings.
+std::string Results(const Evolution& ev) {
+  std::string s;
+  for (const GenerationLog& e : ev.log()) {
+    s += std::to_string(e.generation) + " " + std::to_string(e.best) + " " +
+         std::to_string(e.mean) + " " + std::to_string(e.spread) + "\n";
+  }
+  const std::string cp = ev.Checkpoint();
+  for (std::size_t at = cp.find("genome "); at != std::string::npos;
+       at = cp.find("genome ", at + 1)) {
+    s += cp.substr(at, cp.find('\n', at) - at) + "\n";
+  }
+  return s;
+}
+
+std::string RunAll(const EvolutionParams& p) {
+  Evolution ev(p);
+  ev.Start();
+  while (!ev.Done()) ev.Step(0);
+  return Results(ev);
+}
+
+TEST(Evolution, SameSeedSameRunDifferentSeedDifferentRun) {
+  Evolution ev(Small("packed"));
+  ev.Start();
+  while (!ev.Done()) ev.Step(0);
+  EXPECT_GT(ev.best_fitness(), 0.01);  // the robots do move: the comparisons below mean something
+  const std::string a = Results(ev);
+  EXPECT_EQ(RunAll(Small("packed")), a);
+  EvolutionParams other = Small("packed");
+  other.seed = 43;
+  EXPECT_NE(RunAll(other), a);
+  // Threads and kernel do not matter.
+  EvolutionParams one = Small("packed");
+  one.threads = 1;
+  EXPECT_EQ(RunAll(one), a);
+}
+
+TEST(Evolution, EveryEngineGivesTheSameRun) {
+  EvolutionParams p = Small("packed");
+  p.generations = 2;
+  p.population = 6;
+  p.trials = 2;
+  Evolution ev(p);
+  ev.Start();
+  while (!ev.Done()) ev.Step(0);
+  EXPECT_GT(ev.best_fitness(), 0.01);
+  const std::string packed = Results(ev);
+  p.engine = "reference";
+  EXPECT_EQ(RunAll(p), packed);
+  p.engine = "verilator";
+  EXPECT_EQ(RunAll(p), packed);
+}
+
+TEST(Evolution, ResumeEqualsAnUninterruptedRun) {
+  const EvolutionParams p = Small("packed");
+  const std::string straight = RunAll(p);
+  Evolution first(p);
+  first.Start();
+  first.Step(0);
+  first.Step(0);
+  const std::string cp = first.Checkpoint();
+  Evolution second(p);
+  second.Restore(cp, "checkpoint");
+  EXPECT_EQ(second.generation(), 2);
+  while (!second.Done()) second.Step(0);
+  EXPECT_EQ(Results(second), straight);
+  EXPECT_THROW(second.Restore("codi-checkpoint 1\ngeneration 3\n", "cp"), std::invalid_argument);
+  EXPECT_THROW(second.Restore("nonsense\n", "cp"), std::invalid_argument);
+}
+
+TEST(Evolution, ParamsRoundTripAndBadValuesAreRejected) {
+  EvolutionParams p = Small("reference");
+  p.episode.noise = true;
+  p.dendrite = Dendrite::kOr;
+  const EvolutionParams q = ParseParams(FormatParams(p), "params");
+  EXPECT_EQ(FormatParams(q), FormatParams(p));
+  p.population = 1;
+  EXPECT_THROW(CheckParams(p), std::invalid_argument);
+  EXPECT_THROW(ParseParams("codi-evolve 1\nworld x\n", "params"), std::invalid_argument);
+}
+
+TEST(Evolution, TrialStartsAreSeededAndClearOfWalls) {
+  const robot::World w = robot::ReadWorldFile(kWorldFile);
+  EXPECT_EQ(TrialStart(w, 1, 0).p, w.start().p);
+  for (int t = 1; t < 10; ++t) {
+    const robot::Pose a = TrialStart(w, 5, t), b = TrialStart(w, 5, t);
+    EXPECT_EQ(a.p, b.p);
+    EXPECT_GT(w.Clearance(a.p), robot::kBodyRadius);
+    EXPECT_LE((a.p - w.start().p).norm(), 30);
+  }
+}
+
+}  // namespace
+}  // namespace codi

@@ -60,6 +60,8 @@ Genome FromHex(const std::string& text, const std::string& where) {
 
 }  // namespace
 
+const char* const kDefaultWorld = CODI_DEFAULT_WORLD;
+
 std::string FormatParams(const EvolutionParams& p) {
   std::ostringstream s;
   s << "codi-evolve 1\n"

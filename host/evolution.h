@@ -16,14 +16,17 @@
 
 namespace codi {
 
+// The bundled default world (worlds/default.world of the source tree).
+extern const char* const kDefaultWorld;
+
 struct EvolutionParams {
-  std::string world = "worlds/default.world";
+  std::string world = kDefaultWorld;
   int population = 100;
   int generations = 100;
   std::uint64_t seed = 1;
-  double density = 0.05;    // neuron-seed probability per cell, initial genomes and mutation
-  double mutation = 0.002;  // probability per cell of a mutation
-  double crossover = 0.9;   // probability that a child is a two-point crossover of two parents
+  double density = 0.1;    // neuron-seed probability per cell, initial genomes and mutation
+  double mutation = 0.02;  // probability per cell of a mutation
+  double crossover = 0.9;  // probability that a child is a two-point crossover of two parents
   int tournament = 3;
   int elite = 2;
   int trials = 1;

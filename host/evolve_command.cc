@@ -37,7 +37,7 @@ engine. After every generation DIR holds: params.txt, log.csv, log.json,
 best.genome (the best so far, I/O neurons forced) and checkpoint, each written
 atomically; --resume DIR continues a stopped run with the same results.
 
-  --world W          world file (default worlds/default.world)
+  --world W          world file (default: the bundled worlds/default.world)
   --population P     genomes per generation, 2..4096 (default 100)
   --generations G    generations, 1..1000000 (default 100)
   --seed S           seed of the run (default 1)
@@ -49,8 +49,8 @@ atomically; --resume DIR continues a stopped run with the same results.
   --out DIR          where the results go (default out/evolve)
   --resume DIR       continue the run in DIR (other options come from DIR/params.txt;
                      --generations may raise the total)
-  --density P        neuron-seed probability per cell (default 0.05)
-  --mutation P       mutation probability per cell (default 0.002)
+  --density P        neuron-seed probability per cell (default 0.1)
+  --mutation P       mutation probability per cell (default 0.02)
   --crossover P      two-point crossover probability (default 0.9)
   --tournament K     tournament size (default 3)
   --elite N          best genomes kept unchanged (default 2)
@@ -180,8 +180,8 @@ int EvolveCommand(const std::vector<std::string>& words) {
     p.engine =
         args.choice("engine", args.get("engine", "packed"), {"packed", "reference", "verilator"});
     p.threads = static_cast<int>(args.integer("threads", args.get("threads", "2"), 1, kMaxThreads));
-    p.density = args.real("density", args.get("density", "0.05"), 0, 1);
-    p.mutation = args.real("mutation", args.get("mutation", "0.002"), 0, 1);
+    p.density = args.real("density", args.get("density", "0.1"), 0, 1);
+    p.mutation = args.real("mutation", args.get("mutation", "0.02"), 0, 1);
     p.crossover = args.real("crossover", args.get("crossover", "0.9"), 0, 1);
     p.tournament =
         static_cast<int>(args.integer("tournament", args.get("tournament", "3"), 1, p.population));

@@ -26,6 +26,7 @@ struct Setup {
   std::string engine;
   int lanes = 1;
   int threads = 1;
+  std::string isa = "auto";
 };
 
 std::unique_ptr<Engine> Grown(const Setup& s, int n) {
@@ -34,6 +35,7 @@ std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   EngineOptions o;
   o.lanes = s.lanes;
   o.threads = s.threads;
+  o.isa = s.isa;
   auto e = MakeEngine(s.engine, p, o);
   std::vector<Genome> genomes;
   for (int l = 0; l < s.lanes; ++l) {
@@ -71,6 +73,12 @@ void Register() {
       setups.push_back(
           {"packed/lanes:" + std::to_string(lanes) + "/threads:" + std::to_string(threads),
            {"packed", lanes, threads}});
+    }
+  }
+  // The other kernels this CPU runs, at 512 lanes on one thread.
+  for (const std::string& isa : PackedIsas()) {
+    if (isa != PackedIsas().front()) {
+      setups.push_back({"packed-" + isa + "/lanes:512/threads:1", {"packed", 512, 1, isa}});
     }
   }
   for (const auto& [label, setup] : setups) {
@@ -113,7 +121,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const std::string op = name.substr(0, name.find('/'));
       const std::string size = name.substr(name.rfind('/'));
       std::string vs_v = "", vs_r = "";
-      if (name.find("/packed/") != std::string::npos) {
+      if (name.find("/packed") != std::string::npos) {
         vs_v = Ratio(rate, op + "/verilator" + size);
         vs_r = Ratio(rate, op + "/reference" + size);
       }

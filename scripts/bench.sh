@@ -8,6 +8,6 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 mkdir -p bench/results
 stem="bench/results/$(date -u +%Y%m%d-%H%M%S)-$(hostname -s)"
-build/bench/codi-bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+build/bench/codi-bench --benchmark_color=false --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$stem.json" --benchmark_out_format=json "$@" | tee "$stem.txt"
 echo "results: $stem.json, $stem.txt"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 
 #include "sim/packed_layout.h"
@@ -111,7 +112,7 @@ class PackedEngine : public Engine {
   bool Grow() override {
     static_ready_ = false;
     std::vector<char> changed(blocks_.size(), 0);
-    pool_.Run(static_cast<int>(blocks_.size()), [&](int bi) {
+    Run(1, [&](int bi) {
       bool c = false;
       kernels_.grow[level_](blocks_[static_cast<std::size_t>(bi)], geo_, &c);
       changed[static_cast<std::size_t>(bi)] = c ? 1 : 0;
@@ -287,11 +288,24 @@ class PackedEngine : public Engine {
     b.injected.clear();
   }
 
+  // Runs task(block) for every block: on the worker threads when there is enough work (steps
+  // steps of every block) to repay waking them, else on this thread.
+  void Run(int steps, const std::function<void(int)>& task) {
+    const int blocks = static_cast<int>(blocks_.size());
+    const long work = static_cast<long>(steps) * geo_.padded * words_;
+    if (work < kMinParallelWork) {
+      for (int bi = 0; bi < blocks; ++bi) task(bi);
+    } else {
+      pool_.Run(blocks, task);
+    }
+  }
+  // Padded cells x words x steps per block below which threads cost more than they save: a
+  // handoff to a spinning worker takes about a microsecond (bench/README.md).
+  static constexpr long kMinParallelWork = 32768;
+
   void Step(int steps) {
     if (!static_ready_) {
-      pool_.Run(static_cast<int>(blocks_.size()), [&](int bi) {
-        kernels_.build[level_](blocks_[static_cast<std::size_t>(bi)], geo_);
-      });
+      Run(1, [&](int bi) { kernels_.build[level_](blocks_[static_cast<std::size_t>(bi)], geo_); });
       static_ready_ = true;
     }
     for (Block& b : blocks_) {
@@ -299,7 +313,7 @@ class PackedEngine : public Engine {
       b.injected.erase(std::unique(b.injected.begin(), b.injected.end()), b.injected.end());
     }
     if (steps > 0) {
-      pool_.Run(static_cast<int>(blocks_.size()), [&](int bi) {
+      Run(steps, [&](int bi) {
         kernels_.signal[level_](blocks_[static_cast<std::size_t>(bi)], geo_, config_, steps);
       });
     }

@@ -1,6 +1,12 @@
 # Engines: the reference engine, the Verilator models of the RTL and the engine interface.
 find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
 
+# verilate() fixes the list of generated C++ files when CMake configures, and an RTL change can
+# change that list; so any change to the RTL configures again.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CODI_RTL_DIR}/codi_machine.v ${CODI_RTL_DIR}/codi_defs.vh ${CODI_RTL_DIR}/codi.vc
+  ${CODI_RTL_DIR}/lint/codi.vlt)
+
 # All models live in one library of generated code, built without the project's warnings.
 add_library(codi_vmodels STATIC)
 set_target_properties(codi_vmodels PROPERTIES COMPILE_WARNING_AS_ERROR OFF)

@@ -10,31 +10,10 @@
 #include "host/random_genome.h"
 #include "sim/engine.h"
 #include "sim/verilator_engine.h"
+#include "tests/engine_compare.h"
 
 namespace codi {
 namespace {
-
-std::string Describe(CellWord w) {
-  std::ostringstream s;
-  s << CellTypeName(CellTypeOf(w)) << " gate " << CellGateOf(w) << " sig " << CellSigOf(w)
-    << " acc " << CellAccOf(w);
-  return s.str();
-}
-
-::testing::AssertionResult SameState(const Engine& a, const Engine& b, const std::string& when) {
-  const std::vector<CellWord> da = a.Dump(), db = b.Dump();
-  const Size& s = a.params().size;
-  for (std::size_t i = 0; i < da.size(); ++i) {
-    if (da[i] != db[i]) {
-      const int c = static_cast<int>(i);
-      return ::testing::AssertionFailure()
-             << when << ": first difference at cell " << c << " (" << c % s.x << ","
-             << (c / s.x) % s.y << "," << c / (s.x * s.y) << "): " << a.name() << " "
-             << Describe(da[i]) << ", " << b.name() << " " << Describe(db[i]);
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
 
 struct Case {
   Size size;
@@ -59,15 +38,8 @@ TEST_P(LockstepTest, ReferenceAndVerilatorAgreeOnEveryStep) {
   const Genome g = RandomGenome(c.size, c.seed, density);
   ref->Load(g);
   rtl->Load(g);
-  ASSERT_TRUE(SameState(*ref, *rtl, "after load"));
-  int steps = 0;
-  bool changed = true;
-  while (changed) {
-    changed = ref->Grow();
-    ASSERT_EQ(rtl->Grow(), changed) << "growth step " << steps;
-    ASSERT_TRUE(SameState(*ref, *rtl, "after growth step " + std::to_string(steps)));
-    ASSERT_LE(++steps, c.size.cells() + 1);
-  }
+  ASSERT_TRUE(SameLanes(*ref, *rtl, "after load"));
+  ASSERT_TRUE(GrowInLockstep(*ref, *rtl));
   const int n = c.size.cells();
   for (int step = 0; step < c.signal_steps; ++step) {
     std::vector<int> inject;
@@ -76,7 +48,7 @@ TEST_P(LockstepTest, ReferenceAndVerilatorAgreeOnEveryStep) {
       inject.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
     ref->Signal(inject);
     rtl->Signal(inject);
-    ASSERT_TRUE(SameState(*ref, *rtl, "after signaling step " + std::to_string(step)));
+    ASSERT_TRUE(SameLanes(*ref, *rtl, "after signaling step " + std::to_string(step)));
   }
 }
 

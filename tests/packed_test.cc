@@ -10,33 +10,10 @@
 #include "host/random_genome.h"
 #include "sim/engine.h"
 #include "sim/packed_engine.h"
+#include "tests/engine_compare.h"
 
 namespace codi {
 namespace {
-
-std::string Describe(CellWord w) {
-  std::ostringstream s;
-  s << CellTypeName(CellTypeOf(w)) << " gate " << CellGateOf(w) << " sig " << CellSigOf(w)
-    << " acc " << CellAccOf(w);
-  return s.str();
-}
-
-::testing::AssertionResult SameLanes(const Engine& a, const Engine& b, const std::string& when) {
-  const Size& s = a.params().size;
-  for (int lane = 0; lane < a.lanes(); ++lane) {
-    const std::vector<CellWord> da = a.Dump(lane), db = b.Dump(lane);
-    for (std::size_t i = 0; i < da.size(); ++i) {
-      if (da[i] != db[i]) {
-        const int c = static_cast<int>(i);
-        return ::testing::AssertionFailure()
-               << when << ": lane " << lane << ", first difference at cell " << c << " (" << c % s.x
-               << "," << (c / s.x) % s.y << "," << c / (s.x * s.y) << "): " << a.name() << " "
-               << Describe(da[i]) << ", " << b.name() << " " << Describe(db[i]);
-      }
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
 
 struct Case {
   std::string isa;
@@ -73,14 +50,7 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   packed->LoadLanes(genomes);
   ref->LoadLanes(genomes);
   ASSERT_TRUE(SameLanes(*ref, *packed, "after load"));
-  int steps = 0;
-  bool changed = true;
-  while (changed) {
-    changed = ref->Grow();
-    ASSERT_EQ(packed->Grow(), changed) << "growth step " << steps;
-    ASSERT_TRUE(SameLanes(*ref, *packed, "after growth step " + std::to_string(steps)));
-    ASSERT_LE(++steps, c.size.cells() + 1);
-  }
+  ASSERT_TRUE(GrowInLockstep(*ref, *packed));
   const int n = c.size.cells();
   for (int step = 0; step < c.signal_steps;) {
     LaneInject inject(static_cast<std::size_t>(c.lanes));

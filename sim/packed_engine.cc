@@ -60,14 +60,11 @@ class PackedEngine : public Engine {
         geo_(params.size.x, params.size.y, params.size.z),
         kernels_(kernels),
         pool_(options.threads) {
-    // Block width: enough words that every thread has a block, at most 8 (512 lanes), and at
-    // least 2 when there are that many: one-word blocks run scalar code, and two threads on
-    // one-word blocks are slower than one thread on a two-word block (bench/README.md).
+    // Blocks as wide as the lanes allow, up to 8 words (512 lanes): wider vectors cost the same
+    // instructions per cell for more lanes. Threads take whole blocks, or share one block's rows.
     const int words = (lanes_ + 63) / 64;
-    const int per_thread =
-        std::max(std::min(words, 2), (words + options.threads - 1) / options.threads);
     words_ = 1;
-    while (words_ < per_thread && words_ < 8) words_ *= 2;
+    while (words_ < words && words_ < 8) words_ *= 2;
     level_ = words_ == 1 ? 0 : words_ == 2 ? 1 : words_ == 4 ? 2 : 3;
     const int blocks = (words + words_ - 1) / words_;
     const std::size_t plane_words = Index(geo_.padded, 0);
@@ -111,12 +108,20 @@ class PackedEngine : public Engine {
 
   bool Grow() override {
     static_ready_ = false;
-    std::vector<char> changed(blocks_.size(), 0);
-    Run(1, [&](int bi) {
+    const std::vector<Part> parts = Parts(1);
+    std::vector<char> changed(parts.size(), 0);
+    RunParts(parts, [&](const Part& pt, std::size_t i) {
       bool c = false;
-      kernels_.grow[level_](blocks_[static_cast<std::size_t>(bi)], geo_, &c);
-      changed[static_cast<std::size_t>(bi)] = c ? 1 : 0;
+      kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
+      changed[i] = c ? 1 : 0;
     });
+    for (Block& b : blocks_) {
+      std::swap(b.plane[packed::kT0], b.plane[packed::kNextT0]);
+      std::swap(b.plane[packed::kT1], b.plane[packed::kNextT1]);
+      std::swap(b.plane[packed::kG0], b.plane[packed::kNextG0]);
+      std::swap(b.plane[packed::kG1], b.plane[packed::kNextG1]);
+      std::swap(b.plane[packed::kG2], b.plane[packed::kNextG2]);
+    }
     return std::find(changed.begin(), changed.end(), 1) != changed.end();
   }
 
@@ -288,33 +293,80 @@ class PackedEngine : public Engine {
     b.injected.clear();
   }
 
-  // Runs task(block) for every block: on the worker threads when there is enough work (steps
-  // steps of every block) to repay waking them, else on this thread.
-  void Run(int steps, const std::function<void(int)>& task) {
-    const int blocks = static_cast<int>(blocks_.size());
-    const long work = static_cast<long>(steps) * geo_.padded * words_;
-    if (work < kMinParallelWork) {
-      for (int bi = 0; bi < blocks; ++bi) task(bi);
+  // A share of a job: rows [row0, row1) of one block.
+  struct Part {
+    std::size_t block;
+    int row0, row1;
+  };
+
+  // The shares of a job of `steps` steps: a block each, or, when there are fewer blocks than
+  // threads and a step of a block is long enough to repay a barrier, a block's rows split
+  // between the threads.
+  std::vector<Part> Parts(int steps) const {
+    const int rows = geo_.y * geo_.z;
+    const int threads = pool_.threads();
+    std::vector<Part> parts;
+    if (blocks_.size() == 1 && threads > 1 && Work(1) >= kMinSplitWork &&
+        Work(steps) >= kMinParallelWork) {
+      for (int t = 0; t < threads; ++t)
+        parts.push_back({0, rows * t / threads, rows * (t + 1) / threads});
     } else {
-      pool_.Run(blocks, task);
+      for (std::size_t b = 0; b < blocks_.size(); ++b) parts.push_back({b, 0, rows});
+    }
+    return parts;
+  }
+  bool Split(const std::vector<Part>& parts) const { return parts.size() > blocks_.size(); }
+  long Work(int steps) const { return static_cast<long>(steps) * geo_.padded * words_; }
+
+  // Runs task on every part: on the worker threads when there is enough work to repay waking
+  // them, else on this thread.
+  void RunParts(const std::vector<Part>& parts,
+                const std::function<void(const Part&, std::size_t)>& task) {
+    if (Split(parts) || (parts.size() > 1 && Work(1) >= kMinParallelWork)) {
+      pool_.Run(static_cast<int>(parts.size()), [&](int i) {
+        task(parts[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
+      });
+    } else {
+      for (std::size_t i = 0; i < parts.size(); ++i) task(parts[i], i);
     }
   }
-  // Padded cells x words x steps per block below which threads cost more than they save: a
+  // Padded cells x words x steps of a job below which threads cost more than they save: a
   // handoff to a spinning worker takes about a microsecond (bench/README.md).
   static constexpr long kMinParallelWork = 32768;
+  // Padded cells x words of one step below which sharing a block's rows costs more (a barrier
+  // per step) than it saves.
+  static constexpr long kMinSplitWork = 1024;
 
   void Step(int steps) {
     if (!static_ready_) {
-      Run(1, [&](int bi) { kernels_.build[level_](blocks_[static_cast<std::size_t>(bi)], geo_); });
+      RunParts(Parts(1), [&](const Part& pt, std::size_t) {
+        kernels_.build[level_](blocks_[pt.block], geo_, pt.row0, pt.row1);
+      });
       static_ready_ = true;
     }
     for (Block& b : blocks_) {
       std::sort(b.injected.begin(), b.injected.end());
       b.injected.erase(std::unique(b.injected.begin(), b.injected.end()), b.injected.end());
     }
-    if (steps > 0) {
-      Run(steps, [&](int bi) {
-        kernels_.signal[level_](blocks_[static_cast<std::size_t>(bi)], geo_, config_, steps);
+    const std::vector<Part> parts = Parts(steps);
+    if (steps > 0 && Split(parts)) {
+      // The threads share the block's rows, meeting at a barrier after every step.
+      Block& b = blocks_[0];
+      SpinBarrier barrier(static_cast<int>(parts.size()));
+      pool_.Run(static_cast<int>(parts.size()), [&](int i) {
+        const Part& pt = parts[static_cast<std::size_t>(i)];
+        std::uint64_t* sig = b.plane[packed::kSig];
+        std::uint64_t* out = b.plane[packed::kSigNext];
+        for (int step = 0; step < steps; ++step) {
+          kernels_.signal_rows[level_](b, geo_, config_, pt.row0, pt.row1, sig, out);
+          barrier.Wait();
+          std::swap(sig, out);
+        }
+      });
+      if (steps % 2 == 1) std::swap(b.plane[packed::kSig], b.plane[packed::kSigNext]);
+    } else if (steps > 0) {
+      RunParts(parts, [&](const Part& pt, std::size_t) {
+        kernels_.signal[level_](blocks_[pt.block], geo_, config_, steps);
       });
     }
     for (Block& b : blocks_) ClearInject(b);

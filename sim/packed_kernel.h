@@ -148,16 +148,16 @@ inline V AxisIs(int a, V g1, V g2) {
 // Spec 5: a BLANK lane that receives exactly one axon growth signal becomes AXON, else with no
 // axon signal and exactly one dendrite signal DENDRITE; its gate is the signal's direction.
 template <int K>
-void GrowBlock(Block& b, const Geometry& g, bool* changed) {
+void GrowRows(Block& b, const Geometry& g, int row0, int row1, bool* changed) {
   using V = typename VecOf<K>::type;
   auto P = [&b](int k) { return reinterpret_cast<V*>(b.plane[k]); };
   V *t0 = P(kT0), *t1 = P(kT1), *g0 = P(kG0), *g1 = P(kG1), *g2 = P(kG2);
   V* m[6] = {P(kM0), P(kM1), P(kM2), P(kM3), P(kM4), P(kM5)};
   V *n0 = P(kNextT0), *n1 = P(kNextT1), *ng0 = P(kNextG0), *ng1 = P(kNextG1), *ng2 = P(kNextG2);
   V grew = V{} ^ V {};
-  for (int cz = 0; cz < g.z; ++cz) {
-    for (int cy = 0; cy < g.y; ++cy) {
-      int p = g.Padded(0, cy, cz);
+  for (int row = row0; row < row1; ++row) {
+    {
+      int p = g.Padded(0, row % g.y, row / g.y);
       for (int cx = 0; cx < g.x; ++cx, ++p) {
         const V T0 = t0[p], T1 = t1[p];
         const V blank = ~(T0 | T1);
@@ -198,11 +198,6 @@ void GrowBlock(Block& b, const Geometry& g, bool* changed) {
       }
     }
   }
-  std::swap(b.plane[kT0], b.plane[kNextT0]);
-  std::swap(b.plane[kT1], b.plane[kNextT1]);
-  std::swap(b.plane[kG0], b.plane[kNextG0]);
-  std::swap(b.plane[kG1], b.plane[kNextG1]);
-  std::swap(b.plane[kG2], b.plane[kNextG2]);
   *changed = Any<K>(grew);
 }
 
@@ -211,15 +206,15 @@ void GrowBlock(Block& b, const Geometry& g, bool* changed) {
 // points at c, or a NEURON with c on its axon axis; c takes the signal from d when it is an AXON
 // with gate d, a DENDRITE with gate other than d, or a NEURON with d off its axon axis.
 template <int K>
-void BuildBlock(Block& b, const Geometry& g) {
+void BuildRows(Block& b, const Geometry& g, int row0, int row1) {
   using V = typename VecOf<K>::type;
   auto P = [&b](int k) { return reinterpret_cast<V*>(b.plane[k]); };
   V *t0 = P(kT0), *t1 = P(kT1), *g0 = P(kG0), *g1 = P(kG1), *g2 = P(kG2);
   V* m[6] = {P(kM0), P(kM1), P(kM2), P(kM3), P(kM4), P(kM5)};
   V* rec = reinterpret_cast<V*>(b.record);
-  for (int cz = 0; cz < g.z; ++cz) {
-    for (int cy = 0; cy < g.y; ++cy) {
-      int p = g.Padded(0, cy, cz);
+  for (int row = row0; row < row1; ++row) {
+    {
+      int p = g.Padded(0, row % g.y, row / g.y);
       for (int cx = 0; cx < g.x; ++cx, ++p) {
         V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
         const V axon = t1[p] & ~t0[p], dend = t1[p] & t0[p], neuron = t0[p] & ~t1[p];
@@ -246,7 +241,8 @@ void BuildBlock(Block& b, const Geometry& g) {
 // or OR), NEURON adds its inputs to its counter, fires above T and saturates at -8; an injected
 // NEURON fires. kInj holds the inject bits of every step of this call.
 template <int K, bool kOr>
-void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps) {
+void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
+                 const std::uint64_t* sig_words, std::uint64_t* out_words) {
   using V = typename VecOf<K>::type;
   const V zero = V{} ^ V {};
   const V ones = ~zero;
@@ -257,12 +253,12 @@ void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps)
   const V* inj = reinterpret_cast<const V*>(b.plane[kInj]);
   const int o0 = g.offset[0], o1 = g.offset[1], o2 = g.offset[2], o3 = g.offset[3],
             o4 = g.offset[4], o5 = g.offset[5];
-  for (int step = 0; step < steps; ++step) {
-    const V* sig = reinterpret_cast<const V*>(b.plane[kSig]);
-    V* out = reinterpret_cast<V*>(b.plane[kSigNext]);
-    for (int cz = 0; cz < g.z; ++cz) {
-      for (int cy = 0; cy < g.y; ++cy) {
-        int p = g.Padded(0, cy, cz);
+  {
+    const V* sig = reinterpret_cast<const V*>(sig_words);
+    V* out = reinterpret_cast<V*>(out_words);
+    for (int row = row0; row < row1; ++row) {
+      {
+        int p = g.Padded(0, row % g.y, row / g.y);
         for (int cx = 0; cx < g.x; ++cx, ++p) {
           V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
           const V s0 = sig[p + o0], s1 = sig[p + o1], s2 = sig[p + o2], s3 = sig[p + o3],
@@ -325,21 +321,32 @@ void SignalBlockT(Block& b, const Geometry& g, const SignalConfig& c, int steps)
     }
     // Injected neurons fire and reset, whatever their inputs.
     for (int p : b.injected) {
+      const int row = (p / g.pxy - 1) * g.y + (p % g.pxy) / g.px - 1;
+      if (row < row0 || row >= row1) continue;
       V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
       const V fire = inj[p] & st[kNeuron];
       out[p] |= fire;
       for (int k = 0; k < 4; ++k) st[kAcc + k] &= ~fire;
     }
-    std::swap(b.plane[kSig], b.plane[kSigNext]);
   }
 }
 
 template <int K>
-void SignalBlock(Block& b, const Geometry& g, const SignalConfig& c, int steps) {
+void SignalRows(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
+                const std::uint64_t* sig, std::uint64_t* out) {
   if (c.dendrite_or) {
-    SignalBlockT<K, true>(b, g, c, steps);
+    SignalRowsT<K, true>(b, g, c, row0, row1, sig, out);
   } else {
-    SignalBlockT<K, false>(b, g, c, steps);
+    SignalRowsT<K, false>(b, g, c, row0, row1, sig, out);
+  }
+}
+
+// steps signaling steps of the whole block, swapping the signal planes after each.
+template <int K>
+void SignalBlock(Block& b, const Geometry& g, const SignalConfig& c, int steps) {
+  for (int step = 0; step < steps; ++step) {
+    SignalRows<K>(b, g, c, 0, g.y * g.z, b.plane[kSig], b.plane[kSigNext]);
+    std::swap(b.plane[kSig], b.plane[kSigNext]);
   }
 }
 
@@ -348,9 +355,10 @@ void SignalBlock(Block& b, const Geometry& g, const SignalConfig& c, int steps) 
 const KernelTable& Table() {
   static const KernelTable table = {
       CODI_KERNEL_ISA,
-      {&GrowBlock<1>, &GrowBlock<2>, &GrowBlock<4>, &GrowBlock<8>},
-      {&BuildBlock<1>, &BuildBlock<2>, &BuildBlock<4>, &BuildBlock<8>},
+      {&GrowRows<1>, &GrowRows<2>, &GrowRows<4>, &GrowRows<8>},
+      {&BuildRows<1>, &BuildRows<2>, &BuildRows<4>, &BuildRows<8>},
       {&SignalBlock<1>, &SignalBlock<2>, &SignalBlock<4>, &SignalBlock<8>},
+      {&SignalRows<1>, &SignalRows<2>, &SignalRows<4>, &SignalRows<8>},
   };
   return table;
 }

@@ -76,12 +76,21 @@ struct SignalConfig {
   bool dendrite_or = false;
 };
 
-// One instruction set's kernels, for K = 1, 2, 4, 8 (index log2 K).
+// One instruction set's kernels, for K = 1, 2, 4, 8 (index log2 K). Rows are the x-rows of the
+// grid, row = y + Y * z; a range of rows lets threads share one block.
 struct KernelTable {
   const char* isa;
-  void (*grow[4])(Block& b, const Geometry& g, bool* changed);
-  void (*build[4])(Block& b, const Geometry& g);
+  // One growth step of rows [row0, row1): reads the current type and gate planes, writes the
+  // next ones (the caller swaps them when every row is done); *changed: some lane grew.
+  void (*grow[4])(Block& b, const Geometry& g, int row0, int row1, bool* changed);
+  // Derives the signaling planes of the cell records of rows [row0, row1).
+  void (*build[4])(Block& b, const Geometry& g, int row0, int row1);
+  // steps signaling steps of the whole block.
   void (*signal[4])(Block& b, const Geometry& g, const SignalConfig& c, int steps);
+  // One signaling step of rows [row0, row1) from the signal plane sig into out, the injected
+  // cells of those rows included.
+  void (*signal_rows[4])(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
+                         const std::uint64_t* sig, std::uint64_t* out);
 };
 
 const KernelTable& GenericKernels();

@@ -11,6 +11,18 @@
 
 namespace codi {
 
+// n threads wait at Wait() until all n have arrived; reusable.
+class SpinBarrier {
+ public:
+  explicit SpinBarrier(int n) : n_(n) {}
+  void Wait();
+
+ private:
+  int n_;
+  std::atomic<int> arrived_{0};
+  std::atomic<unsigned> phase_{0};
+};
+
 class WorkerPool {
  public:
   // threads >= 1; the calling thread is one of them.

@@ -203,3 +203,45 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
 
 }  // namespace
 }  // namespace codi
+
+namespace codi {
+namespace {
+
+TEST(PackedEngine, ThreadsSharingOneBlockGiveTheSameBits) {
+  // 20x20x20 x 256 lanes is one block; two threads split its rows for growth and signaling
+  // (each step is long enough), one thread does not. Odd and even step counts, with injects.
+  MachineParams p;
+  p.size = {20, 20, 20};
+  p.threshold = 1;
+  std::vector<Genome> genomes;
+  for (int l = 0; l < 256; ++l) {
+    genomes.push_back(RandomGenome(p.size, 900 + static_cast<std::uint64_t>(l), 0.04));
+  }
+  EngineOptions one, two;
+  one.lanes = two.lanes = 256;
+  one.threads = 1;
+  two.threads = 2;
+  auto a = MakeEngine("packed", p, one);
+  auto b = MakeEngine("packed", p, two);
+  a->LoadLanes(genomes);
+  b->LoadLanes(genomes);
+  ASSERT_TRUE(GrowInLockstep(*a, *b));
+  LaneInject inject(256);
+  for (int l = 0; l < 256; ++l) {
+    inject[static_cast<std::size_t>(l)] = {(l * 37) % 8000, (l * 101) % 8000, 7999 - l};
+  }
+  a->SignalLanes(inject, 5);
+  b->SignalLanes(inject, 5);
+  ASSERT_TRUE(SameLanes(*a, *b, "after 5 steps with inject"));
+  a->SignalSteps(8);
+  b->SignalSteps(8);
+  ASSERT_TRUE(SameLanes(*a, *b, "after 13 steps"));
+  int active = 0;
+  for (int l = 0; l < 256; l += 15) {
+    for (CellWord w : a->Dump(l)) active += CellSigOf(w);
+  }
+  EXPECT_GT(active, 0);  // signals are moving: the comparison means something
+}
+
+}  // namespace
+}  // namespace codi

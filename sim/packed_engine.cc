@@ -61,10 +61,19 @@ class PackedEngine : public Engine {
         kernels_(kernels),
         pool_(options.threads) {
     // Blocks as wide as the lanes allow, up to 8 words (512 lanes): wider vectors cost the same
-    // instructions per cell for more lanes. Threads take whole blocks, or share one block's rows.
+    // instructions per cell for more lanes. Threads take whole blocks, or share one block's rows
+    // when its steps are long enough to repay a barrier after each; when they are not, the
+    // blocks are made narrower (but at least two words wide) so that every thread has one.
     const int words = (lanes_ + 63) / 64;
+    const int threads = options.threads;
     words_ = 1;
     while (words_ < words && words_ < 8) words_ *= 2;
+    if ((words + words_ - 1) / words_ < threads &&
+        static_cast<long>(geo_.padded) * words_ < kMinSplitWork) {
+      const int per_thread = std::max(std::min(words, 2), (words + threads - 1) / threads);
+      words_ = 1;
+      while (words_ < per_thread && words_ < 8) words_ *= 2;
+    }
     level_ = words_ == 1 ? 0 : words_ == 2 ? 1 : words_ == 4 ? 2 : 3;
     const int blocks = (words + words_ - 1) / words_;
     const std::size_t plane_words = Index(geo_.padded, 0);
@@ -110,7 +119,7 @@ class PackedEngine : public Engine {
     static_ready_ = false;
     const std::vector<Part> parts = Parts(1);
     std::vector<char> changed(parts.size(), 0);
-    RunParts(parts, [&](const Part& pt, std::size_t i) {
+    RunParts(parts, 1, [&](const Part& pt, std::size_t i) {
       bool c = false;
       kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
       changed[i] = c ? 1 : 0;
@@ -318,11 +327,11 @@ class PackedEngine : public Engine {
   bool Split(const std::vector<Part>& parts) const { return parts.size() > blocks_.size(); }
   long Work(int steps) const { return static_cast<long>(steps) * geo_.padded * words_; }
 
-  // Runs task on every part: on the worker threads when there is enough work to repay waking
-  // them, else on this thread.
-  void RunParts(const std::vector<Part>& parts,
+  // Runs task on every part (a job of `steps` steps): on the worker threads when there is
+  // enough work to repay waking them, else on this thread.
+  void RunParts(const std::vector<Part>& parts, int steps,
                 const std::function<void(const Part&, std::size_t)>& task) {
-    if (Split(parts) || (parts.size() > 1 && Work(1) >= kMinParallelWork)) {
+    if (Split(parts) || (parts.size() > 1 && Work(steps) >= kMinParallelWork)) {
       pool_.Run(static_cast<int>(parts.size()), [&](int i) {
         task(parts[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
       });
@@ -333,13 +342,14 @@ class PackedEngine : public Engine {
   // Padded cells x words x steps of a job below which threads cost more than they save: a
   // handoff to a spinning worker takes about a microsecond (bench/README.md).
   static constexpr long kMinParallelWork = 32768;
-  // Padded cells x words of one step below which sharing a block's rows costs more (a barrier
-  // per step) than it saves.
-  static constexpr long kMinSplitWork = 1024;
+  // Padded cells x words of one step below which sharing a block's rows costs more than it
+  // saves: the barrier after each step takes one to several microseconds on this machine's
+  // shared cores, as long as a whole 5x5x5 step (bench/README.md).
+  static constexpr long kMinSplitWork = 32768;
 
   void Step(int steps) {
     if (!static_ready_) {
-      RunParts(Parts(1), [&](const Part& pt, std::size_t) {
+      RunParts(Parts(1), 1, [&](const Part& pt, std::size_t) {
         kernels_.build[level_](blocks_[pt.block], geo_, pt.row0, pt.row1);
       });
       static_ready_ = true;
@@ -365,7 +375,7 @@ class PackedEngine : public Engine {
       });
       if (steps % 2 == 1) std::swap(b.plane[packed::kSig], b.plane[packed::kSigNext]);
     } else if (steps > 0) {
-      RunParts(parts, [&](const Part& pt, std::size_t) {
+      RunParts(parts, steps, [&](const Part& pt, std::size_t) {
         kernels_.signal[level_](blocks_[pt.block], geo_, config_, steps);
       });
     }

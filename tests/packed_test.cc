@@ -207,18 +207,21 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
 namespace codi {
 namespace {
 
-TEST(PackedEngine, ThreadsSharingOneBlockGiveTheSameBits) {
-  // 20x20x20 x 256 lanes is one block; two threads split its rows for growth and signaling
-  // (each step is long enough), one thread does not. Odd and even step counts, with injects.
+// One thread against two on the same batch: two threads split one block's rows (20x20x20 x
+// 256 lanes: each step is long enough) or take a block each (5x5x5 x 512 lanes, 8x8x8 x 130
+// lanes), for growth and for signaling jobs long enough to be spread; odd and even step counts,
+// with injects.
+void OneAndTwoThreadsAgree(const Size& size, int lanes, int steps) {
   MachineParams p;
-  p.size = {20, 20, 20};
+  p.size = size;
   p.threshold = 1;
+  const int cells = size.cells();
   std::vector<Genome> genomes;
-  for (int l = 0; l < 256; ++l) {
-    genomes.push_back(RandomGenome(p.size, 900 + static_cast<std::uint64_t>(l), 0.04));
+  for (int l = 0; l < lanes; ++l) {
+    genomes.push_back(RandomGenome(p.size, 900 + static_cast<std::uint64_t>(l), 0.15));
   }
   EngineOptions one, two;
-  one.lanes = two.lanes = 256;
+  one.lanes = two.lanes = lanes;
   one.threads = 1;
   two.threads = 2;
   auto a = MakeEngine("packed", p, one);
@@ -226,21 +229,31 @@ TEST(PackedEngine, ThreadsSharingOneBlockGiveTheSameBits) {
   a->LoadLanes(genomes);
   b->LoadLanes(genomes);
   ASSERT_TRUE(GrowInLockstep(*a, *b));
-  LaneInject inject(256);
-  for (int l = 0; l < 256; ++l) {
-    inject[static_cast<std::size_t>(l)] = {(l * 37) % 8000, (l * 101) % 8000, 7999 - l};
+  LaneInject inject(static_cast<std::size_t>(lanes));
+  for (int l = 0; l < lanes; ++l) {
+    inject[static_cast<std::size_t>(l)] = {(l * 37) % cells, (l * 101) % cells,
+                                           cells - 1 - l % cells};
   }
-  a->SignalLanes(inject, 5);
-  b->SignalLanes(inject, 5);
-  ASSERT_TRUE(SameLanes(*a, *b, "after 5 steps with inject"));
-  a->SignalSteps(8);
-  b->SignalSteps(8);
-  ASSERT_TRUE(SameLanes(*a, *b, "after 13 steps"));
+  a->SignalLanes(inject, steps + 1);
+  b->SignalLanes(inject, steps + 1);
+  ASSERT_TRUE(SameLanes(*a, *b, "after signaling with inject"));
+  a->SignalSteps(steps);
+  b->SignalSteps(steps);
+  ASSERT_TRUE(SameLanes(*a, *b, "after more signaling"));
   int active = 0;
-  for (int l = 0; l < 256; l += 15) {
+  for (int l = 0; l < lanes; l += 15) {
     for (CellWord w : a->Dump(l)) active += CellSigOf(w);
   }
   EXPECT_GT(active, 0);  // signals are moving: the comparison means something
+}
+
+TEST(PackedEngine, TwoThreadsSharingOneBlockEqualOne) {
+  OneAndTwoThreadsAgree({20, 20, 20}, 256, 4);
+}
+
+TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
+  OneAndTwoThreadsAgree({5, 5, 5}, 512, 64);
+  OneAndTwoThreadsAgree({8, 8, 8}, 130, 40);
 }
 
 }  // namespace

@@ -345,7 +345,7 @@ class PackedEngine : public Engine {
   // Padded cells x words of one step below which sharing a block's rows costs more than it
   // saves: the barrier after each step takes one to several microseconds on this machine's
   // shared cores, as long as a whole 5x5x5 step (bench/README.md).
-  static constexpr long kMinSplitWork = 32768;
+  static constexpr long kMinSplitWork = 16384;
 
   void Step(int steps) {
     if (!static_ready_) {

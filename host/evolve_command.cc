@@ -100,14 +100,6 @@ std::string Json(const std::vector<GenerationLog>& log) {
   return s + "]\n";
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string Clock(double seconds) {
   const long s = std::lround(seconds);
   char buf[32];
@@ -161,7 +153,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
       }
     }
     dir = args.get("resume", "");
-    p = ParseParams(Slurp(dir + "/params.txt"), dir + "/params.txt");
+    p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
     if (args.has("generations")) {
       p.generations =
           static_cast<int>(args.integer("generations", args.get("generations", ""), 1, 1000000));
@@ -200,7 +192,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
   CheckParams(p);
   Evolution ev(p);  // reads the world: a bad file fails here, before anything is written
   if (resume) {
-    ev.Restore(Slurp(dir + "/checkpoint"), dir + "/checkpoint");
+    ev.Restore(ReadTextFile(dir + "/checkpoint"), dir + "/checkpoint");
   } else {
     ev.Start();
     std::filesystem::create_directories(dir);
@@ -245,7 +237,8 @@ int ReplayCommand(const std::vector<std::string>& words) {
   }
   args.require("genome");
   EvolutionParams p;
-  if (args.has("params")) p = ParseParams(Slurp(args.get("params", "")), args.get("params", ""));
+  if (args.has("params"))
+    p = ParseParams(ReadTextFile(args.get("params", "")), args.get("params", ""));
   p.world = args.get("world", p.world);
   p.episode.settle = static_cast<int>(
       args.integer("settle", args.get("settle", std::to_string(p.episode.settle)), 1, 1000));
@@ -290,7 +283,7 @@ int ReplayCommand(const std::vector<std::string>& words) {
   for (std::size_t i = 0; i < trace.scaled.size(); ++i) {
     const robot::Pose& q = trace.poses[i];
     std::snprintf(buf, sizeof buf, "%zu,%.3f,%.3f,%.3f", i, q.p.x(), q.p.y(),
-                  std::fmod(std::fmod(q.heading * 180 / M_PI, 360.0) + 360.0, 360.0));
+                  robot::HeadingDegrees(q.heading));
     csv += buf;
     for (int v : trace.scaled[i]) csv += "," + std::to_string(v);
     for (int v : trace.acc[i]) csv += "," + std::to_string(v);

@@ -47,12 +47,6 @@ have made the body touch a wall; the robot stays where it was and the run stops.
   --svg OUT.svg         draw the world and the trajectory, written atomically
 )";
 
-double Degrees(double radians) {
-  double d = std::fmod(radians * 180 / M_PI, 360.0);
-  if (d < 0) d += 360;
-  return d;
-}
-
 }  // namespace
 
 int SenseCommand(const std::vector<std::string>& words) {
@@ -108,7 +102,7 @@ int DriveCommand(const std::vector<std::string>& words) {
   for (long step = 0;; ++step) {
     char buf[160];
     int n = std::snprintf(buf, sizeof buf, "%ld %.3f %.3f %.3f", step, pose.p.x(), pose.p.y(),
-                          Degrees(pose.heading));
+                          robot::HeadingDegrees(pose.heading));
     out.append(buf, static_cast<std::size_t>(n));
     for (int i = 0; i < robot::kSensorCount; ++i) {
       out += " " + std::to_string(robot::ReadSensor(world, pose, i, noise));

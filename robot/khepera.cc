@@ -110,6 +110,12 @@ bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise
   return false;
 }
 
+double HeadingDegrees(double radians) {
+  double d = std::fmod(radians * 180 / M_PI, 360.0);
+  if (d < 0) d += 360;
+  return d;
+}
+
 LapFitness::LapFitness(const Vec2& centre, const Vec2& start)
     : centre_(centre), last_(std::atan2(start.y() - centre.y(), start.x() - centre.x())) {}
 

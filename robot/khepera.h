@@ -46,6 +46,9 @@ void ReadSensors(const World& world, const Pose& pose, const int* indices, int c
 // (crashed).
 bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise);
 
+// A heading in degrees, 0 <= d < 360 (counter-clockwise from +x).
+double HeadingDegrees(double radians);
+
 // The clockwise angle S -> N around O, accumulated step by step (spec 8).
 class LapFitness {
  public:

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <memory>
 #include <sstream>
+#include <utility>
 
 #include "robot/khepera.h"
 
@@ -20,36 +20,27 @@ double SegmentDistance(const Vec2& p, const Segment& s) {
   return (s.a + t * d - p).norm();
 }
 
-World::World(double width, double height)
-    : width_(width), height_(height), centre_(width / 2, height / 2) {
-  start_.p = centre_;
+World::World(double width, double height, std::vector<Segment> walls, std::vector<Box> boxes,
+             const Pose& start, const Vec2& centre)
+    : width_(width),
+      height_(height),
+      start_(start),
+      centre_(centre),
+      walls_(std::move(walls)),
+      boxes_(std::move(boxes)) {
   AddSegment({0, 0}, {width, 0});
   AddSegment({width, 0}, {width, height});
   AddSegment({width, height}, {0, height});
   AddSegment({0, height}, {0, 0});
-  Index();
-}
-
-void World::AddWall(const Vec2& a, const Vec2& b) {
-  walls_.push_back({a, b});
-  AddSegment(a, b);
-  Index();
-}
-
-void World::AddBox(const Box& box) {
-  boxes_.push_back(box);
-  const Vec2 p0(box.x, box.y), p1(box.x + box.w, box.y), p2(box.x + box.w, box.y + box.h),
-      p3(box.x, box.y + box.h);
-  AddSegment(p0, p1);
-  AddSegment(p1, p2);
-  AddSegment(p2, p3);
-  AddSegment(p3, p0);
-  Index();
-}
-
-void World::AddSegment(const Vec2& a, const Vec2& b) { segments_.push_back({a, b}); }
-
-void World::Index() {
+  for (const Segment& w : walls_) AddSegment(w.a, w.b);
+  for (const Box& b : boxes_) {
+    const Vec2 p0(b.x, b.y), p1(b.x + b.w, b.y), p2(b.x + b.w, b.y + b.h), p3(b.x, b.y + b.h);
+    AddSegment(p0, p1);
+    AddSegment(p1, p2);
+    AddSegment(p2, p3);
+    AddSegment(p3, p0);
+  }
+  // The grid: per cell, the segments within reach of anywhere in the cell.
   nx_ = std::max(1, static_cast<int>(std::ceil(width_ / kCell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(height_ / kCell)));
   near_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
@@ -67,6 +58,8 @@ void World::Index() {
   for (std::size_t i = 0; i < all_.size(); ++i) all_[i] = static_cast<int>(i);
 }
 
+void World::AddSegment(const Vec2& a, const Vec2& b) { segments_.push_back({a, b}); }
+
 const std::vector<int>& World::Near(const Vec2& p) const {
   const int cx = static_cast<int>(std::floor(p.x() / kCell));
   const int cy = static_cast<int>(std::floor(p.y() / kCell));
@@ -82,14 +75,6 @@ double World::Clearance(const Vec2& p) const {
   double best = std::numeric_limits<double>::infinity();
   for (const Segment& s : segments_) best = std::min(best, SegmentDistance(p, s));
   return best;
-}
-
-double World::Cast(const Vec2& o, const Vec2& u, double max_t) const {
-  const Vec2 dirs[3] = {u, u, u};
-  const double max3[3] = {max_t, max_t, max_t};
-  double t[3];
-  Cast3(o, dirs, max3, t);
-  return t[0];
 }
 
 void World::Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double t[3]) const {
@@ -136,8 +121,11 @@ World ParseWorld(const std::string& text, const std::string& name) {
   std::string raw;
   int line = 0;
   bool header = false;
-  std::unique_ptr<World> world;
-  bool have_start = false;
+  bool have_size = false, have_start = false, have_centre = false;
+  double width = 0, height = 0;
+  std::vector<Segment> walls;
+  std::vector<Box> boxes;
+  Vec2 centre;
   int start_line = 0;
   Pose start;
   while (std::getline(in, raw)) {
@@ -164,20 +152,19 @@ World ParseWorld(const std::string& text, const std::string& name) {
       }
     };
     auto num = [&](std::size_t i, const char* what) { return Number(tok[i], name, line, what); };
-    auto inside = [&](double x, double y) {
-      return x >= 0 && y >= 0 && x <= world->width() && y <= world->height();
-    };
+    auto inside = [&](double x, double y) { return x >= 0 && y >= 0 && x <= width && y <= height; };
     if (key == "size") {
       expect(2, "size W H");
-      if (world) throw WorldError(at + ": 'size' given twice");
-      const double w = num(1, "W"), h = num(2, "H");
-      if (w < 100 || h < 100 || w > 100000 || h > 100000) {
+      if (have_size) throw WorldError(at + ": 'size' given twice");
+      width = num(1, "W");
+      height = num(2, "H");
+      if (width < 100 || height < 100 || width > 100000 || height > 100000) {
         throw WorldError(at + ": the world must be 100..100000 mm on each side");
       }
-      world = std::make_unique<World>(w, h);
+      have_size = true;
       continue;
     }
-    if (!world) throw WorldError(at + ": expected 'size W H' before '" + key + "'");
+    if (!have_size) throw WorldError(at + ": expected 'size W H' before '" + key + "'");
     if (key == "wall") {
       expect(4, "wall x1 y1 x2 y2");
       const Vec2 a(num(1, "x1"), num(2, "y1")), b(num(3, "x2"), num(4, "y2"));
@@ -185,7 +172,7 @@ World ParseWorld(const std::string& text, const std::string& name) {
         throw WorldError(at + ": the wall leaves the world [0,W]x[0,H]");
       }
       if ((a - b).norm() == 0) throw WorldError(at + ": the wall has zero length");
-      world->AddWall(a, b);
+      walls.push_back({a, b});
     } else if (key == "box") {
       expect(4, "box x y w h");
       const Box b{num(1, "x"), num(2, "y"), num(3, "w"), num(4, "h")};
@@ -193,7 +180,7 @@ World ParseWorld(const std::string& text, const std::string& name) {
       if (!inside(b.x, b.y) || !inside(b.x + b.w, b.y + b.h)) {
         throw WorldError(at + ": the box leaves the world [0,W]x[0,H]");
       }
-      world->AddBox(b);
+      boxes.push_back(b);
     } else if (key == "start") {
       expect(3, "start x y heading_deg");
       if (have_start) throw WorldError(at + ": 'start' given twice");
@@ -203,23 +190,26 @@ World ParseWorld(const std::string& text, const std::string& name) {
       start_line = line;
     } else if (key == "centre") {
       expect(2, "centre x y");
-      const Vec2 c(num(1, "x"), num(2, "y"));
-      if (!inside(c.x(), c.y())) throw WorldError(at + ": the centre is outside the world");
-      world->SetCentre(c);
+      centre = Vec2(num(1, "x"), num(2, "y"));
+      if (!inside(centre.x(), centre.y())) {
+        throw WorldError(at + ": the centre is outside the world");
+      }
+      have_centre = true;
     } else {
       throw WorldError(at + ": unknown keyword '" + key +
                        "' (expected size, wall, box, start or centre)");
     }
   }
   if (!header) throw WorldError(Where(name, line) + ": expected the header 'codi-world 1'");
-  if (!world) throw WorldError(Where(name, line) + ": missing 'size W H'");
+  if (!have_size) throw WorldError(Where(name, line) + ": missing 'size W H'");
   if (!have_start) throw WorldError(Where(name, line) + ": missing 'start x y heading_deg'");
-  if (world->Clearance(start.p) <= kBodyRadius) {
+  if (!have_centre) centre = Vec2(width / 2, height / 2);
+  World world(width, height, std::move(walls), std::move(boxes), start, centre);
+  if (world.Clearance(start.p) <= kBodyRadius) {
     throw WorldError(Where(name, start_line) +
                      ": the start pose puts the robot inside or against a wall or box");
   }
-  world->SetStart(start);
-  return std::move(*world);
+  return world;
 }
 
 World ReadWorldFile(const std::string& path) {

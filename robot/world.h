@@ -38,14 +38,11 @@ class WorldError : public std::runtime_error {
 // Every query the robot makes (sensors and body) reaches at most kReach mm from its centre.
 inline constexpr double kReach = 90.0;
 
+// A world is built whole, then only read: its wall index is made once, in the constructor.
 class World {
  public:
-  World(double width, double height);
-
-  void AddWall(const Vec2& a, const Vec2& b);
-  void AddBox(const Box& box);
-  void SetStart(const Pose& start) { start_ = start; }
-  void SetCentre(const Vec2& c) { centre_ = c; }
+  World(double width, double height, std::vector<Segment> walls, std::vector<Box> boxes,
+        const Pose& start, const Vec2& centre);
 
   double width() const { return width_; }
   double height() const { return height_; }
@@ -61,14 +58,12 @@ class World {
   const std::vector<int>& Near(const Vec2& p) const;
   // Distance from p to the nearest wall; negative inside a box or outside the world.
   double Clearance(const Vec2& p) const;
-  // The nearest hit of the ray o + t*u (u unit), 0 <= t <= max_t, or a value > max_t.
-  double Cast(const Vec2& o, const Vec2& u, double max_t) const;
-  // The same for three rays from one point: t[k] for direction u[k].
+  // The nearest hits of three rays from one point: t[k] for the ray o + t*u[k] (u[k] unit),
+  // 0 <= t[k] <= max_t[k], or a value > max_t[k] when the ray meets no wall that near.
   void Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double t[3]) const;
 
  private:
   void AddSegment(const Vec2& a, const Vec2& b);
-  void Index();
 
   double width_, height_;
   Pose start_;

@@ -21,28 +21,34 @@ void CheckCell(int index, int cells) {
   }
 }
 
-void Engine::LoadLanes(const std::vector<Genome>& genomes) {
-  if (static_cast<int>(genomes.size()) != lanes()) {
-    throw std::invalid_argument(std::to_string(genomes.size()) + " genomes for " +
-                                std::to_string(lanes()) + " lanes");
+void CheckLaneCount(std::size_t count, int lanes, const char* what) {
+  if (count != static_cast<std::size_t>(lanes)) {
+    throw std::invalid_argument(std::to_string(count) + " " + what + " for " +
+                                std::to_string(lanes) + " lanes");
   }
-  Load(genomes[0]);
 }
 
-void Engine::SignalLanes(const LaneInject& inject, int steps) {
-  if (static_cast<int>(inject.size()) != lanes()) {
-    throw std::invalid_argument(std::to_string(inject.size()) + " inject lists for " +
-                                std::to_string(lanes()) + " lanes");
-  }
-  for (int i = 0; i < steps; ++i) Signal(inject[0]);
-}
-
-void Engine::SignalMasked(const CellLanes& inject, int steps) {
-  const std::size_t words = static_cast<std::size_t>((lanes() + 63) / 64);
+void CheckLaneMasks(const CellLanes& inject, int lanes) {
+  const std::size_t words = static_cast<std::size_t>((lanes + 63) / 64);
   if (inject.masks.size() != inject.cells.size() * words) {
     throw std::invalid_argument("inject masks: expected " + std::to_string(words) +
                                 " words per cell");
   }
+}
+
+void Engine::LoadLanes(const std::vector<Genome>& genomes) {
+  CheckLaneCount(genomes.size(), lanes(), "genomes");
+  Load(genomes[0]);
+}
+
+void Engine::SignalLanes(const LaneInject& inject, int steps) {
+  CheckLaneCount(inject.size(), lanes(), "inject lists");
+  for (int i = 0; i < steps; ++i) Signal(inject[0]);
+}
+
+void Engine::SignalMasked(const CellLanes& inject, int steps) {
+  CheckLaneMasks(inject, lanes());
+  const std::size_t words = static_cast<std::size_t>((lanes() + 63) / 64);
   LaneInject lists(static_cast<std::size_t>(lanes()));
   for (std::size_t k = 0; k < inject.cells.size(); ++k) {
     for (int l = 0; l < lanes(); ++l) {
@@ -117,7 +123,7 @@ class LaneLoopEngine : public Engine {
     for (auto& e : lanes_) e->Load(genome);
   }
   void LoadLanes(const std::vector<Genome>& genomes) override {
-    if (genomes.size() != lanes_.size()) Engine::LoadLanes(genomes);  // throws
+    CheckLaneCount(genomes.size(), lanes(), "genomes");
     for (std::size_t l = 0; l < lanes_.size(); ++l) lanes_[l]->Load(genomes[l]);
   }
   bool Grow() override {
@@ -129,7 +135,7 @@ class LaneLoopEngine : public Engine {
     for (auto& e : lanes_) e->Signal(inject);
   }
   void SignalLanes(const LaneInject& inject, int steps) override {
-    if (inject.size() != lanes_.size()) Engine::SignalLanes(inject, steps);  // throws
+    CheckLaneCount(inject.size(), lanes(), "inject lists");
     for (std::size_t l = 0; l < lanes_.size(); ++l) {
       for (int i = 0; i < steps; ++i) lanes_[l]->Signal(inject[l]);
     }

@@ -109,7 +109,7 @@ class PackedEngine : public Engine {
   }
 
   void LoadLanes(const std::vector<Genome>& genomes) override {
-    if (static_cast<int>(genomes.size()) != lanes_) Engine::LoadLanes(genomes);  // throws
+    CheckLaneCount(genomes.size(), lanes_, "genomes");
     for (const Genome& g : genomes) CheckGenome(g);
     for (int l = 0; l < lanes_; ++l) LoadLane(l, genomes[static_cast<std::size_t>(l)]);
     Loaded();
@@ -143,7 +143,7 @@ class PackedEngine : public Engine {
   }
 
   void SignalLanes(const LaneInject& inject, int steps) override {
-    if (static_cast<int>(inject.size()) != lanes_) Engine::SignalLanes(inject, steps);  // throws
+    CheckLaneCount(inject.size(), lanes_, "inject lists");
     for (const std::vector<int>& cells : inject) {
       for (int i : cells) CheckCell(i, params_.size.cells());
     }
@@ -159,10 +159,8 @@ class PackedEngine : public Engine {
   }
 
   void SignalMasked(const CellLanes& inject, int steps) override {
+    CheckLaneMasks(inject, lanes_);
     const std::size_t words = static_cast<std::size_t>((lanes_ + 63) / 64);
-    if (inject.masks.size() != inject.cells.size() * words) {
-      Engine::SignalMasked(inject, steps);  // throws
-    }
     for (int i : inject.cells) CheckCell(i, params_.size.cells());
     for (std::size_t k = 0; k < inject.cells.size(); ++k) {
       const int p = Padded(inject.cells[k]);
@@ -190,24 +188,11 @@ class PackedEngine : public Engine {
     CheckCell(index, params_.size.cells());
     out->resize(static_cast<std::size_t>(lanes_));
     const int p = Padded(index);
-    const int lanes_per_block = 64 * words_;
     for (int l0 = 0; l0 < lanes_; l0 += 64) {
-      const Block& b = blocks_[static_cast<std::size_t>(l0 / lanes_per_block)];
-      const int w = (l0 % lanes_per_block) / 64;
-      const std::size_t word = Index(p, w);
-      std::uint64_t pl[10];
-      const int planes[6] = {packed::kT0, packed::kT1, packed::kG0,
-                             packed::kG1, packed::kG2, packed::kSig};
-      for (int k = 0; k < 6; ++k) pl[k] = b.plane[planes[k]][word];
-      const std::uint64_t* acc = Acc(b, p, w);
-      for (int k = 0; k < 4; ++k) pl[6 + k] = acc[k * words_];
+      std::uint64_t words[10];
+      Gather(p, l0 / 64, words);
       const int n = std::min(64, lanes_ - l0);
-      for (int j = 0; j < n; ++j) {
-        int v = 0;
-        for (int k = 0; k < 10; ++k) v |= static_cast<int>((pl[k] >> j) & 1) << k;
-        // planes t0 t1 g0 g1 g2 sig a0..a3 are bits 0..9 of the canonical word
-        (*out)[static_cast<std::size_t>(l0 + j)] = static_cast<CellWord>(v);
-      }
+      for (int j = 0; j < n; ++j) (*out)[static_cast<std::size_t>(l0 + j)] = WordOfLane(words, j);
     }
   }
 
@@ -216,21 +201,31 @@ class PackedEngine : public Engine {
   CellWord LaneCell(int lane, int index) const override {
     CheckLane(lane, lanes_);
     CheckCell(index, params_.size.cells());
-    const int lanes_per_block = 64 * words_;
-    const Block& b = blocks_[static_cast<std::size_t>(lane / lanes_per_block)];
-    const int in_block = lane % lanes_per_block;
-    const std::size_t word = Index(Padded(index), in_block / 64);
-    const int bit = in_block % 64;
-    auto get = [&](int k) { return static_cast<int>((b.plane[k][word] >> bit) & 1); };
-    const std::uint64_t* acc = Acc(b, Padded(index), in_block / 64);
-    auto acc_bit = [&](int k) { return static_cast<int>((acc[k * words_] >> bit) & 1); };
-    const int type = get(packed::kT0) | get(packed::kT1) << 1;
-    const int gate = get(packed::kG0) | get(packed::kG1) << 1 | get(packed::kG2) << 2;
-    const int acc_value = acc_bit(0) | acc_bit(1) << 1 | acc_bit(2) << 2 | acc_bit(3) << 3;
-    return PackCell(type, gate, get(packed::kSig), acc_value);
+    std::uint64_t words[10];
+    Gather(Padded(index), lane / 64, words);
+    return WordOfLane(words, lane % 64);
   }
 
  private:
+  // The ten state planes of padded cell p for lanes 64*w .. 64*w+63 of the batch, in the order
+  // of the canonical cell word's bits: t0 t1 g0 g1 g2 sig a0 a1 a2 a3.
+  void Gather(int p, int w, std::uint64_t out[10]) const {
+    const int words_per_block = words_;
+    const Block& b = blocks_[static_cast<std::size_t>(w / words_per_block)];
+    const int in_block = w % words_per_block;
+    const std::size_t word = Index(p, in_block);
+    const int planes[6] = {packed::kT0, packed::kT1, packed::kG0,
+                           packed::kG1, packed::kG2, packed::kSig};
+    for (int k = 0; k < 6; ++k) out[k] = b.plane[planes[k]][word];
+    const std::uint64_t* acc = Acc(b, p, in_block);
+    for (int k = 0; k < 4; ++k) out[6 + k] = acc[k * words_];
+  }
+  // Lane j's canonical cell word from Gather's planes.
+  static CellWord WordOfLane(const std::uint64_t words[10], int j) {
+    int v = 0;
+    for (int k = 0; k < 10; ++k) v |= static_cast<int>((words[k] >> j) & 1) << k;
+    return static_cast<CellWord>(v);
+  }
   // Word w of padded cell p in a plane.
   std::size_t Index(int p, int w) const {
     return static_cast<std::size_t>(p) * static_cast<std::size_t>(words_) +

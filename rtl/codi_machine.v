@@ -60,7 +60,17 @@ module codi_machine #(
   localparam integer XY = X * Y;          // cells per z slice
   localparam integer PAD = XY / 64 + 2;   // zero words on each side of a sent plane
   localparam integer NWP = NW + 2 * PAD;  // words per sent plane
-  localparam integer WordW = (NW > 1) ? $clog2(NW) : 1;  // width of a word index
+  localparam integer AW = $clog2(NWP);    // width of a word index into a sent plane
+  // Words allocated per state plane (NSA) and per sent plane (NTA). A synthesis tool (which
+  // defines SYNTHESIS, as Yosys does) gets just the words used. A simulator gets
+  // (1 << AW) + 8 words per array: an AW-bit word index then always lies inside the array,
+  // which spares the model a range check on every access, and the 8 spare words keep the same
+  // word of different planes out of the same cache sets. Nothing reads the spare words.
+`ifdef SYNTHESIS
+  localparam integer NSA = NW, NTA = NWP;
+`else
+  localparam integer NSA = (1 << AW) + 8, NTA = NSA;
+`endif
   // Offset k = 64*q + r (0 <= r < 64) of each neighbour, as word and bit parts.
   localparam integer QX = 0, RX = 1;
   localparam integer QMX = -1, RMX = 63;
@@ -68,6 +78,18 @@ module codi_machine #(
   localparam integer QMY = -((X + 63) / 64), RMY = (64 - X % 64) % 64;
   localparam integer QZ = XY / 64, RZ = XY % 64;
   localparam integer QMZ = -((XY + 63) / 64), RMZ = (64 - XY % 64) % 64;
+  // Word of a sent plane holding the first and second part of what word w receives from each
+  // direction, as offsets from w (a sent plane starts PAD words before the state planes); and
+  // the first state word and the first zero word after the state words, in a sent plane.
+  localparam integer OXI = PAD + QX, OMXI = PAD + QMX, OYI = PAD + QY, OMYI = PAD + QMY;
+  localparam integer OZI = PAD + QZ, OMZI = PAD + QMZ, OENDI = PAD + NW;
+  localparam integer OX1I = OXI + 1, OMX1I = OMXI + 1, OY1I = OYI + 1, OMY1I = OMYI + 1;
+  localparam integer OZ1I = OZI + 1, OMZ1I = OMZI + 1;
+  localparam [AW-1:0] OX = OXI[AW-1:0], OX1 = OX1I[AW-1:0], OMX = OMXI[AW-1:0];
+  localparam [AW-1:0] OMX1 = OMX1I[AW-1:0], OY = OYI[AW-1:0], OY1 = OY1I[AW-1:0];
+  localparam [AW-1:0] OMY = OMYI[AW-1:0], OMY1 = OMY1I[AW-1:0], OZ = OZI[AW-1:0];
+  localparam [AW-1:0] OZ1 = OZ1I[AW-1:0], OMZ = OMZI[AW-1:0], OMZ1 = OMZ1I[AW-1:0];
+  localparam [AW-1:0] OPAD = PAD[AW-1:0], OEND = OENDI[AW-1:0];
 
 `ifdef VERILATOR
   generate
@@ -163,18 +185,18 @@ module codi_machine #(
   /////////////////////
   // type t1:t0 (0 BLANK, 1 NEURON, 2 AXON, 3 DENDRITE), gate g2:g0, sig, acc a3:a0,
   // gene mask m0..m5, gene seed k1:k0, inject bit inj.
-  reg [63:0] t0_q [0:NW-1], t1_q [0:NW-1], g0_q [0:NW-1], g1_q [0:NW-1], g2_q [0:NW-1], sig_q [0:NW-1], a0_q [0:NW-1], a1_q [0:NW-1], a2_q [0:NW-1], a3_q [0:NW-1];
-  reg [63:0] m0_q [0:NW-1], m1_q [0:NW-1], m2_q [0:NW-1], m3_q [0:NW-1], m4_q [0:NW-1], m5_q [0:NW-1], k0_q [0:NW-1], k1_q [0:NW-1], inj_q [0:NW-1];
-  reg [63:0] t0_d [0:NW-1], t1_d [0:NW-1], g0_d [0:NW-1], g1_d [0:NW-1], g2_d [0:NW-1], sig_d [0:NW-1], a0_d [0:NW-1], a1_d [0:NW-1], a2_d [0:NW-1], a3_d [0:NW-1];
-  wire [63:0] mask_px [0:NW-1];
-  wire [63:0] mask_mx [0:NW-1];
-  wire [63:0] mask_py [0:NW-1];
-  wire [63:0] mask_my [0:NW-1];
-  wire [63:0] mask_in [0:NW-1];
+  reg [63:0] t0_q [0:NSA-1], t1_q [0:NSA-1], g0_q [0:NSA-1], g1_q [0:NSA-1], g2_q [0:NSA-1], sig_q [0:NSA-1], a0_q [0:NSA-1], a1_q [0:NSA-1], a2_q [0:NSA-1], a3_q [0:NSA-1];
+  reg [63:0] m0_q [0:NSA-1], m1_q [0:NSA-1], m2_q [0:NSA-1], m3_q [0:NSA-1], m4_q [0:NSA-1], m5_q [0:NSA-1], k0_q [0:NSA-1], k1_q [0:NSA-1], inj_q [0:NSA-1];
+  reg [63:0] t0_d [0:NSA-1], t1_d [0:NSA-1], g0_d [0:NSA-1], g1_d [0:NSA-1], g2_d [0:NSA-1], sig_d [0:NSA-1], a0_d [0:NSA-1], a1_d [0:NSA-1], a2_d [0:NSA-1], a3_d [0:NSA-1];
+  wire [63:0] mask_px [0:NSA-1];
+  wire [63:0] mask_mx [0:NSA-1];
+  wire [63:0] mask_py [0:NSA-1];
+  wire [63:0] mask_my [0:NSA-1];
+  wire [63:0] mask_in [0:NSA-1];
 
   // The gene memory: one cell written per OP_GENE. It has no reset: the host writes every
   // cell's gene before OP_LOAD reads them.
-  wire [WordW-1:0] gene_w = op_addr[WordW+5:6];
+  wire [AW:0] gene_w = op_addr[AW+6:6];
   wire [63:0] gene_lane = 64'd1 << op_addr[5:0];
   always @(posedge clk_i) begin
     if (op_q == OP_GENE && op_addr < N) begin
@@ -240,73 +262,117 @@ module codi_machine #(
   //////////////////////////////////////
   // What each cell sends, per face   //
   //////////////////////////////////////
-  reg [63:0] txa0 [0:NWP-1], txa1 [0:NWP-1], txa2 [0:NWP-1], txa3 [0:NWP-1], txa4 [0:NWP-1], txa5 [0:NWP-1];
-  reg [63:0] txd0 [0:NWP-1], txd1 [0:NWP-1], txd2 [0:NWP-1], txd3 [0:NWP-1], txd4 [0:NWP-1], txd5 [0:NWP-1];
+  // Word w of a state plane is word w + PAD of a sent plane; the PAD words before and after
+  // are zero. Each command has its own loop over the words, so that a simulation model runs
+  // only the logic of the command at hand.
+  reg [63:0] txa0 [0:NTA-1], txa1 [0:NTA-1], txa2 [0:NTA-1], txa3 [0:NTA-1], txa4 [0:NTA-1], txa5 [0:NTA-1];
+  reg [63:0] txd0 [0:NTA-1], txd1 [0:NTA-1], txd2 [0:NTA-1], txd3 [0:NTA-1], txd4 [0:NTA-1], txd5 [0:NTA-1];
   // Loop scratch values are left out of waveforms: they hold only the last word's value.
   /* verilator tracing_off */
-  reg [63:0] is_neuron, is_axon, is_dend, ax_x, ax_y, ax_z;
+  reg [63:0] is_neuron, is_axon, is_dend, ax_x, ax_y, ax_z, sig_x, sig_y, sig_z;
+  reg [63:0] gz_x, gz_y, gz_z;
+  reg [AW-1:0] wi;
   integer w;
   /* verilator tracing_on */
   always @* begin
-    for (w = 0; w < NWP; w = w + 1) begin
-      if (w < PAD || w >= PAD + NW) begin
-        txa0[w] = 64'd0;
-        txa1[w] = 64'd0;
-        txa2[w] = 64'd0;
-        txa3[w] = 64'd0;
-        txa4[w] = 64'd0;
-        txa5[w] = 64'd0;
-        txd0[w] = 64'd0;
-        txd1[w] = 64'd0;
-        txd2[w] = 64'd0;
-        txd3[w] = 64'd0;
-        txd4[w] = 64'd0;
-        txd5[w] = 64'd0;
-      end
+    for (w = 0; w < PAD; w = w + 1) begin
+      wi = w[AW-1:0];
+      txa0[{1'b0, wi}] = 64'd0;
+      txa1[{1'b0, wi}] = 64'd0;
+      txa2[{1'b0, wi}] = 64'd0;
+      txa3[{1'b0, wi}] = 64'd0;
+      txa4[{1'b0, wi}] = 64'd0;
+      txa5[{1'b0, wi}] = 64'd0;
+      txd0[{1'b0, wi}] = 64'd0;
+      txd1[{1'b0, wi}] = 64'd0;
+      txd2[{1'b0, wi}] = 64'd0;
+      txd3[{1'b0, wi}] = 64'd0;
+      txd4[{1'b0, wi}] = 64'd0;
+      txd5[{1'b0, wi}] = 64'd0;
+      txa0[{1'b0, wi + OEND}] = 64'd0;
+      txa1[{1'b0, wi + OEND}] = 64'd0;
+      txa2[{1'b0, wi + OEND}] = 64'd0;
+      txa3[{1'b0, wi + OEND}] = 64'd0;
+      txa4[{1'b0, wi + OEND}] = 64'd0;
+      txa5[{1'b0, wi + OEND}] = 64'd0;
+      txd0[{1'b0, wi + OEND}] = 64'd0;
+      txd1[{1'b0, wi + OEND}] = 64'd0;
+      txd2[{1'b0, wi + OEND}] = 64'd0;
+      txd3[{1'b0, wi + OEND}] = 64'd0;
+      txd4[{1'b0, wi + OEND}] = 64'd0;
+      txd5[{1'b0, wi + OEND}] = 64'd0;
     end
-    for (w = 0; w < NW; w = w + 1) begin
-      is_neuron = ~t1_q[w] & t0_q[w];
-      is_axon = t1_q[w] & ~t0_q[w];
-      is_dend = t1_q[w] & t0_q[w];
-      ax_x = is_neuron & ~g2_q[w] & ~g1_q[w];
-      ax_y = is_neuron & g1_q[w];
-      ax_z = is_neuron & g2_q[w];
-      txa0[w + PAD] = 64'd0;
-      txa1[w + PAD] = 64'd0;
-      txa2[w + PAD] = 64'd0;
-      txa3[w + PAD] = 64'd0;
-      txa4[w + PAD] = 64'd0;
-      txa5[w + PAD] = 64'd0;
-      txd0[w + PAD] = 64'd0;
-      txd1[w + PAD] = 64'd0;
-      txd2[w + PAD] = 64'd0;
-      txd3[w + PAD] = 64'd0;
-      txd4[w + PAD] = 64'd0;
-      txd5[w + PAD] = 64'd0;
-      if (op_q == OP_GROW) begin
-        txa0[w + PAD] = (is_axon & m0_q[w]) | ax_x;
-        txa1[w + PAD] = (is_axon & m1_q[w]) | ax_x;
-        txa2[w + PAD] = (is_axon & m2_q[w]) | ax_y;
-        txa3[w + PAD] = (is_axon & m3_q[w]) | ax_y;
-        txa4[w + PAD] = (is_axon & m4_q[w]) | ax_z;
-        txa5[w + PAD] = (is_axon & m5_q[w]) | ax_z;
-        txd0[w + PAD] = (is_dend & m0_q[w]) | (is_neuron & ~ax_x);
-        txd1[w + PAD] = (is_dend & m1_q[w]) | (is_neuron & ~ax_x);
-        txd2[w + PAD] = (is_dend & m2_q[w]) | (is_neuron & ~ax_y);
-        txd3[w + PAD] = (is_dend & m3_q[w]) | (is_neuron & ~ax_y);
-        txd4[w + PAD] = (is_dend & m4_q[w]) | (is_neuron & ~ax_z);
-        txd5[w + PAD] = (is_dend & m5_q[w]) | (is_neuron & ~ax_z);
-      end else if (op_q == OP_SIGNAL) begin
-        // an axon sends to all its neighbours, a dendrite to its parent (gate), a neuron
-        // along its axon axis
-        txa0[w + PAD] = sig_q[w] & (is_axon | ax_x | (is_dend & ~g2_q[w] & ~g1_q[w] & ~g0_q[w]));
-        txa1[w + PAD] = sig_q[w] & (is_axon | ax_x | (is_dend & ~g2_q[w] & ~g1_q[w] & g0_q[w]));
-        txa2[w + PAD] = sig_q[w] & (is_axon | ax_y | (is_dend & ~g2_q[w] & g1_q[w] & ~g0_q[w]));
-        txa3[w + PAD] = sig_q[w] & (is_axon | ax_y | (is_dend & ~g2_q[w] & g1_q[w] & g0_q[w]));
-        txa4[w + PAD] = sig_q[w] & (is_axon | ax_z | (is_dend & g2_q[w] & ~g1_q[w] & ~g0_q[w]));
-        txa5[w + PAD] = sig_q[w] & (is_axon | ax_z | (is_dend & g2_q[w] & ~g1_q[w] & g0_q[w]));
-      end
-    end
+    case (op_q)
+      OP_GROW:
+        for (w = 0; w < NW; w = w + 1) begin
+          wi = w[AW-1:0];
+          is_neuron = ~t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
+          is_axon = t1_q[{1'b0, wi}] & ~t0_q[{1'b0, wi}];
+          is_dend = t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
+          ax_x = is_neuron & ~g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
+          ax_y = is_neuron & g1_q[{1'b0, wi}];
+          ax_z = is_neuron & g2_q[{1'b0, wi}];
+          // an axon grows where its mask allows, a neuron along its axon axis; a dendrite
+          // grows where its mask allows, a neuron on its four other faces
+          txa0[{1'b0, wi + OPAD}] = (is_axon & m0_q[{1'b0, wi}]) | ax_x;
+          txa1[{1'b0, wi + OPAD}] = (is_axon & m1_q[{1'b0, wi}]) | ax_x;
+          txa2[{1'b0, wi + OPAD}] = (is_axon & m2_q[{1'b0, wi}]) | ax_y;
+          txa3[{1'b0, wi + OPAD}] = (is_axon & m3_q[{1'b0, wi}]) | ax_y;
+          txa4[{1'b0, wi + OPAD}] = (is_axon & m4_q[{1'b0, wi}]) | ax_z;
+          txa5[{1'b0, wi + OPAD}] = (is_axon & m5_q[{1'b0, wi}]) | ax_z;
+          txd0[{1'b0, wi + OPAD}] = (is_dend & m0_q[{1'b0, wi}]) | (is_neuron & ~ax_x);
+          txd1[{1'b0, wi + OPAD}] = (is_dend & m1_q[{1'b0, wi}]) | (is_neuron & ~ax_x);
+          txd2[{1'b0, wi + OPAD}] = (is_dend & m2_q[{1'b0, wi}]) | (is_neuron & ~ax_y);
+          txd3[{1'b0, wi + OPAD}] = (is_dend & m3_q[{1'b0, wi}]) | (is_neuron & ~ax_y);
+          txd4[{1'b0, wi + OPAD}] = (is_dend & m4_q[{1'b0, wi}]) | (is_neuron & ~ax_z);
+          txd5[{1'b0, wi + OPAD}] = (is_dend & m5_q[{1'b0, wi}]) | (is_neuron & ~ax_z);
+        end
+      OP_SIGNAL:
+        for (w = 0; w < NW; w = w + 1) begin
+          wi = w[AW-1:0];
+          // an axon sends to all its neighbours, a dendrite to its parent (gate), a neuron
+          // along its axon axis
+          is_neuron = ~t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
+          is_axon = t1_q[{1'b0, wi}] & ~t0_q[{1'b0, wi}];
+          is_dend = t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
+          sig_x = sig_q[{1'b0, wi}] &
+                  (is_axon | (is_neuron & ~g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}]));
+          sig_y = sig_q[{1'b0, wi}] & (is_axon | (is_neuron & g1_q[{1'b0, wi}]));
+          sig_z = sig_q[{1'b0, wi}] & (is_axon | (is_neuron & g2_q[{1'b0, wi}]));
+          // a dendrite sending to its parent, by the axis of its gate
+          gz_x = sig_q[{1'b0, wi}] & is_dend & ~g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
+          gz_y = sig_q[{1'b0, wi}] & is_dend & ~g2_q[{1'b0, wi}] & g1_q[{1'b0, wi}];
+          gz_z = sig_q[{1'b0, wi}] & is_dend & g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
+          txa0[{1'b0, wi + OPAD}] = sig_x | (gz_x & ~g0_q[{1'b0, wi}]);
+          txa1[{1'b0, wi + OPAD}] = sig_x | (gz_x & g0_q[{1'b0, wi}]);
+          txa2[{1'b0, wi + OPAD}] = sig_y | (gz_y & ~g0_q[{1'b0, wi}]);
+          txa3[{1'b0, wi + OPAD}] = sig_y | (gz_y & g0_q[{1'b0, wi}]);
+          txa4[{1'b0, wi + OPAD}] = sig_z | (gz_z & ~g0_q[{1'b0, wi}]);
+          txa5[{1'b0, wi + OPAD}] = sig_z | (gz_z & g0_q[{1'b0, wi}]);
+          txd0[{1'b0, wi + OPAD}] = 64'd0;
+          txd1[{1'b0, wi + OPAD}] = 64'd0;
+          txd2[{1'b0, wi + OPAD}] = 64'd0;
+          txd3[{1'b0, wi + OPAD}] = 64'd0;
+          txd4[{1'b0, wi + OPAD}] = 64'd0;
+          txd5[{1'b0, wi + OPAD}] = 64'd0;
+        end
+      default:
+        for (w = 0; w < NW; w = w + 1) begin
+          wi = w[AW-1:0];
+          txa0[{1'b0, wi + OPAD}] = 64'd0;
+          txa1[{1'b0, wi + OPAD}] = 64'd0;
+          txa2[{1'b0, wi + OPAD}] = 64'd0;
+          txa3[{1'b0, wi + OPAD}] = 64'd0;
+          txa4[{1'b0, wi + OPAD}] = 64'd0;
+          txa5[{1'b0, wi + OPAD}] = 64'd0;
+          txd0[{1'b0, wi + OPAD}] = 64'd0;
+          txd1[{1'b0, wi + OPAD}] = 64'd0;
+          txd2[{1'b0, wi + OPAD}] = 64'd0;
+          txd3[{1'b0, wi + OPAD}] = 64'd0;
+          txd4[{1'b0, wi + OPAD}] = 64'd0;
+          txd5[{1'b0, wi + OPAD}] = 64'd0;
+        end
+    endcase
   end
 
   /////////////////////
@@ -319,6 +385,7 @@ module codi_machine #(
   reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d, from_gate, dend_sig, spike;
   reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
   reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
+  reg [AW-1:0] vi;
   integer v;
   /* verilator tracing_on */
 
@@ -332,49 +399,48 @@ module codi_machine #(
 
   always @* begin
     grew = 1'b0;
-    for (v = 0; v < NW; v = v + 1) begin
-      t0_d[v] = t0_q[v];
-      t1_d[v] = t1_q[v];
-      g0_d[v] = g0_q[v];
-      g1_d[v] = g1_q[v];
-      g2_d[v] = g2_q[v];
-      sig_d[v] = sig_q[v];
-      a0_d[v] = a0_q[v];
-      a1_d[v] = a1_q[v];
-      a2_d[v] = a2_q[v];
-      a3_d[v] = a3_q[v];
-      blank = ~t1_q[v] & ~t0_q[v] & mask_in[v];  // cells past the grid's end never grow
-      neuron = ~t1_q[v] & t0_q[v];
-      axon = t1_q[v] & ~t0_q[v];
-      dend = t1_q[v] & t0_q[v];
-      // received from each direction: the neighbour's plane toward us, shifted into place
-      ra0 = ((txa1[v + PAD + QX] >> RX) | (txa1[v + PAD + QX + 1] << (64 - RX))) & mask_px[v];
-      ra1 = ((txa0[v + PAD + QMX] >> RMX) | (txa0[v + PAD + QMX + 1] << (64 - RMX))) & mask_mx[v];
-      ra2 = ((txa3[v + PAD + QY] >> RY) | (txa3[v + PAD + QY + 1] << (64 - RY))) & mask_py[v];
-      ra3 = ((txa2[v + PAD + QMY] >> RMY) | (txa2[v + PAD + QMY + 1] << (64 - RMY))) & mask_my[v];
-      ra4 = (txa5[v + PAD + QZ] >> RZ) | (txa5[v + PAD + QZ + 1] << (64 - RZ));
-      ra5 = (txa4[v + PAD + QMZ] >> RMZ) | (txa4[v + PAD + QMZ + 1] << (64 - RMZ));
-      case (op_q)
-        OP_LOAD: begin
-          // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0.
-          t0_d[v] = k0_q[v] | k1_q[v];
-          t1_d[v] = 64'd0;
-          g0_d[v] = 64'd0;
-          g1_d[v] = k1_q[v] & ~k0_q[v];
-          g2_d[v] = k1_q[v] & k0_q[v];
-          sig_d[v] = 64'd0;
-          a0_d[v] = 64'd0;
-          a1_d[v] = 64'd0;
-          a2_d[v] = 64'd0;
-          a3_d[v] = 64'd0;
+    case (op_q)
+      OP_LOAD:
+        // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0.
+        for (v = 0; v < NW; v = v + 1) begin
+          vi = v[AW-1:0];
+          t0_d[{1'b0, vi}] = k0_q[{1'b0, vi}] | k1_q[{1'b0, vi}];
+          t1_d[{1'b0, vi}] = 64'd0;
+          g0_d[{1'b0, vi}] = 64'd0;
+          g1_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & ~k0_q[{1'b0, vi}];
+          g2_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & k0_q[{1'b0, vi}];
+          sig_d[{1'b0, vi}] = 64'd0;
+          a0_d[{1'b0, vi}] = 64'd0;
+          a1_d[{1'b0, vi}] = 64'd0;
+          a2_d[{1'b0, vi}] = 64'd0;
+          a3_d[{1'b0, vi}] = 64'd0;
         end
-        OP_GROW: begin
-          rd0 = ((txd1[v + PAD + QX] >> RX) | (txd1[v + PAD + QX + 1] << (64 - RX))) & mask_px[v];
-          rd1 = ((txd0[v + PAD + QMX] >> RMX) | (txd0[v + PAD + QMX + 1] << (64 - RMX))) & mask_mx[v];
-          rd2 = ((txd3[v + PAD + QY] >> RY) | (txd3[v + PAD + QY + 1] << (64 - RY))) & mask_py[v];
-          rd3 = ((txd2[v + PAD + QMY] >> RMY) | (txd2[v + PAD + QMY + 1] << (64 - RMY))) & mask_my[v];
-          rd4 = (txd5[v + PAD + QZ] >> RZ) | (txd5[v + PAD + QZ + 1] << (64 - RZ));
-          rd5 = (txd4[v + PAD + QMZ] >> RMZ) | (txd4[v + PAD + QMZ + 1] << (64 - RMZ));
+      OP_GROW:
+        for (v = 0; v < NW; v = v + 1) begin
+          vi = v[AW-1:0];
+          // cells past the grid's end never grow
+          blank = ~t1_q[{1'b0, vi}] & ~t0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
+          // received from each direction: the neighbour's plane toward us, shifted into place
+          ra0 = ((txa1[{1'b0, vi + OX}] >> RX) | (txa1[{1'b0, vi + OX1}] << (64 - RX))) &
+                mask_px[{1'b0, vi}];
+          ra1 = ((txa0[{1'b0, vi + OMX}] >> RMX) | (txa0[{1'b0, vi + OMX1}] << (64 - RMX))) &
+                mask_mx[{1'b0, vi}];
+          ra2 = ((txa3[{1'b0, vi + OY}] >> RY) | (txa3[{1'b0, vi + OY1}] << (64 - RY))) &
+                mask_py[{1'b0, vi}];
+          ra3 = ((txa2[{1'b0, vi + OMY}] >> RMY) | (txa2[{1'b0, vi + OMY1}] << (64 - RMY))) &
+                mask_my[{1'b0, vi}];
+          ra4 = (txa5[{1'b0, vi + OZ}] >> RZ) | (txa5[{1'b0, vi + OZ1}] << (64 - RZ));
+          ra5 = (txa4[{1'b0, vi + OMZ}] >> RMZ) | (txa4[{1'b0, vi + OMZ1}] << (64 - RMZ));
+          rd0 = ((txd1[{1'b0, vi + OX}] >> RX) | (txd1[{1'b0, vi + OX1}] << (64 - RX))) &
+                mask_px[{1'b0, vi}];
+          rd1 = ((txd0[{1'b0, vi + OMX}] >> RMX) | (txd0[{1'b0, vi + OMX1}] << (64 - RMX))) &
+                mask_mx[{1'b0, vi}];
+          rd2 = ((txd3[{1'b0, vi + OY}] >> RY) | (txd3[{1'b0, vi + OY1}] << (64 - RY))) &
+                mask_py[{1'b0, vi}];
+          rd3 = ((txd2[{1'b0, vi + OMY}] >> RMY) | (txd2[{1'b0, vi + OMY1}] << (64 - RMY))) &
+                mask_my[{1'b0, vi}];
+          rd4 = (txd5[{1'b0, vi + OZ}] >> RZ) | (txd5[{1'b0, vi + OZ1}] << (64 - RZ));
+          rd5 = (txd4[{1'b0, vi + OMZ}] >> RMZ) | (txd4[{1'b0, vi + OMZ1}] << (64 - RMZ));
           // A BLANK cell with exactly one axon signal becomes AXON; with no axon signal and
           // exactly one dendrite signal, DENDRITE. Its gate is the signal's direction.
           any_a = ra0 | ra1 | ra2 | ra3 | ra4 | ra5;
@@ -385,20 +451,41 @@ module codi_machine #(
                   ((rd0 | rd1 | rd2 | rd3) & rd4) | ((rd0 | rd1 | rd2 | rd3 | rd4) & rd5);
           new_a = blank & any_a & ~two_a;
           new_d = blank & ~any_a & any_d & ~two_d;
-          t1_d[v] = t1_q[v] | new_a | new_d;
-          t0_d[v] = t0_q[v] | new_d;
-          g0_d[v] = g0_q[v] | (new_a & (ra1 | ra3 | ra5)) | (new_d & (rd1 | rd3 | rd5));
-          g1_d[v] = g1_q[v] | (new_a & (ra2 | ra3)) | (new_d & (rd2 | rd3));
-          g2_d[v] = g2_q[v] | (new_a & (ra4 | ra5)) | (new_d & (rd4 | rd5));
+          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}] | new_a | new_d;
+          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}] | new_d;
+          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}] | (new_a & (ra1 | ra3 | ra5)) |
+                             (new_d & (rd1 | rd3 | rd5));
+          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}] | (new_a & (ra2 | ra3)) | (new_d & (rd2 | rd3));
+          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}] | (new_a & (ra4 | ra5)) | (new_d & (rd4 | rd5));
+          sig_d[{1'b0, vi}] = sig_q[{1'b0, vi}];
+          a0_d[{1'b0, vi}] = a0_q[{1'b0, vi}];
+          a1_d[{1'b0, vi}] = a1_q[{1'b0, vi}];
+          a2_d[{1'b0, vi}] = a2_q[{1'b0, vi}];
+          a3_d[{1'b0, vi}] = a3_q[{1'b0, vi}];
           grew = grew | (|(new_a | new_d));
         end
-        OP_SIGNAL: begin
-          gi0 = ~g2_q[v] & ~g1_q[v] & ~g0_q[v];
-          gi1 = ~g2_q[v] & ~g1_q[v] & g0_q[v];
-          gi2 = ~g2_q[v] & g1_q[v] & ~g0_q[v];
-          gi3 = ~g2_q[v] & g1_q[v] & g0_q[v];
-          gi4 = g2_q[v] & ~g1_q[v] & ~g0_q[v];
-          gi5 = g2_q[v] & ~g1_q[v] & g0_q[v];
+      OP_SIGNAL:
+        for (v = 0; v < NW; v = v + 1) begin
+          vi = v[AW-1:0];
+          neuron = ~t1_q[{1'b0, vi}] & t0_q[{1'b0, vi}];
+          axon = t1_q[{1'b0, vi}] & ~t0_q[{1'b0, vi}];
+          dend = t1_q[{1'b0, vi}] & t0_q[{1'b0, vi}];
+          ra0 = ((txa1[{1'b0, vi + OX}] >> RX) | (txa1[{1'b0, vi + OX1}] << (64 - RX))) &
+                mask_px[{1'b0, vi}];
+          ra1 = ((txa0[{1'b0, vi + OMX}] >> RMX) | (txa0[{1'b0, vi + OMX1}] << (64 - RMX))) &
+                mask_mx[{1'b0, vi}];
+          ra2 = ((txa3[{1'b0, vi + OY}] >> RY) | (txa3[{1'b0, vi + OY1}] << (64 - RY))) &
+                mask_py[{1'b0, vi}];
+          ra3 = ((txa2[{1'b0, vi + OMY}] >> RMY) | (txa2[{1'b0, vi + OMY1}] << (64 - RMY))) &
+                mask_my[{1'b0, vi}];
+          ra4 = (txa5[{1'b0, vi + OZ}] >> RZ) | (txa5[{1'b0, vi + OZ1}] << (64 - RZ));
+          ra5 = (txa4[{1'b0, vi + OMZ}] >> RMZ) | (txa4[{1'b0, vi + OMZ1}] << (64 - RMZ));
+          gi0 = ~g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & ~g0_q[{1'b0, vi}];
+          gi1 = ~g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & g0_q[{1'b0, vi}];
+          gi2 = ~g2_q[{1'b0, vi}] & g1_q[{1'b0, vi}] & ~g0_q[{1'b0, vi}];
+          gi3 = ~g2_q[{1'b0, vi}] & g1_q[{1'b0, vi}] & g0_q[{1'b0, vi}];
+          gi4 = g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & ~g0_q[{1'b0, vi}];
+          gi5 = g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & g0_q[{1'b0, vi}];
           // AXON: its parent's signal. DENDRITE: XOR (or OR) of all inputs but the parent's.
           from_gate = (gi0 & ra0) | (gi1 & ra1) | (gi2 & ra2) | (gi3 & ra3) | (gi4 & ra4) |
                       (gi5 & ra5);
@@ -409,65 +496,79 @@ module codi_machine #(
           // NEURON: s = acc + (excitatory inputs) - (inhibitory inputs) over the four faces
           // off its axon axis; it fires when s > T and saturates at -8 when s < -8. An inject
           // bit fires it.
-          spike = neuron & inj_q[v];
-          if (|neuron) begin
-            lat_x = neuron & (g2_q[v] | g1_q[v]);
-            lat_y = neuron & ~g1_q[v];
-            lat_z = neuron & ~g2_q[v];
-            e0 = ra0 & lat_x & m0_q[v];
-            e1 = ra1 & lat_x & m1_q[v];
-            e2 = ra2 & lat_y & m2_q[v];
-            e3 = ra3 & lat_y & m3_q[v];
-            e4 = ra4 & lat_z & m4_q[v];
-            e5 = ra5 & lat_z & m5_q[v];
-            i0 = ra0 & lat_x & ~m0_q[v];
-            i1 = ra1 & lat_x & ~m1_q[v];
-            i2 = ra2 & lat_y & ~m2_q[v];
-            i3 = ra3 & lat_y & ~m3_q[v];
-            i4 = ra4 & lat_z & ~m4_q[v];
-            i5 = ra5 & lat_z & ~m5_q[v];
-            // population counts (at most four are set): pe = #excitatory, pn = #inhibitory
-            {pe0, pe1, pe2} = count6(e0, e1, e2, e3, e4, e5);
-            {pn0, pn1, pn2} = count6(i0, i1, i2, i3, i4, i5);
-            // u = acc (sign-extended to five bits) + pe
-            u0 = a0_q[v] ^ pe0;
-            c = a0_q[v] & pe0;
-            u1 = xor3(a1_q[v], pe1, c);
-            c = maj3(a1_q[v], pe1, c);
-            u2 = xor3(a2_q[v], pe2, c);
-            c = maj3(a2_q[v], pe2, c);
-            u3 = a3_q[v] ^ c;
-            c = a3_q[v] & c;
-            u4 = a3_q[v] ^ c;
-            // s = u - pn = u + ~pn + 1, five bits
-            s0 = u0 ^ pn0;
-            c = u0 | ~pn0;
-            s1 = xor3(u1, ~pn1, c);
-            c = maj3(u1, ~pn1, c);
-            s2 = xor3(u2, ~pn2, c);
-            c = maj3(u2, ~pn2, c);
-            s3 = ~(u3 ^ c);
-            c = u3 | c;
-            s4 = ~(u4 ^ c);
-            // s > T: s is non-negative and its low four bits exceed {0, T}
-            gt = s0 & ~{64{threshold_q[0]}};
-            gt = (s1 & ~{64{threshold_q[1]}}) | (~(s1 ^ {64{threshold_q[1]}}) & gt);
-            gt = (s2 & ~{64{threshold_q[2]}}) | (~(s2 ^ {64{threshold_q[2]}}) & gt);
-            gt = s3 | gt;
-            fire = ~s4 & gt;
-            sat = s4 & ~s3;
-            spike = neuron & (inj_q[v] | fire);
-            keep = neuron & ~spike;
-            a0_d[v] = keep & ~sat & s0;
-            a1_d[v] = keep & ~sat & s1;
-            a2_d[v] = keep & ~sat & s2;
-            a3_d[v] = keep & (sat | s3);
-          end
-          sig_d[v] = (axon & from_gate) | (dend & dend_sig) | spike;
+          lat_x = neuron & (g2_q[{1'b0, vi}] | g1_q[{1'b0, vi}]);
+          lat_y = neuron & ~g1_q[{1'b0, vi}];
+          lat_z = neuron & ~g2_q[{1'b0, vi}];
+          e0 = ra0 & lat_x & m0_q[{1'b0, vi}];
+          e1 = ra1 & lat_x & m1_q[{1'b0, vi}];
+          e2 = ra2 & lat_y & m2_q[{1'b0, vi}];
+          e3 = ra3 & lat_y & m3_q[{1'b0, vi}];
+          e4 = ra4 & lat_z & m4_q[{1'b0, vi}];
+          e5 = ra5 & lat_z & m5_q[{1'b0, vi}];
+          i0 = ra0 & lat_x & ~m0_q[{1'b0, vi}];
+          i1 = ra1 & lat_x & ~m1_q[{1'b0, vi}];
+          i2 = ra2 & lat_y & ~m2_q[{1'b0, vi}];
+          i3 = ra3 & lat_y & ~m3_q[{1'b0, vi}];
+          i4 = ra4 & lat_z & ~m4_q[{1'b0, vi}];
+          i5 = ra5 & lat_z & ~m5_q[{1'b0, vi}];
+          // population counts (at most four are set): pe = #excitatory, pn = #inhibitory
+          {pe0, pe1, pe2} = count6(e0, e1, e2, e3, e4, e5);
+          {pn0, pn1, pn2} = count6(i0, i1, i2, i3, i4, i5);
+          // u = acc (sign-extended to five bits) + pe
+          u0 = a0_q[{1'b0, vi}] ^ pe0;
+          c = a0_q[{1'b0, vi}] & pe0;
+          u1 = xor3(a1_q[{1'b0, vi}], pe1, c);
+          c = maj3(a1_q[{1'b0, vi}], pe1, c);
+          u2 = xor3(a2_q[{1'b0, vi}], pe2, c);
+          c = maj3(a2_q[{1'b0, vi}], pe2, c);
+          u3 = a3_q[{1'b0, vi}] ^ c;
+          c = a3_q[{1'b0, vi}] & c;
+          u4 = a3_q[{1'b0, vi}] ^ c;
+          // s = u - pn = u + ~pn + 1, five bits
+          s0 = u0 ^ pn0;
+          c = u0 | ~pn0;
+          s1 = xor3(u1, ~pn1, c);
+          c = maj3(u1, ~pn1, c);
+          s2 = xor3(u2, ~pn2, c);
+          c = maj3(u2, ~pn2, c);
+          s3 = ~(u3 ^ c);
+          c = u3 | c;
+          s4 = ~(u4 ^ c);
+          // s > T: s is non-negative and its low four bits exceed {0, T}
+          gt = s0 & ~{64{threshold_q[0]}};
+          gt = (s1 & ~{64{threshold_q[1]}}) | (~(s1 ^ {64{threshold_q[1]}}) & gt);
+          gt = (s2 & ~{64{threshold_q[2]}}) | (~(s2 ^ {64{threshold_q[2]}}) & gt);
+          gt = s3 | gt;
+          fire = ~s4 & gt;
+          sat = s4 & ~s3;
+          spike = neuron & (inj_q[{1'b0, vi}] | fire);
+          keep = neuron & ~spike;
+          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
+          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
+          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];
+          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}];
+          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}];
+          sig_d[{1'b0, vi}] = (axon & from_gate) | (dend & dend_sig) | spike;
+          a0_d[{1'b0, vi}] = keep & ~sat & s0;
+          a1_d[{1'b0, vi}] = keep & ~sat & s1;
+          a2_d[{1'b0, vi}] = keep & ~sat & s2;
+          a3_d[{1'b0, vi}] = keep & (sat | s3);
         end
-        default: ;
-      endcase
-    end
+      default:
+        for (v = 0; v < NW; v = v + 1) begin
+          vi = v[AW-1:0];
+          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
+          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
+          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];
+          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}];
+          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}];
+          sig_d[{1'b0, vi}] = sig_q[{1'b0, vi}];
+          a0_d[{1'b0, vi}] = a0_q[{1'b0, vi}];
+          a1_d[{1'b0, vi}] = a1_q[{1'b0, vi}];
+          a2_d[{1'b0, vi}] = a2_q[{1'b0, vi}];
+          a3_d[{1'b0, vi}] = a3_q[{1'b0, vi}];
+        end
+    endcase
   end
 
   // Bit-sliced population count of six planes of which at most four are set, as
@@ -489,7 +590,7 @@ module codi_machine #(
   //////////////
   // Readout  //
   //////////////
-  wire [WordW-1:0] rd_w = rd_addr[WordW+5:6];
+  wire [AW:0] rd_w = rd_addr[AW+6:6];
   always @* begin
     rd_word_o = 10'd0;
     if (rd_addr < N) begin

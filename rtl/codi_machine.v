@@ -465,6 +465,8 @@ module codi_machine #(
           grew = grew | (|(new_a | new_d));
         end
       OP_SIGNAL:
+        // The receive logic repeats the growth loop's: one loop for both commands, with the
+        // command decoded inside, runs at half the speed in Verilator.
         for (v = 0; v < NW; v = v + 1) begin
           vi = v[AW-1:0];
           neuron = ~t1_q[{1'b0, vi}] & t0_q[{1'b0, vi}];

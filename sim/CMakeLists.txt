@@ -2,10 +2,18 @@
 find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
 
 # verilate() fixes the list of generated C++ files when CMake configures, and an RTL change can
-# change that list; so any change to the RTL configures again.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${CODI_RTL_DIR}/codi_machine.v ${CODI_RTL_DIR}/codi_defs.vh ${CODI_RTL_DIR}/codi.vc
+# change that list. So any change to the RTL configures again, and a hash of the RTL in
+# Verilator's command line makes verilate() run Verilator then (it does so only when its command
+# line changed), so that the list it reads is the new one.
+set(rtl_files ${CODI_RTL_DIR}/codi_machine.v ${CODI_RTL_DIR}/codi_defs.vh ${CODI_RTL_DIR}/codi.vc
   ${CODI_RTL_DIR}/lint/codi.vlt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${rtl_files})
+set(rtl_hashes "")
+foreach(f ${rtl_files})
+  file(SHA1 ${f} h)
+  string(APPEND rtl_hashes ${h})
+endforeach()
+string(SHA1 rtl_hash "${rtl_hashes}")
 
 # All models live in one library of generated code, built without the project's warnings.
 add_library(codi_vmodels STATIC)
@@ -26,6 +34,7 @@ foreach(size ${CODI_VERILATOR_SIZES})
     SOURCES ${CODI_RTL_DIR}/codi_machine.v
     VERILATOR_ARGS -F ${CODI_RTL_DIR}/codi.vc -GX=${sx} -GY=${sy} -GZ=${sz}
                    -O3 --x-assign fast --x-initial fast --noassert
+                   +define+CODI_RTL_SHA1=${rtl_hash}
     OPT_FAST -O2)
   string(APPEND model_includes "#include \"Vcodi_${size}.h\"\n")
   string(APPEND model_list " CODI_MODEL(${sx}, ${sy}, ${sz})")

@@ -218,11 +218,15 @@ module codi_machine #(
       for (gi = 0; gi < 64; gi = gi + 1) begin : g_word
         if (gb * 64 + gi < NW) begin : g_used
           localparam integer W = gb * 64 + gi;
-          assign mask_px[W] = face_mask(W, 0);
-          assign mask_mx[W] = face_mask(W, 1);
-          assign mask_py[W] = face_mask(W, 2);
-          assign mask_my[W] = face_mask(W, 3);
-          assign mask_in[W] = face_mask(W, 4);
+          // constants, computed once when the design is elaborated
+          localparam [63:0] MaskPx = face_mask(W, 0), MaskMx = face_mask(W, 1);
+          localparam [63:0] MaskPy = face_mask(W, 2), MaskMy = face_mask(W, 3);
+          localparam [63:0] MaskIn = face_mask(W, 4);
+          assign mask_px[W] = MaskPx;
+          assign mask_mx[W] = MaskMx;
+          assign mask_py[W] = MaskPy;
+          assign mask_my[W] = MaskMy;
+          assign mask_in[W] = MaskIn;
           // the state planes, from the next-state logic
           always @(posedge clk_i) begin
             if (rst_i) begin

@@ -90,4 +90,10 @@ std::string Args::choice(const std::string& flag, const std::string& text,
   throw UsageError("--" + flag + ": expected " + list + ", found '" + text + "'");
 }
 
+Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
+  if (!args.has("dendrite")) return fallback;
+  return args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or" ? Dendrite::kOr
+                                                                                  : Dendrite::kXor;
+}
+
 }  // namespace codi

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/engine.h"
+
 namespace codi {
 
 // A bad command line; main prints "codi CMD: error: WHAT" and exits with status 2.
@@ -48,6 +50,9 @@ class Args {
  private:
   std::map<std::string, std::vector<std::string>> values_;
 };
+
+// The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
+Dendrite DendriteFlag(const Args& args, Dendrite fallback);
 
 }  // namespace codi
 

@@ -169,8 +169,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
     p.episode.max_samples = static_cast<int>(
         args.integer("max-samples", args.get("max-samples", "30000"), 1, 10000000));
     p.trials = static_cast<int>(args.integer("trials", args.get("trials", "1"), 1, 64));
-    p.engine =
-        args.choice("engine", args.get("engine", "packed"), {"packed", "reference", "verilator"});
+    p.engine = args.choice("engine", args.get("engine", "packed"), EngineNames());
     p.threads = static_cast<int>(args.integer("threads", args.get("threads", "2"), 1, kMaxThreads));
     p.density = args.real("density", args.get("density", "0.1"), 0, 1);
     p.mutation = args.real("mutation", args.get("mutation", "0.02"), 0, 1);
@@ -179,9 +178,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
         static_cast<int>(args.integer("tournament", args.get("tournament", "3"), 1, p.population));
     p.elite = static_cast<int>(args.integer("elite", args.get("elite", "2"), 0, p.population - 1));
     p.threshold = static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
-    p.dendrite = args.choice("dendrite", args.get("dendrite", "xor"), {"xor", "or"}) == "or"
-                     ? Dendrite::kOr
-                     : Dendrite::kXor;
+    p.dendrite = DendriteFlag(args, Dendrite::kXor);
     p.episode.noise = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
     p.keep_going = args.has("keep-going");
     if (std::filesystem::exists(dir + "/checkpoint")) {
@@ -246,15 +243,11 @@ int ReplayCommand(const std::vector<std::string>& words) {
       "max-samples", args.get("max-samples", std::to_string(p.episode.max_samples)), 1, 10000000));
   p.threshold = static_cast<int>(
       args.integer("threshold", args.get("threshold", std::to_string(p.threshold)), 0, 6));
-  if (args.has("dendrite")) {
-    p.dendrite = args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or"
-                     ? Dendrite::kOr
-                     : Dendrite::kXor;
-  }
+  p.dendrite = DendriteFlag(args, p.dendrite);
   if (args.has("noise"))
     p.episode.noise = args.choice("noise", args.get("noise", ""), {"on", "off"}) == "on";
   const std::string engine_name =
-      args.choice("engine", args.get("engine", "packed"), {"packed", "reference", "verilator"});
+      args.choice("engine", args.get("engine", "packed"), EngineNames());
   const std::uint64_t seed = args.seed("seed", args.get("seed", "1"));
   const std::string dir = args.get("out", "out/replay");
 

@@ -60,9 +60,7 @@ int RunCommand(const std::vector<std::string>& words) {
       args.choice("engine", args.get("engine", "reference"), EngineNames());
   MachineParams params;
   params.threshold = static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
-  params.dendrite = args.choice("dendrite", args.get("dendrite", "xor"), {"xor", "or"}) == "or"
-                        ? Dendrite::kOr
-                        : Dendrite::kXor;
+  params.dendrite = DendriteFlag(args, Dendrite::kXor);
   const std::string grow = args.get("grow", "auto");
   const long grow_steps = grow == "auto" ? -1 : args.integer("grow", grow, 0, 1000000);
   const long signal_steps = args.integer("signal", args.get("signal", "0"), 0, 100000000);

@@ -24,22 +24,8 @@ namespace {
 
 // K 64-bit words as one vector value.
 template <int K>
-struct VecOf;
-template <>
-struct VecOf<1> {
-  typedef std::uint64_t type __attribute__((vector_size(8), may_alias));
-};
-template <>
-struct VecOf<2> {
-  typedef std::uint64_t type __attribute__((vector_size(16), may_alias));
-};
-template <>
-struct VecOf<4> {
-  typedef std::uint64_t type __attribute__((vector_size(32), may_alias));
-};
-template <>
-struct VecOf<8> {
-  typedef std::uint64_t type __attribute__((vector_size(64), may_alias));
+struct VecOf {
+  typedef std::uint64_t type __attribute__((vector_size(8 * K), may_alias));
 };
 
 template <int K>

@@ -1,6 +1,7 @@
 #include "host/evolution.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -127,10 +128,26 @@ EvolutionParams ParseParams(const std::string& text, const std::string& name) {
     if (v.empty() || *end) throw std::invalid_argument(name + ": '" + key + "' is not a number");
     return x;
   };
+  auto choice = [&](const char* key, const std::vector<std::string>& options) {
+    const std::string v = get(key);
+    std::string list;
+    for (const std::string& o : options) {
+      if (o == v) return v;
+      list += (list.empty() ? "" : "|") + o;
+    }
+    throw std::invalid_argument(name + ": '" + key + "' must be " + list + ", found '" + v + "'");
+  };
   p.world = get("world");
   p.population = static_cast<int>(integer("population"));
   p.generations = static_cast<int>(integer("generations"));
-  p.seed = std::strtoull(get("seed").c_str(), nullptr, 10);
+  {
+    const std::string v = get("seed");
+    char* end = nullptr;
+    errno = 0;
+    p.seed = std::strtoull(v.c_str(), &end, 10);
+    if (v.empty() || *end || v[0] == '-' || errno == ERANGE)
+      throw std::invalid_argument(name + ": 'seed' is not an integer 0..2^64-1");
+  }
   p.density = real("density");
   p.mutation = real("mutation");
   p.crossover = real("crossover");
@@ -139,12 +156,12 @@ EvolutionParams ParseParams(const std::string& text, const std::string& name) {
   p.trials = static_cast<int>(integer("trials"));
   p.episode.settle = static_cast<int>(integer("settle"));
   p.episode.max_samples = static_cast<int>(integer("max-samples"));
-  p.episode.noise = get("noise") == "on";
+  p.episode.noise = choice("noise", {"on", "off"}) == "on";
   p.threshold = static_cast<int>(integer("threshold"));
-  p.dendrite = get("dendrite") == "or" ? Dendrite::kOr : Dendrite::kXor;
-  p.engine = get("engine");
+  p.dendrite = choice("dendrite", {"xor", "or"}) == "or" ? Dendrite::kOr : Dendrite::kXor;
+  p.engine = choice("engine", EngineNames());
   p.threads = static_cast<int>(integer("threads"));
-  p.keep_going = get("keep-going") == "on";
+  p.keep_going = choice("keep-going", {"on", "off"}) == "on";
   CheckParams(p);
   return p;
 }

@@ -296,6 +296,26 @@ TEST(Evolution, ParamsRoundTripAndBadValuesAreRejected) {
   p.population = 1;
   EXPECT_THROW(CheckParams(p), std::invalid_argument);
   EXPECT_THROW(ParseParams("codi-evolve 1\nworld x\n", "params"), std::invalid_argument);
+  // A value outside its choices, or a seed that is not a number, names the key.
+  const std::string good = FormatParams(q);
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"dendrite or", "dendrite OR"},
+                                                        {"noise on", "noise yes"},
+                                                        {"engine reference", "engine fast"},
+                                                        {"keep-going off", "keep-going maybe"},
+                                                        {"seed ", "seed x"}}) {
+    std::string bad = good;
+    const std::size_t at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+    try {
+      ParseParams(bad, "params");
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const std::invalid_argument& e) {
+      const std::string key = to.substr(0, to.find(' '));
+      EXPECT_NE(std::string(e.what()).find("'" + key + "'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Evolution, TrialStartsAreSeededAndClearOfWalls) {

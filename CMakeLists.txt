@@ -26,6 +26,8 @@ if(CODI_BUILD_TESTS)
 endif()
 
 add_subdirectory(rtl)
+add_subdirectory(common)
+add_subdirectory(format)
 add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(host)

@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(codi-bench codi_bench.cc)
-target_link_libraries(codi-bench PRIVATE codi_host benchmark::benchmark)
+target_link_libraries(codi-bench PRIVATE codi_engine_factory benchmark::benchmark)
 codi_set_warnings(codi-bench)
 
 add_executable(robot-bench robot_bench.cc)

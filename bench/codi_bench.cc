@@ -12,8 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "host/random_genome.h"
+#include "format/random_genome.h"
 #include "sim/engine.h"
+#include "sim/engine_factory.h"
 #include "sim/packed_engine.h"
 
 namespace codi {

@@ -1,18 +1,22 @@
+# codi_host: the controller loop of spec section 8 and the GA; codi_cli: the codi subcommands;
+# codi: the program.
 add_library(codi_host STATIC
-  cli.cc
   controller.cc
-  evolution.cc
-  evolve_command.cc
-  file_util.cc
-  random_genome.cc
-  random_genome_command.cc
-  robot_commands.cc
-  run_command.cc)
-target_link_libraries(codi_host PUBLIC codi_sim codi_robot)
+  evolution.cc)
+target_link_libraries(codi_host PUBLIC codi_engine_factory codi_robot)
 target_compile_definitions(codi_host PRIVATE
   CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
 codi_set_warnings(codi_host)
 
+add_library(codi_cli STATIC
+  cli.cc
+  evolve_command.cc
+  random_genome_command.cc
+  robot_commands.cc
+  run_command.cc)
+target_link_libraries(codi_cli PUBLIC codi_host)
+codi_set_warnings(codi_cli)
+
 add_executable(codi main.cc)
-target_link_libraries(codi PRIVATE codi_host)
+target_link_libraries(codi PRIVATE codi_cli)
 codi_set_warnings(codi)

@@ -10,7 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "host/random_genome.h"
+#include "format/random_genome.h"
+#include "sim/engine_checks.h"
+#include "sim/engine_factory.h"
 
 namespace codi {
 

@@ -9,13 +9,14 @@
 #include <sstream>
 #include <string>
 
+#include "common/files.h"
+#include "format/text_format.h"
 #include "host/cli.h"
 #include "host/commands.h"
 #include "host/controller.h"
 #include "host/evolution.h"
-#include "host/file_util.h"
 #include "robot/svg.h"
-#include "sim/text_format.h"
+#include "sim/engine_factory.h"
 
 namespace codi {
 

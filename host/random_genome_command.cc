@@ -1,10 +1,10 @@
 #include <iostream>
 
+#include "common/files.h"
+#include "format/random_genome.h"
+#include "format/text_format.h"
 #include "host/cli.h"
 #include "host/commands.h"
-#include "host/file_util.h"
-#include "host/random_genome.h"
-#include "sim/text_format.h"
 
 namespace codi {
 

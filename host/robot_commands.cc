@@ -4,9 +4,9 @@
 #include <iostream>
 #include <string>
 
+#include "common/files.h"
 #include "host/cli.h"
 #include "host/commands.h"
-#include "host/file_util.h"
 #include "robot/khepera.h"
 #include "robot/svg.h"
 

@@ -1,11 +1,12 @@
 #include <cstdio>
 #include <iostream>
 
+#include "common/files.h"
+#include "format/text_format.h"
 #include "host/cli.h"
 #include "host/commands.h"
-#include "host/file_util.h"
 #include "sim/engine.h"
-#include "sim/text_format.h"
+#include "sim/engine_factory.h"
 
 namespace codi {
 

@@ -5,12 +5,12 @@
 
 #include <array>
 
-#include "robot/random.h"
+#include "common/random.h"
+#include "robot/body.h"
 #include "robot/world.h"
 
 namespace codi::robot {
 
-inline constexpr double kBodyRadius = 27.5;  // mm (55 mm body)
 inline constexpr int kSensorCount = 8;
 inline constexpr int kMaxMotor = 10;
 

@@ -1,15 +1,12 @@
 #include "robot/world.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <utility>
 
-#include "robot/khepera.h"
+#include "common/files.h"
+#include "common/tokenizer.h"
 
 namespace codi::robot {
 
@@ -40,17 +37,30 @@ World::World(double width, double height, std::vector<Segment> walls, std::vecto
     AddSegment(p2, p3);
     AddSegment(p3, p0);
   }
-  // The grid: per cell, the segments within reach of anywhere in the cell.
+  // The grid: per cell, the segments within reach of anywhere in the cell. Each segment visits
+  // only the cells of its bounding box grown by the reach, in segment order, so every list is
+  // in index order and building costs the walls' length, not cells x segments.
   nx_ = std::max(1, static_cast<int>(std::ceil(width_ / kCell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(height_ / kCell)));
   near_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
   const double slack = kReach + kCell * std::sqrt(0.5);  // reach from anywhere in the cell
-  for (int cy = 0; cy < ny_; ++cy) {
-    for (int cx = 0; cx < nx_; ++cx) {
-      const Vec2 mid((cx + 0.5) * kCell, (cy + 0.5) * kCell);
-      auto& list = near_[static_cast<std::size_t>(cy * nx_ + cx)];
-      for (std::size_t i = 0; i < segments_.size(); ++i) {
-        if (SegmentDistance(mid, segments_[i]) <= slack) list.push_back(static_cast<int>(i));
+  auto cell_range = [&](double lo, double hi, int n) {
+    const int a = std::max(0, static_cast<int>(std::floor((lo - slack) / kCell)) - 1);
+    const int b = std::min(n - 1, static_cast<int>(std::floor((hi + slack) / kCell)) + 1);
+    return std::make_pair(a, b);
+  };
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const Segment& sg = segments_[i];
+    const auto [x0, x1] =
+        cell_range(std::min(sg.a.x(), sg.b.x()), std::max(sg.a.x(), sg.b.x()), nx_);
+    const auto [y0, y1] =
+        cell_range(std::min(sg.a.y(), sg.b.y()), std::max(sg.a.y(), sg.b.y()), ny_);
+    for (int cy = y0; cy <= y1; ++cy) {
+      for (int cx = x0; cx <= x1; ++cx) {
+        const Vec2 mid((cx + 0.5) * kCell, (cy + 0.5) * kCell);
+        if (SegmentDistance(mid, sg) <= slack) {
+          near_[static_cast<std::size_t>(cy * nx_ + cx)].push_back(static_cast<int>(i));
+        }
       }
     }
   }
@@ -99,28 +109,13 @@ void World::Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double 
   }
 }
 
-namespace {
-
-std::string Where(const std::string& name, int line) { return name + ":" + std::to_string(line); }
-
-double Number(const std::string& tok, const std::string& name, int line, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(tok.c_str(), &end);
-  if (tok.empty() || end != tok.c_str() + tok.size() || errno != 0 || !std::isfinite(v)) {
-    throw WorldError(Where(name, line) + ": expected a number for " + what + ", found '" + tok +
-                     "'");
-  }
-  return v;
-}
-
-}  // namespace
-
 World ParseWorld(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
-  std::string raw;
-  int line = 0;
-  bool header = false;
+  const Tokenizer tz(text, name);
+  const std::vector<Line>& lines = tz.lines();
+  if (lines.empty() || lines[0].tokens.size() != 2 || lines[0].tokens[0].text != "codi-world" ||
+      lines[0].tokens[1].text != "1") {
+    tz.Fail(lines.empty() ? tz.last_line() : lines[0].number, "expected the header 'codi-world 1'");
+  }
   bool have_size = false, have_start = false, have_centre = false;
   double width = 0, height = 0;
   std::vector<Segment> walls;
@@ -128,96 +123,87 @@ World ParseWorld(const std::string& text, const std::string& name) {
   Vec2 centre;
   int start_line = 0;
   Pose start;
-  while (std::getline(in, raw)) {
-    ++line;
-    const std::size_t hash = raw.find('#');
-    if (hash != std::string::npos) raw.resize(hash);
-    std::istringstream words(raw);
-    std::vector<std::string> tok;
-    for (std::string w; words >> w;) tok.push_back(w);
-    if (tok.empty()) continue;
-    const std::string at = Where(name, line);
-    if (!header) {
-      if (tok.size() != 2 || tok[0] != "codi-world" || tok[1] != "1") {
-        throw WorldError(at + ": expected the header 'codi-world 1'");
-      }
-      header = true;
-      continue;
-    }
-    const std::string& key = tok[0];
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::vector<Token>& tok = lines[k].tokens;
+    const int line = lines[k].number;
+    const std::string& key = tok[0].text;
     auto expect = [&](std::size_t n, const char* form) {
       if (tok.size() != n + 1) {
-        throw WorldError(at + ": '" + key + "' takes " + std::to_string(n) + " numbers (" + form +
-                         "), found " + std::to_string(tok.size() - 1));
+        tz.Fail(line, "'" + key + "' takes " + std::to_string(n) + " numbers (" + form +
+                          "), found " + std::to_string(tok.size() - 1));
       }
     };
-    auto num = [&](std::size_t i, const char* what) { return Number(tok[i], name, line, what); };
+    // A coordinate inside the world (lo..hi), or any number in lo..hi.
+    auto num = [&](std::size_t i, const char* what, double lo, double hi) {
+      return tz.Real(tok[i], lo, hi, std::string("a number for ") + what);
+    };
     auto inside = [&](double x, double y) { return x >= 0 && y >= 0 && x <= width && y <= height; };
+    auto once = [&](bool* seen) {
+      if (*seen) tz.Fail(line, "'" + key + "' given twice");
+      *seen = true;
+    };
+    if (tok[0].quoted) tz.Fail(line, "expected a keyword, found a quoted token");
     if (key == "size") {
       expect(2, "size W H");
-      if (have_size) throw WorldError(at + ": 'size' given twice");
-      width = num(1, "W");
-      height = num(2, "H");
-      if (width < 100 || height < 100 || width > 100000 || height > 100000) {
-        throw WorldError(at + ": the world must be 100..100000 mm on each side");
+      once(&have_size);
+      width = num(1, "W", -1e9, 1e9);
+      height = num(2, "H", -1e9, 1e9);
+      if (width < kMinSide || height < kMinSide || width > kMaxSide || height > kMaxSide) {
+        tz.Fail(line, "the world must be " + FormatReal(kMinSide) + ".." + FormatReal(kMaxSide) +
+                          " mm on each side");
       }
-      have_size = true;
       continue;
     }
-    if (!have_size) throw WorldError(at + ": expected 'size W H' before '" + key + "'");
+    if (!have_size) tz.Fail(line, "expected 'size W H' before '" + key + "'");
+    const double m = 2 * kMaxSide;  // any coordinate a message can still name
+    if (key == "wall" || key == "box") {
+      if (static_cast<int>(walls.size() + boxes.size()) == kMaxWalls) {
+        tz.Fail(line, "expected at most " + std::to_string(kMaxWalls) + " walls and boxes");
+      }
+    }
     if (key == "wall") {
       expect(4, "wall x1 y1 x2 y2");
-      const Vec2 a(num(1, "x1"), num(2, "y1")), b(num(3, "x2"), num(4, "y2"));
+      const Vec2 a(num(1, "x1", -m, m), num(2, "y1", -m, m));
+      const Vec2 b(num(3, "x2", -m, m), num(4, "y2", -m, m));
       if (!inside(a.x(), a.y()) || !inside(b.x(), b.y())) {
-        throw WorldError(at + ": the wall leaves the world [0,W]x[0,H]");
+        tz.Fail(line, "the wall leaves the world [0,W]x[0,H]");
       }
-      if ((a - b).norm() == 0) throw WorldError(at + ": the wall has zero length");
+      if ((a - b).norm() == 0) tz.Fail(line, "the wall has zero length");
       walls.push_back({a, b});
     } else if (key == "box") {
       expect(4, "box x y w h");
-      const Box b{num(1, "x"), num(2, "y"), num(3, "w"), num(4, "h")};
-      if (b.w <= 0 || b.h <= 0) throw WorldError(at + ": the box needs w > 0 and h > 0");
+      const Box b{num(1, "x", -m, m), num(2, "y", -m, m), num(3, "w", -m, m), num(4, "h", -m, m)};
+      if (b.w <= 0 || b.h <= 0) tz.Fail(line, "the box needs w > 0 and h > 0");
       if (!inside(b.x, b.y) || !inside(b.x + b.w, b.y + b.h)) {
-        throw WorldError(at + ": the box leaves the world [0,W]x[0,H]");
+        tz.Fail(line, "the box leaves the world [0,W]x[0,H]");
       }
       boxes.push_back(b);
     } else if (key == "start") {
       expect(3, "start x y heading_deg");
-      if (have_start) throw WorldError(at + ": 'start' given twice");
-      start.p = Vec2(num(1, "x"), num(2, "y"));
-      start.heading = num(3, "heading_deg") * M_PI / 180;
-      have_start = true;
+      once(&have_start);
+      start.p = Vec2(num(1, "x", -m, m), num(2, "y", -m, m));
+      start.heading = num(3, "heading_deg", -360, 360) * M_PI / 180;
       start_line = line;
     } else if (key == "centre") {
       expect(2, "centre x y");
-      centre = Vec2(num(1, "x"), num(2, "y"));
-      if (!inside(centre.x(), centre.y())) {
-        throw WorldError(at + ": the centre is outside the world");
-      }
-      have_centre = true;
+      once(&have_centre);
+      centre = Vec2(num(1, "x", -m, m), num(2, "y", -m, m));
+      if (!inside(centre.x(), centre.y())) tz.Fail(line, "the centre is outside the world");
     } else {
-      throw WorldError(at + ": unknown keyword '" + key +
-                       "' (expected size, wall, box, start or centre)");
+      tz.Fail(line, "unknown keyword '" + key.substr(0, 40) +
+                        "' (expected size, wall, box, start or centre)");
     }
   }
-  if (!header) throw WorldError(Where(name, line) + ": expected the header 'codi-world 1'");
-  if (!have_size) throw WorldError(Where(name, line) + ": missing 'size W H'");
-  if (!have_start) throw WorldError(Where(name, line) + ": missing 'start x y heading_deg'");
+  if (!have_size) tz.Fail(tz.last_line(), "missing 'size W H'");
+  if (!have_start) tz.Fail(tz.last_line(), "missing 'start x y heading_deg'");
   if (!have_centre) centre = Vec2(width / 2, height / 2);
   World world(width, height, std::move(walls), std::move(boxes), start, centre);
   if (world.Clearance(start.p) <= kBodyRadius) {
-    throw WorldError(Where(name, start_line) +
-                     ": the start pose puts the robot inside or against a wall or box");
+    tz.Fail(start_line, "the start pose puts the robot inside or against a wall or box");
   }
   return world;
 }
 
-World ReadWorldFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw WorldError(path + ": cannot open for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return ParseWorld(s.str(), path);
-}
+World ReadWorldFile(const std::string& path) { return ParseWorld(ReadTextFile(path), path); }
 
 }  // namespace codi::robot

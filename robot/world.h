@@ -5,9 +5,11 @@
 #define CODI_ROBOT_WORLD_H_
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "common/input_error.h"
+#include "robot/body.h"
 
 namespace codi::robot {
 
@@ -30,13 +32,13 @@ struct Pose {
 };
 
 // A malformed world file: "FILE:LINE: what was expected".
-class WorldError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using WorldError = InputError;
 
-// Every query the robot makes (sensors and body) reaches at most kReach mm from its centre.
-inline constexpr double kReach = 90.0;
+// The bounds of a world file: each side kMinSide..kMaxSide mm, at most kMaxWalls walls and
+// boxes together (so building a world's wall index takes bounded time and memory).
+inline constexpr double kMinSide = 100;
+inline constexpr double kMaxSide = 20000;
+inline constexpr int kMaxWalls = 4096;
 
 // A world is built whole, then only read: its wall index is made once, in the constructor.
 class World {

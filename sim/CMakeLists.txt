@@ -1,4 +1,7 @@
-# Engines: the reference engine, the Verilator models of the RTL and the engine interface.
+# The engines, in three libraries:
+#   codi_engines         the interface, its checks, the reference and packed engines
+#   codi_verilator       the engine that runs the Verilator models of the RTL (codi_vmodels)
+#   codi_engine_factory  every engine by name
 find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
 
 # verilate() fixes the list of generated C++ files when CMake configures, and an RTL change can
@@ -60,15 +63,23 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 
 find_package(Threads REQUIRED)
-add_library(codi_sim STATIC
-  cell.cc
+add_library(codi_engines STATIC
   engine.cc
+  engine_checks.cc
+  lane_loop_engine.cc
   packed_engine.cc
   ${packed_kernels}
   reference_engine.cc
-  text_format.cc
-  verilator_engine.cc
+  single_machine_engine.cc
   worker_pool.cc)
-target_include_directories(codi_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${gen_dir})
-target_link_libraries(codi_sim PRIVATE codi_vmodels PUBLIC Threads::Threads)
-codi_set_warnings(codi_sim)
+target_link_libraries(codi_engines PUBLIC codi_format Threads::Threads)
+codi_set_warnings(codi_engines)
+
+add_library(codi_verilator STATIC verilator_engine.cc)
+target_include_directories(codi_verilator PRIVATE ${gen_dir})
+target_link_libraries(codi_verilator PUBLIC codi_engines PRIVATE codi_vmodels)
+codi_set_warnings(codi_verilator)
+
+add_library(codi_engine_factory STATIC engine_factory.cc)
+target_link_libraries(codi_engine_factory PUBLIC codi_engines codi_verilator)
+codi_set_warnings(codi_engine_factory)

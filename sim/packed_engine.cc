@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "sim/engine_checks.h"
 #include "sim/packed_layout.h"
 #include "sim/worker_pool.h"
 
@@ -78,8 +79,9 @@ class PackedEngine : public Engine {
     const int blocks = (words + words_ - 1) / words_;
     const std::size_t plane_words = Index(geo_.padded, 0);
     const std::size_t block_words = plane_words * (packed::kPlanes + packed::kRecord);
+    // aligned_alloc takes only sizes that are a multiple of the alignment.
     const std::size_t bytes =
-        block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks);
+        (block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks) + 63) / 64 * 64;
     storage_.reset(static_cast<std::uint64_t*>(std::aligned_alloc(64, bytes)));
     if (!storage_) throw std::bad_alloc();
     std::memset(storage_.get(), 0, bytes);

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sim/engine_checks.h"
+
 namespace codi {
 
 ReferenceEngine::ReferenceEngine(const MachineParams& params) : params_(params) {

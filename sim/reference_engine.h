@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/engine.h"
+#include "sim/single_machine_engine.h"
 
 namespace codi {
 
-class ReferenceEngine : public Engine {
+class ReferenceEngine : public SingleMachineEngine {
  public:
   explicit ReferenceEngine(const MachineParams& params);
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <type_traits>
 
+#include "sim/engine_checks.h"
+#include "sim/single_machine_engine.h"
 #include "sim/verilator_models.inc"  // generated: #include of every model's header
 
 namespace codi {
@@ -32,10 +34,13 @@ enum Op : std::uint8_t {
 };
 
 template <class Model>
-class VerilatorEngine : public Engine {
+class VerilatorEngine : public SingleMachineEngine {
  public:
   explicit VerilatorEngine(const MachineParams& params)
       : params_(params), context_(std::make_unique<VerilatedContext>()) {
+    // The models are single-threaded: a context left at its default would start a pool of
+    // (cores - 1) idle worker threads per lane.
+    context_->threads(1);
     context_->traceEverOn(true);
     model_ = std::make_unique<Model>(context_.get(), "codi");
     model_->clk_i = 0;

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "host/evolution.h"
+#include "sim/engine_factory.h"
+#include "sim/single_machine_engine.h"
 
 namespace codi {
 namespace {
@@ -86,7 +88,7 @@ TEST(IoMapping, MotorSpeedFollowsTheCounterSign) {
 }
 
 // An engine that records what the host injects and answers with fixed output counters.
-class ScriptedEngine : public Engine {
+class ScriptedEngine : public SingleMachineEngine {
  public:
   ScriptedEngine(int left_acc, int right_acc) : left_(left_acc), right_(right_acc) {
     params_.size = k5;

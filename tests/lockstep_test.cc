@@ -7,8 +7,9 @@
 #include <tuple>
 #include <vector>
 
-#include "host/random_genome.h"
+#include "format/random_genome.h"
 #include "sim/engine.h"
+#include "sim/engine_factory.h"
 #include "sim/verilator_engine.h"
 #include "tests/engine_compare.h"
 

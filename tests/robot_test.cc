@@ -229,12 +229,12 @@ TEST(Worlds, MalformedFilesAreRejectedNamingTheLine) {
     const char* what;
   };
   const Bad cases[] = {
-      {"", "w:0", "header"},
+      {"", "w:1", "header"},
       {"codi-world 2\n", "w:1", "header"},
       {"codi-world 1\nstart 1 1 0\n", "w:2", "'size W H' before"},
       {"codi-world 1\nsize 1000\n", "w:2", "takes 2 numbers"},
       {"codi-world 1\nsize 1000 1000\nsize 1000 1000\n", "w:3", "twice"},
-      {"codi-world 1\nsize 10 1000\n", "w:2", "100..100000"},
+      {"codi-world 1\nsize 10 1000\n", "w:2", "100..20000"},
       {"codi-world 1\nsize 1000 1000\nwall 0 0 1 x\n", "w:3", "expected a number"},
       {"codi-world 1\nsize 1000 1000\nwall 0 0 1\n", "w:3", "takes 4 numbers"},
       {"codi-world 1\nsize 1000 1000\nwall 5 5 5 5\n", "w:3", "zero length"},

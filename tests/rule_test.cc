@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/engine.h"
+#include "sim/engine_factory.h"
 
 namespace codi {
 namespace {

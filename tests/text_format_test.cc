@@ -1,11 +1,11 @@
 // Readers of the spec section 9 formats: round trips, and every kind of malformed file.
-#include "sim/text_format.h"
+#include "format/text_format.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "host/random_genome.h"
+#include "format/random_genome.h"
 
 namespace codi {
 namespace {

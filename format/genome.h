@@ -1,11 +1,11 @@
 // genome.h: the chromosome, one gene byte per cell in index order (spec section 2).
-#ifndef CODI_SIM_GENOME_H_
-#define CODI_SIM_GENOME_H_
+#ifndef CODI_FORMAT_GENOME_H_
+#define CODI_FORMAT_GENOME_H_
 
 #include <cstdint>
 #include <vector>
 
-#include "sim/cell.h"
+#include "format/cell.h"
 
 namespace codi {
 
@@ -22,4 +22,4 @@ struct Genome {
 
 }  // namespace codi
 
-#endif  // CODI_SIM_GENOME_H_
+#endif  // CODI_FORMAT_GENOME_H_

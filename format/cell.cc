@@ -1,4 +1,4 @@
-#include "sim/cell.h"
+#include "format/cell.h"
 
 namespace codi {
 

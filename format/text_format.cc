@@ -1,73 +1,12 @@
-#include "sim/text_format.h"
+#include "format/text_format.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <sstream>
+
+#include "common/files.h"
+#include "common/tokenizer.h"
 
 namespace codi {
 namespace {
-
-struct Token {
-  std::string text;
-  int line;
-};
-
-// Splits text into tokens, dropping comments; remembers each token's line.
-class TokenStream {
- public:
-  TokenStream(const std::string& text, std::string name) : name_(std::move(name)) {
-    int line = 1;
-    std::size_t i = 0;
-    while (i < text.size()) {
-      char c = text[i];
-      if (c == '\n') {
-        ++line;
-        ++i;
-      } else if (c == '#') {
-        while (i < text.size() && text[i] != '\n') ++i;
-      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
-        ++i;
-      } else {
-        std::size_t start = i;
-        while (i < text.size() && !std::strchr(" \t\r\n\f\v#", text[i])) ++i;
-        tokens_.push_back({text.substr(start, i - start), line});
-      }
-    }
-    last_line_ = tokens_.empty() ? 1 : tokens_.back().line;
-  }
-
-  bool done() const { return pos_ >= tokens_.size(); }
-  Token next(const char* expected) {
-    if (done()) Fail(last_line_, std::string("unexpected end of file, expected ") + expected);
-    return tokens_[pos_++];
-  }
-  // Tokens on the same line as the last one read.
-  bool more_on_line(int line) const { return !done() && tokens_[pos_].line == line; }
-
-  [[noreturn]] void Fail(int line, const std::string& what) const {
-    throw FormatError(name_ + ":" + std::to_string(line) + ": " + what);
-  }
-  int last_line() const { return last_line_; }
-
- private:
-  std::string name_;
-  std::vector<Token> tokens_;
-  std::size_t pos_ = 0;
-  int last_line_ = 1;
-};
-
-// A decimal integer in [lo, hi].
-int ParseInt(TokenStream& ts, const Token& t, long lo, long hi, const char* what) {
-  bool ok = !t.text.empty() && t.text.size() <= 9;
-  for (char c : t.text) ok = ok && c >= '0' && c <= '9';
-  long v = ok ? std::stol(t.text) : -1;
-  if (!ok || v < lo || v > hi) {
-    ts.Fail(t.line, std::string("expected ") + what + " (" + std::to_string(lo) + ".." +
-                        std::to_string(hi) + "), found '" + t.text + "'");
-  }
-  return static_cast<int>(v);
-}
 
 int HexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -77,8 +16,8 @@ int HexDigit(char c) {
 }
 
 // Exactly `digits` hex digits with a value <= max.
-unsigned ParseHex(TokenStream& ts, const Token& t, int digits, unsigned max, const char* what) {
-  bool ok = static_cast<int>(t.text.size()) == digits;
+unsigned ParseHex(const Tokenizer& ts, const Token& t, int digits, unsigned max, const char* what) {
+  bool ok = !t.quoted && static_cast<int>(t.text.size()) == digits;
   unsigned v = 0;
   for (char c : t.text) {
     int d = HexDigit(c);
@@ -86,43 +25,51 @@ unsigned ParseHex(TokenStream& ts, const Token& t, int digits, unsigned max, con
     v = v * 16 + static_cast<unsigned>(d < 0 ? 0 : d);
   }
   if (!ok || v > max) {
-    ts.Fail(t.line, std::string("expected ") + what + ", found '" + t.text + "'");
+    ts.Fail(t.line, std::string("expected ") + what + ", found '" + t.text.substr(0, 40) + "'");
   }
   return v;
 }
 
+int ParseInt(const Tokenizer& ts, const Token& t, int lo, int hi, const char* what) {
+  return static_cast<int>(ts.Integer(t, lo, hi, what));
+}
+
 // The header line "<magic> 1" and the line "size X Y Z".
-Size ParseHeader(TokenStream& ts, const std::string& magic) {
-  Token m = ts.next(("'" + magic + " 1'").c_str());
-  if (m.text != magic) ts.Fail(m.line, "expected '" + magic + " 1', found '" + m.text + "'");
-  Token ver = ts.next("the format version 1");
-  if (ver.line != m.line || ver.text != "1") {
-    ts.Fail(ver.line, "expected format version 1 after '" + magic + "', found '" + ver.text + "'");
+Size ParseHeader(Tokenizer& ts, const std::string& magic) {
+  const Token& m = ts.Next("'" + magic + " 1'");
+  if (m.text != magic || m.quoted) {
+    ts.Fail(m.line, "expected '" + magic + " 1', found '" + m.text.substr(0, 40) + "'");
   }
-  if (ts.more_on_line(m.line)) ts.Fail(m.line, "expected end of line after '" + magic + " 1'");
-  Token s = ts.next("'size X Y Z'");
-  if (s.text != "size") ts.Fail(s.line, "expected 'size X Y Z', found '" + s.text + "'");
+  const Token& ver = ts.Next("the format version 1");
+  if (ver.line != m.line || ver.text != "1") {
+    ts.Fail(ver.line, "expected format version 1 after '" + magic + "', found '" +
+                          ver.text.substr(0, 40) + "'");
+  }
+  if (ts.MoreOnLine(m.line)) ts.Fail(m.line, "expected end of line after '" + magic + " 1'");
+  const Token& s = ts.Next("'size X Y Z'");
+  if (s.text != "size")
+    ts.Fail(s.line, "expected 'size X Y Z', found '" + s.text.substr(0, 40) + "'");
   Size size;
   int* dims[3] = {&size.x, &size.y, &size.z};
   for (int* d : dims) {
-    if (!ts.more_on_line(s.line)) ts.Fail(s.line, "expected 'size X Y Z' with three sizes");
-    *d = ParseInt(ts, ts.next("a size"), 1, kMaxDim, "a size");
+    if (!ts.MoreOnLine(s.line)) ts.Fail(s.line, "expected 'size X Y Z' with three sizes");
+    *d = ParseInt(ts, ts.Next("a size"), 1, kMaxDim, "a size");
   }
-  if (ts.more_on_line(s.line)) ts.Fail(s.line, "expected end of line after 'size X Y Z'");
+  if (ts.MoreOnLine(s.line)) ts.Fail(s.line, "expected end of line after 'size X Y Z'");
   return size;
 }
 
 template <typename T>
-std::vector<T> ParseHexCells(TokenStream& ts, const Size& size, int digits, unsigned max,
+std::vector<T> ParseHexCells(Tokenizer& ts, const Size& size, int digits, unsigned max,
                              const char* what, const char* plural) {
   std::vector<T> out;
   const std::size_t n = static_cast<std::size_t>(size.cells());
   out.reserve(n);
   while (!ts.done()) {
-    Token t = ts.next(what);
+    const Token& t = ts.Next(what);
     if (out.size() == n) {
       ts.Fail(t.line, "expected end of file after " + std::to_string(n) + " " + plural +
-                          ", found '" + t.text + "'");
+                          ", found '" + t.text.substr(0, 40) + "'");
     }
     out.push_back(static_cast<T>(ParseHex(ts, t, digits, max, what)));
   }
@@ -150,7 +97,7 @@ std::string FormatCells(const Size& size, const char* magic, int digits,
 }  // namespace
 
 Genome ParseGenome(const std::string& text, const std::string& name) {
-  TokenStream ts(text, name);
+  Tokenizer ts(text, name);
   Genome g;
   g.size = ParseHeader(ts, "codi-genome");
   g.genes = ParseHexCells<std::uint8_t>(ts, g.size, 2, 0xff, "a gene (two hex digits)", "genes");
@@ -158,7 +105,7 @@ Genome ParseGenome(const std::string& text, const std::string& name) {
 }
 
 StateDump ParseStateDump(const std::string& text, const std::string& name) {
-  TokenStream ts(text, name);
+  Tokenizer ts(text, name);
   StateDump d;
   d.size = ParseHeader(ts, "codi-state");
   d.cells = ParseHexCells<CellWord>(ts, d.size, 3, 0x3ff,
@@ -167,20 +114,20 @@ StateDump ParseStateDump(const std::string& text, const std::string& name) {
 }
 
 InjectSchedule ParseInjectSchedule(const std::string& text, const std::string& name) {
-  TokenStream ts(text, name);
+  Tokenizer ts(text, name);
   InjectSchedule s;
   s.size = ParseHeader(ts, "codi-inject");
   const int n = s.size.cells();
   while (!ts.done()) {
-    Token st = ts.next("a step");
+    const Token& st = ts.Next("a step");
     int step = ParseInt(ts, st, 0, 999999999, "a signaling step");
-    if (!ts.more_on_line(st.line)) {
+    if (!ts.MoreOnLine(st.line)) {
       ts.Fail(st.line, "expected '<step> <cell index> [<cell index> ...]': no cell after step " +
                            std::to_string(step));
     }
     std::vector<int>& cells = s.steps[step];
-    while (ts.more_on_line(st.line)) {
-      cells.push_back(ParseInt(ts, ts.next("a cell index"), 0, n - 1, "a cell index"));
+    while (ts.MoreOnLine(st.line)) {
+      cells.push_back(ParseInt(ts, ts.Next("a cell index"), 0, n - 1, "a cell index"));
     }
   }
   return s;
@@ -207,15 +154,6 @@ std::string FormatInjectSchedule(const InjectSchedule& schedule) {
     out << "\n";
   }
   return out.str();
-}
-
-std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw FormatError(path + ": read error");
-  return s.str();
 }
 
 Genome ReadGenomeFile(const std::string& path) { return ParseGenome(ReadTextFile(path), path); }

@@ -1,24 +1,22 @@
 // text_format.h: readers and writers of the line-based text formats of spec section 9:
 // genome, state dump and inject schedule. '#' starts a comment; tokens are separated by
 // whitespace. A reader accepts a file only whole: anything malformed throws FormatError with
-// "FILE:LINE: what was expected" and nothing is returned.
-#ifndef CODI_SIM_TEXT_FORMAT_H_
-#define CODI_SIM_TEXT_FORMAT_H_
+// "FILE:LINE: what was expected" and nothing is returned. The tokens come from
+// common/tokenizer.h, so a binary file is rejected at its first control byte.
+#ifndef CODI_FORMAT_TEXT_FORMAT_H_
+#define CODI_FORMAT_TEXT_FORMAT_H_
 
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "sim/cell.h"
-#include "sim/genome.h"
+#include "common/input_error.h"
+#include "format/cell.h"
+#include "format/genome.h"
 
 namespace codi {
 
-class FormatError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using FormatError = InputError;
 
 // A machine state: every cell's word in index order.
 struct StateDump {
@@ -41,12 +39,11 @@ std::string FormatGenome(const Genome& genome);
 std::string FormatStateDump(const StateDump& dump);
 std::string FormatInjectSchedule(const InjectSchedule& schedule);
 
-// Whole-file reading; a missing or unreadable file throws FormatError naming it.
-std::string ReadTextFile(const std::string& path);
+// Whole-file reading (common/files.h); a missing or unreadable file throws FormatError naming it.
 Genome ReadGenomeFile(const std::string& path);
 StateDump ReadStateDumpFile(const std::string& path);
 InjectSchedule ReadInjectFile(const std::string& path);
 
 }  // namespace codi
 
-#endif  // CODI_SIM_TEXT_FORMAT_H_
+#endif  // CODI_FORMAT_TEXT_FORMAT_H_

@@ -1,6 +1,6 @@
 // cell.h: the CoDi-1Bit grid size, directions and the canonical 10-bit cell word (spec 1-3).
-#ifndef CODI_SIM_CELL_H_
-#define CODI_SIM_CELL_H_
+#ifndef CODI_FORMAT_CELL_H_
+#define CODI_FORMAT_CELL_H_
 
 #include <cstdint>
 #include <string>
@@ -52,4 +52,4 @@ const char* CellTypeName(int type);
 
 }  // namespace codi
 
-#endif  // CODI_SIM_CELL_H_
+#endif  // CODI_FORMAT_CELL_H_

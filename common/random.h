@@ -1,8 +1,8 @@
 // random.h: the project's seeded generator. Every random choice (genomes, sensor and motor
 // noise, the GA) draws from a SplitMix64 with an explicit seed, so results are the same on
 // every platform and engine.
-#ifndef CODI_ROBOT_RANDOM_H_
-#define CODI_ROBOT_RANDOM_H_
+#ifndef CODI_COMMON_RANDOM_H_
+#define CODI_COMMON_RANDOM_H_
 
 #include <cstdint>
 
@@ -38,4 +38,4 @@ inline std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t index) {
 
 }  // namespace codi
 
-#endif  // CODI_ROBOT_RANDOM_H_
+#endif  // CODI_COMMON_RANDOM_H_

@@ -1,4 +1,4 @@
-#include "host/random_genome.h"
+#include "format/random_genome.h"
 
 namespace codi {
 

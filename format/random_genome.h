@@ -1,11 +1,11 @@
 // random_genome.h: seeded random genomes.
-#ifndef CODI_HOST_RANDOM_GENOME_H_
-#define CODI_HOST_RANDOM_GENOME_H_
+#ifndef CODI_FORMAT_RANDOM_GENOME_H_
+#define CODI_FORMAT_RANDOM_GENOME_H_
 
 #include <cstdint>
 
-#include "robot/random.h"
-#include "sim/genome.h"
+#include "common/random.h"
+#include "format/genome.h"
 
 namespace codi {
 
@@ -15,4 +15,4 @@ Genome RandomGenome(const Size& size, std::uint64_t seed, double neuron_density)
 
 }  // namespace codi
 
-#endif  // CODI_HOST_RANDOM_GENOME_H_
+#endif  // CODI_FORMAT_RANDOM_GENOME_H_

@@ -1,0 +1,44 @@
+// engine_types.h: the values an engine is built from and given: its rule parameters, how it is
+// built, and the inject bits of a batch.
+#ifndef CODI_SIM_ENGINE_TYPES_H_
+#define CODI_SIM_ENGINE_TYPES_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "format/cell.h"
+
+namespace codi {
+
+enum class Dendrite { kXor, kOr };
+
+// The machine's parameters (spec section 6).
+struct MachineParams {
+  Size size;
+  int threshold = 2;  // T, 0..6
+  Dendrite dendrite = Dendrite::kXor;
+};
+
+// How an engine is built; none of these change results.
+struct EngineOptions {
+  int lanes = 1;             // machines in the batch, 1..kMaxLanes
+  int threads = 1;           // worker threads (packed engine), 1..kMaxThreads
+  std::string isa = "auto";  // packed engine kernel: auto, avx512, avx2 or generic
+};
+inline constexpr int kMaxLanes = 65536;
+inline constexpr int kMaxThreads = 64;
+
+// Cells to inject in each lane: inject[lane] lists cell indices (any order, repeats allowed).
+using LaneInject = std::vector<std::vector<int>>;
+
+// Cells to inject as lane masks: cells[k] is injected in lane l when bit l % 64 of
+// masks[k * words + l / 64] is set, words = (lanes + 63) / 64.
+struct CellLanes {
+  std::vector<int> cells;
+  std::vector<std::uint64_t> masks;
+};
+
+}  // namespace codi
+
+#endif  // CODI_SIM_ENGINE_TYPES_H_

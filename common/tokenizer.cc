@@ -114,11 +114,10 @@ void Tokenizer::Fail(int line, const std::string& what) const {
   throw InputError(name_ + ":" + std::to_string(line) + ": " + what);
 }
 
-std::int64_t Tokenizer::Integer(const Token& t, std::int64_t lo, std::int64_t hi,
-                                const std::string& what) const {
-  const std::string& s = t.text;
+std::int64_t ToInteger(const std::string& s, std::int64_t lo, std::int64_t hi,
+                       const std::string& what) {
   const std::size_t first = (!s.empty() && s[0] == '-') ? 1 : 0;
-  bool ok = !t.quoted && s.size() > first && s.size() <= 20;
+  bool ok = s.size() > first && s.size() <= 20;
   for (std::size_t k = first; ok && k < s.size(); ++k) ok = s[k] >= '0' && s[k] <= '9';
   std::int64_t v = 0;
   if (ok) {
@@ -128,15 +127,14 @@ std::int64_t Tokenizer::Integer(const Token& t, std::int64_t lo, std::int64_t hi
     v = x;
   }
   if (!ok || v < lo || v > hi) {
-    Fail(t.line, "expected " + what + " (" + std::to_string(lo) + ".." + std::to_string(hi) +
+    throw InputError("expected " + what + " (" + std::to_string(lo) + ".." + std::to_string(hi) +
                      "), found '" + Shown(s) + "'");
   }
   return v;
 }
 
-std::uint64_t Tokenizer::Unsigned(const Token& t, const std::string& what) const {
-  const std::string& s = t.text;
-  bool ok = !t.quoted && !s.empty() && s.size() <= 20;
+std::uint64_t ToUnsigned(const std::string& s, const std::string& what) {
+  bool ok = !s.empty() && s.size() <= 20;
   for (char c : s) ok = ok && c >= '0' && c <= '9';
   std::uint64_t v = 0;
   if (ok) {
@@ -145,13 +143,12 @@ std::uint64_t Tokenizer::Unsigned(const Token& t, const std::string& what) const
     ok = errno == 0;
   }
   if (!ok) {
-    Fail(t.line, "expected " + what + " (0..18446744073709551615), found '" + Shown(s) + "'");
+    throw InputError("expected " + what + " (0..18446744073709551615), found '" + Shown(s) + "'");
   }
   return v;
 }
 
-double Tokenizer::Real(const Token& t, double lo, double hi, const std::string& what) const {
-  const std::string& s = t.text;
+double ToReal(const std::string& s, double lo, double hi, const std::string& what) {
   // [-]digits[.digits][(e|E)[+-]digits]
   std::size_t k = 0;
   auto digits = [&]() {
@@ -159,7 +156,7 @@ double Tokenizer::Real(const Token& t, double lo, double hi, const std::string& 
     while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k;
     return k > start;
   };
-  bool ok = !t.quoted && s.size() <= 64;
+  bool ok = s.size() <= 64;
   if (ok && k < s.size() && s[k] == '-') ++k;
   ok = ok && digits();
   if (ok && k < s.size() && s[k] == '.') {
@@ -179,10 +176,39 @@ double Tokenizer::Real(const Token& t, double lo, double hi, const std::string& 
     ok = errno == 0 && std::isfinite(v);
   }
   if (!ok || !(v >= lo && v <= hi)) {
-    Fail(t.line, "expected " + what + " (" + FormatReal(lo) + ".." + FormatReal(hi) + "), found '" +
-                     Shown(s) + "'");
+    throw InputError("expected " + what + " (" + FormatReal(lo) + ".." + FormatReal(hi) +
+                     "), found '" + Shown(s) + "'");
   }
   return v;
+}
+
+namespace {
+
+// A conversion of a token, its error prefixed with the token's place.
+template <class F>
+auto Converted(const Tokenizer& tz, const Token& t, const std::string& what, F convert) {
+  if (t.quoted) tz.Fail(t.line, "expected " + what + ", found a quoted token");
+  try {
+    return convert(t.text);
+  } catch (const InputError& e) {
+    tz.Fail(t.line, e.what());
+  }
+}
+
+}  // namespace
+
+std::int64_t Tokenizer::Integer(const Token& t, std::int64_t lo, std::int64_t hi,
+                                const std::string& what) const {
+  return Converted(*this, t, what,
+                   [&](const std::string& s) { return ToInteger(s, lo, hi, what); });
+}
+
+std::uint64_t Tokenizer::Unsigned(const Token& t, const std::string& what) const {
+  return Converted(*this, t, what, [&](const std::string& s) { return ToUnsigned(s, what); });
+}
+
+double Tokenizer::Real(const Token& t, double lo, double hi, const std::string& what) const {
+  return Converted(*this, t, what, [&](const std::string& s) { return ToReal(s, lo, hi, what); });
 }
 
 std::string FormatReal(double v) {

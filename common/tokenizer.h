@@ -50,13 +50,11 @@ class Tokenizer {
 
   [[noreturn]] void Fail(int line, const std::string& what) const;
 
-  // Strict conversions; each fails with "expected WHAT (LO..HI), found 'TEXT'".
-  // A decimal integer: optional '-', digits; no '+', spaces, or leading zeros beyond "0".
+  // The conversions below of a token (a quoted token is never a number); errors name the
+  // token's line.
   std::int64_t Integer(const Token& t, std::int64_t lo, std::int64_t hi,
                        const std::string& what) const;
-  // A decimal integer 0..2^64-1.
   std::uint64_t Unsigned(const Token& t, const std::string& what) const;
-  // A finite decimal number ([-]digits[.digits][e[+-]digits]; no hex, inf or nan) in [lo, hi].
   double Real(const Token& t, double lo, double hi, const std::string& what) const;
 
  private:
@@ -65,6 +63,16 @@ class Tokenizer {
   int last_line_ = 1;
   std::size_t line_ = 0, token_ = 0;  // the cursor
 };
+
+// Strict conversions of a value's text; each throws InputError "expected WHAT (LO..HI), found
+// 'TEXT'" (no file or flag: the caller adds where the text came from).
+// A decimal integer: optional '-', then digits (no '+', spaces, hex or exponent).
+std::int64_t ToInteger(const std::string& text, std::int64_t lo, std::int64_t hi,
+                       const std::string& what);
+// A decimal integer 0..2^64-1.
+std::uint64_t ToUnsigned(const std::string& text, const std::string& what);
+// A finite decimal number ([-]digits[.digits][e[+-]digits]; no hex, inf or nan) in [lo, hi].
+double ToReal(const std::string& text, double lo, double hi, const std::string& what);
 
 // The shortest decimal text that reads back as exactly v (finite v).
 std::string FormatReal(double v);

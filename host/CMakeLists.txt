@@ -1,8 +1,10 @@
 # codi_host: the controller loop of spec section 8 and the GA; codi_cli: the codi subcommands;
 # codi: the program.
 add_library(codi_host STATIC
+  checkpoint.cc
   controller.cc
-  evolution.cc)
+  evolution.cc
+  evolve_options.cc)
 target_link_libraries(codi_host PUBLIC codi_engine_factory codi_robot)
 target_compile_definitions(codi_host PRIVATE
   CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
@@ -11,6 +13,8 @@ codi_set_warnings(codi_host)
 add_library(codi_cli STATIC
   cli.cc
   evolve_command.cc
+  replay_command.cc
+  replay_trace.cc
   random_genome_command.cc
   robot_commands.cc
   run_command.cc)

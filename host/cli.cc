@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "common/input_error.h"
+
 namespace codi {
 
 Args::Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& specs) {
@@ -94,6 +96,43 @@ Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
   if (!args.has("dendrite")) return fallback;
   return args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or" ? Dendrite::kOr
                                                                                   : Dendrite::kXor;
+}
+
+std::vector<FlagSpec> ParamFlags(bool replay) {
+  std::vector<FlagSpec> out;
+  for (const ParamOption& o : ParamOptions()) {
+    if (!replay || o.replay) out.push_back({o.name, o.value.empty() ? 0 : 1});
+  }
+  return out;
+}
+
+void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p) {
+  for (const ParamOption& o : ParamOptions()) {
+    if ((replay && !o.replay) || !args.has(o.name)) continue;
+    try {
+      o.parse(*p, o.value.empty() ? "on" : args.get(o.name, ""));
+    } catch (const InputError& e) {
+      throw UsageError("--" + o.name + ": " + e.what());
+    }
+  }
+}
+
+std::string HelpLine(const std::string& flag, const std::string& help) {
+  std::string line = "  " + flag;
+  line += line.size() < 21 ? std::string(21 - line.size(), ' ') : "\n" + std::string(21, ' ');
+  return line + help + "\n";
+}
+
+std::string ParamHelp(bool replay) {
+  const EvolutionParams defaults;
+  std::string out;
+  for (const ParamOption& o : ParamOptions()) {
+    if (replay && !o.replay) continue;
+    std::string help = o.help;
+    if (o.name != "world" && !o.value.empty()) help += " (default " + o.format(defaults) + ")";
+    out += HelpLine("--" + o.name + (o.value.empty() ? "" : " " + o.value), help);
+  }
+  return out;
 }
 
 }  // namespace codi

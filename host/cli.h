@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/engine.h"
+#include "host/evolve_options.h"
+#include "sim/engine_types.h"
 
 namespace codi {
 
@@ -50,6 +51,17 @@ class Args {
  private:
   std::map<std::string, std::vector<std::string>> values_;
 };
+
+// The options of the evolve_options.h table that a command accepts (replay: those marked
+// .replay), as flags for Args.
+std::vector<FlagSpec> ParamFlags(bool replay);
+// Sets every option of the table given on the command line; throws UsageError
+// "--NAME: expected ...".
+void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p);
+// The --help lines of those options: "  --NAME VALUE   help (default D)".
+std::string ParamHelp(bool replay);
+// One --help line in that layout.
+std::string HelpLine(const std::string& flag, const std::string& help);
 
 // The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
 Dendrite DendriteFlag(const Args& args, Dendrite fallback);

@@ -104,7 +104,7 @@ const char* EpisodeEndName(EpisodeEnd end) {
 std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
                                        const robot::World& world,
                                        const std::vector<LaneStart>& starts,
-                                       const EpisodeParams& params, EpisodeTrace* trace) {
+                                       const EpisodeParams& params, EpisodeObserver* observer) {
   const int lanes = engine.lanes();
   if (static_cast<int>(genomes.size()) != lanes || static_cast<int>(starts.size()) != lanes) {
     throw std::invalid_argument("RunEpisodes: one genome and one start per lane");
@@ -137,12 +137,14 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   CellLanes plan;
   plan.cells = in.cells;
   std::vector<CellWord> left, right;
-  if (trace) {
-    *trace = EpisodeTrace();
+  std::vector<int> neurons;
+  if (observer) {
     for (int i = 0; i < kControllerSize.cells(); ++i) {
-      if (CellTypeOf(engine.LaneCell(0, i)) == kNeuron) trace->neurons.push_back(i);
+      if (CellTypeOf(engine.LaneCell(0, i)) == kNeuron) neurons.push_back(i);
     }
+    observer->Grown(neurons);
   }
+  SampleRecord record;
   while (running > 0) {
     plan.masks.assign(in.cells.size() * words, 0);
     std::array<int, 4> scaled0{};
@@ -162,14 +164,14 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
     engine.SignalMasked(plan, params.settle);
     engine.CellInLanes(LeftOutput(), &left);
     engine.CellInLanes(RightOutput(), &right);
-    if (trace && active[0]) {
-      trace->poses.push_back(pose[0]);
-      trace->scaled.push_back(scaled0);
-      std::vector<int> acc;
-      for (int i : trace->neurons) acc.push_back(CellAccOf(engine.LaneCell(0, i)));
-      trace->acc.push_back(acc);
-      trace->outputs.push_back({CellAccOf(left[0]), CellAccOf(right[0])});
-      trace->speeds.push_back({MotorSpeed(left[0]), MotorSpeed(right[0])});
+    if (observer && active[0]) {
+      record.pose = pose[0];
+      record.scaled = scaled0;
+      record.acc.clear();
+      for (int i : neurons) record.acc.push_back(CellAccOf(engine.LaneCell(0, i)));
+      record.outputs = {CellAccOf(left[0]), CellAccOf(right[0])};
+      record.speeds = {MotorSpeed(left[0]), MotorSpeed(right[0])};
+      observer->Sample(record);
     }
     for (std::size_t l = 0; l < n; ++l) {
       if (!active[l]) continue;
@@ -199,8 +201,23 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       }
     }
   }
-  if (trace) trace->poses.push_back(pose[0]);
+  if (observer) observer->Ended(pose[0]);
   return result;
 }
+
+void EpisodeTrace::Grown(const std::vector<int>& cells) {
+  *this = EpisodeTrace();
+  neurons = cells;
+}
+
+void EpisodeTrace::Sample(const SampleRecord& r) {
+  poses.push_back(r.pose);
+  scaled.push_back(r.scaled);
+  acc.push_back(r.acc);
+  outputs.push_back(r.outputs);
+  speeds.push_back(r.speeds);
+}
+
+void EpisodeTrace::Ended(const robot::Pose& pose) { poses.push_back(pose); }
 
 }  // namespace codi

@@ -56,23 +56,47 @@ struct EpisodeResult {
   int samples = 0;
 };
 
-// What lane 0 did at every sample, for codi replay.
-struct EpisodeTrace {
+// What lane 0 did at one sample.
+struct SampleRecord {
+  robot::Pose pose;              // before the sample's move
+  std::array<int, 4> scaled{};   // scaled inputs, kInputSensors order
+  std::vector<int> acc;          // counter of every neuron, after the settle steps
+  std::array<int, 2> outputs{};  // counters of the left and right output neurons
+  std::array<int, 2> speeds{};   // wheel speeds left, right
+};
+
+// Watches lane 0 of an episode as it runs.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  // After growth: the neuron cells, in index order (the order of SampleRecord::acc).
+  virtual void Grown(const std::vector<int>& neurons) = 0;
+  virtual void Sample(const SampleRecord& record) = 0;
+  // The episode of lane 0 ended with the robot at pose.
+  virtual void Ended(const robot::Pose& pose) = 0;
+};
+
+// An observer that keeps every sample (memory grows with the episode).
+struct EpisodeTrace : EpisodeObserver {
   std::vector<int> neurons;                 // neuron cells after growth (index order)
   std::vector<robot::Pose> poses;           // before each sample's move; then the last pose
   std::vector<std::array<int, 4>> scaled;   // scaled inputs, kInputSensors order
   std::vector<std::vector<int>> acc;        // counter of every neuron, after the settle steps
   std::vector<std::array<int, 2>> outputs;  // counters of the left and right output neurons
   std::vector<std::array<int, 2>> speeds;   // wheel speeds left, right
+
+  void Grown(const std::vector<int>& cells) override;
+  void Sample(const SampleRecord& record) override;
+  void Ended(const robot::Pose& pose) override;
 };
 
 // Loads genomes[lane] (with the I/O neurons forced) into the engine's lanes, grows them to
 // completion and runs one episode per lane from starts[lane] in world. Lanes whose episode has
-// ended get no more input and are ignored. trace, when not null, records lane 0.
+// ended get no more input and are ignored. observer, when not null, watches lane 0.
 std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
                                        const robot::World& world,
                                        const std::vector<LaneStart>& starts,
-                                       const EpisodeParams& params, EpisodeTrace* trace);
+                                       const EpisodeParams& params, EpisodeObserver* observer);
 
 }  // namespace codi
 

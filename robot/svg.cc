@@ -92,7 +92,8 @@ std::string TrajectorySvg(const World& world, const std::vector<Pose>& path, boo
   return s.str();
 }
 
-std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked) {
+std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked,
+                        long steps_per_value) {
   std::size_t steps = 1;
   double lo = 0, hi = 0;
   for (const Series& se : series) {
@@ -138,7 +139,7 @@ std::string LinePlotSvg(const std::string& title, const std::vector<Series>& ser
     s << "\"/>\n";
   }
   s << "<text x=\"" << Fmt(left) << "\" y=\"" << Fmt(height - 4) << "\" font-size=\"12\">step 0 .. "
-    << steps << "</text>\n</svg>\n";
+    << static_cast<long>(steps) * steps_per_value << "</text>\n</svg>\n";
   return s.str();
 }
 

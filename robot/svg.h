@@ -20,8 +20,10 @@ struct Series {
 };
 
 // Each series as a line over the step axis, stacked in its own band when stacked is true
-// (activations of many neurons), else all in one frame with a legend (wheel speeds).
-std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked);
+// (activations of many neurons), else all in one frame with a legend (wheel speeds). Each
+// value stands for steps_per_value steps (a series kept every k-th step).
+std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked,
+                        long steps_per_value = 1);
 
 }  // namespace codi::robot
 

@@ -36,7 +36,7 @@ const std::vector<Library>& Libraries() {
        {"codi_common", "codi_format", "codi_engines", "codi_verilator"}},
       {"codi_robot", {"robot/"}, {"codi_common"}},
       {"codi_host",
-       {"host/controller", "host/evolution"},
+       {"host/checkpoint", "host/controller", "host/evolution", "host/evolve_options"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot"}},
       {"codi_cli",
        {"host/"},

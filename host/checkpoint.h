@@ -1,0 +1,46 @@
+// checkpoint.h: the state of an evolution run between generations, and its checkpoint file:
+// everything needed to continue exactly where the run stopped.
+#ifndef CODI_HOST_CHECKPOINT_H_
+#define CODI_HOST_CHECKPOINT_H_
+
+#include <string>
+#include <vector>
+
+#include "format/genome.h"
+
+namespace codi {
+
+struct GenerationLog {
+  int generation = 0;
+  double best = 0, mean = 0, spread = 0;  // of this generation's fitness
+  double best_so_far = 0;
+  double elapsed = 0;  // seconds since the run started, summed over resumed sessions
+  double evaluations_per_second = 0;
+};
+
+// The bounds a checkpoint's timing values must keep (a run of 30 years at most, and no more
+// episodes per second than a machine could run).
+inline constexpr double kMaxElapsed = 1e9;
+inline constexpr double kMaxEvaluationsPerSecond = 1e12;
+
+struct RunState {
+  int generation = 0;              // the next generation to evaluate
+  double best_fitness = -1;        // -1 before the first generation
+  Genome best;                     // the best genome so far (I/O neurons forced); no genes before
+  std::vector<GenerationLog> log;  // one entry per generation evaluated
+  std::vector<Genome> population;  // the generation to evaluate next
+};
+
+// "codi-checkpoint 1", then generation, best-fitness, best (hex genes, or "none" before the
+// first generation), one "log" line per generation and one "genome" line per individual.
+std::string FormatCheckpoint(const RunState& state);
+// Throws InputError "NAME:LINE: ..." unless the file is whole and consistent: every entry once
+// (log and genome lines in order), the log numbered 0.., its fitness values in 0..1, best_so_far
+// the running maximum of best, elapsed times finite and non-decreasing, best-fitness equal to
+// the last best_so_far, a best genome exactly when a generation has run, and `population`
+// genomes of the controller's size.
+RunState ParseCheckpoint(const std::string& text, const std::string& name, int population);
+
+}  // namespace codi
+
+#endif  // CODI_HOST_CHECKPOINT_H_

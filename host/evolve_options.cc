@@ -1,0 +1,199 @@
+#include "host/evolve_options.h"
+
+#include <map>
+
+#include "common/tokenizer.h"
+#include "sim/engine_factory.h"
+
+namespace codi {
+
+const char* const kDefaultWorld = CODI_DEFAULT_WORLD;
+
+namespace {
+
+std::string OnOff(bool v) { return v ? "on" : "off"; }
+
+bool ToOnOff(const std::string& text, const std::string& what) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw InputError("expected " + what + " (on|off), found '" + text.substr(0, 40) + "'");
+}
+
+std::string ToChoice(const std::string& text, const std::vector<std::string>& options) {
+  std::string list;
+  for (const std::string& o : options) {
+    if (o == text) return text;
+    list += (list.empty() ? "" : "|") + o;
+  }
+  throw InputError("expected " + list + ", found '" + text.substr(0, 40) + "'");
+}
+
+template <class T>
+using Field = T& (*)(EvolutionParams&);
+
+ParamOption Int(const char* name, const char* value, const std::string& help, bool replay,
+                std::int64_t lo, std::int64_t hi, Field<int> field) {
+  return {name,
+          value,
+          help + ", " + std::to_string(lo) + ".." + std::to_string(hi),
+          replay,
+          [field](EvolutionParams p) { return std::to_string(field(p)); },
+          [field, lo, hi](EvolutionParams& p, const std::string& text) {
+            field(p) = static_cast<int>(ToInteger(text, lo, hi, "an integer"));
+          }};
+}
+
+ParamOption Real(const char* name, const char* value, const std::string& help, double lo, double hi,
+                 Field<double> field) {
+  return {name,
+          value,
+          help + ", " + FormatReal(lo) + ".." + FormatReal(hi),
+          false,
+          [field](EvolutionParams p) { return FormatReal(field(p)); },
+          [field, lo, hi](EvolutionParams& p, const std::string& text) {
+            field(p) = ToReal(text, lo, hi, "a number");
+          }};
+}
+
+const std::vector<ParamOption>& Table() {
+  static const std::vector<ParamOption> kTable = {
+      {"world", "W", "world file (default: the bundled worlds/default.world)", true,
+       [](const EvolutionParams& p) { return p.world; },
+       [](EvolutionParams& p, const std::string& text) {
+         if (text.empty()) throw InputError("expected a world file, found ''");
+         p.world = text;
+       },
+       true},
+      Int("population", "P", "genomes per generation", false, 2, 4096,
+          [](EvolutionParams& p) -> int& { return p.population; }),
+      Int("generations", "G", "generations", false, 1, 1000000,
+          [](EvolutionParams& p) -> int& { return p.generations; }),
+      {"seed", "S", "seed of the run: genomes, GA, trial starts and noise, 0..2^64-1", true,
+       [](const EvolutionParams& p) { return std::to_string(p.seed); },
+       [](EvolutionParams& p, const std::string& text) { p.seed = ToUnsigned(text, "a seed"); }},
+      Real("density", "P", "neuron-seed probability per cell", 0, 1,
+           [](EvolutionParams& p) -> double& { return p.density; }),
+      Real("mutation", "P", "mutation probability per cell", 0, 1,
+           [](EvolutionParams& p) -> double& { return p.mutation; }),
+      Real("crossover", "P", "two-point crossover probability", 0, 1,
+           [](EvolutionParams& p) -> double& { return p.crossover; }),
+      Int("tournament", "K", "tournament size, at most the population", false, 1, 4096,
+          [](EvolutionParams& p) -> int& { return p.tournament; }),
+      Int("elite", "N", "best genomes kept unchanged, less than the population", false, 0, 4095,
+          [](EvolutionParams& p) -> int& { return p.elite; }),
+      Int("trials", "N", "start poses per genome, fitness is the mean", false, 1, 64,
+          [](EvolutionParams& p) -> int& { return p.trials; }),
+      Int("settle", "K", "signaling steps per sensor sample", true, 1, 1000,
+          [](EvolutionParams& p) -> int& { return p.episode.settle; }),
+      Int("max-samples", "N", "sensor samples (robot steps) per episode", true, 1, 10000000,
+          [](EvolutionParams& p) -> int& { return p.episode.max_samples; }),
+      {"noise", "on|off", "sensor and motor noise", true,
+       [](const EvolutionParams& p) { return OnOff(p.episode.noise); },
+       [](EvolutionParams& p, const std::string& text) {
+         p.episode.noise = ToOnOff(text, "noise");
+       }},
+      Int("threshold", "T", "neuron threshold", true, 0, 6,
+          [](EvolutionParams& p) -> int& { return p.threshold; }),
+      {"dendrite", "M", "dendrite combine, xor or or", true,
+       [](const EvolutionParams& p) {
+         return std::string(p.dendrite == Dendrite::kOr ? "or" : "xor");
+       },
+       [](EvolutionParams& p, const std::string& text) {
+         p.dendrite = ToChoice(text, {"xor", "or"}) == "or" ? Dendrite::kOr : Dendrite::kXor;
+       }},
+      {"engine", "E", "packed, reference or verilator (results are the same)", true,
+       [](const EvolutionParams& p) { return p.engine; },
+       [](EvolutionParams& p, const std::string& text) {
+         p.engine = ToChoice(text, EngineNames());
+       }},
+      Int("threads", "N", "packed engine threads", false, 1, kMaxThreads,
+          [](EvolutionParams& p) -> int& { return p.threads; }),
+      {"keep-going", "", "run every generation even after a full lap", false,
+       [](const EvolutionParams& p) { return OnOff(p.keep_going); },
+       [](EvolutionParams& p, const std::string& text) {
+         p.keep_going = ToOnOff(text, "keep-going");
+       }},
+  };
+  return kTable;
+}
+
+}  // namespace
+
+const std::vector<ParamOption>& ParamOptions() { return Table(); }
+
+std::string FormatParams(const EvolutionParams& p) {
+  std::string out = "codi-evolve 1\n";
+  for (const ParamOption& o : Table()) {
+    out += o.name + " " + (o.quoted ? Quote(o.format(p)) : o.format(p)) + "\n";
+  }
+  return out;
+}
+
+EvolutionParams ParseParams(const std::string& text, const std::string& name) {
+  const Tokenizer tz(text, name);
+  const std::vector<Line>& lines = tz.lines();
+  if (lines.empty() || lines[0].tokens.size() != 2 || lines[0].tokens[0].text != "codi-evolve" ||
+      lines[0].tokens[1].text != "1" || lines[0].tokens[0].quoted) {
+    tz.Fail(lines.empty() ? 1 : lines[0].number, "expected the header 'codi-evolve 1'");
+  }
+  EvolutionParams p;
+  std::map<std::string, int> seen;  // key -> line
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const Line& line = lines[k];
+    const std::string& key = line.tokens[0].text;
+    if (line.tokens.size() != 2 || line.tokens[0].quoted) {
+      tz.Fail(line.number,
+              "expected 'key value', found " + std::to_string(line.tokens.size()) + " tokens");
+    }
+    const ParamOption* option = nullptr;
+    for (const ParamOption& o : Table()) {
+      if (o.name == key) option = &o;
+    }
+    if (!option) tz.Fail(line.number, "unknown key '" + key.substr(0, 40) + "'");
+    auto [it, fresh] = seen.emplace(key, line.number);
+    if (!fresh) {
+      tz.Fail(line.number,
+              "'" + key + "' given twice (first on line " + std::to_string(it->second) + ")");
+    }
+    try {
+      option->parse(p, line.tokens[1].text);
+    } catch (const InputError& e) {
+      tz.Fail(line.number, "'" + key + "': " + e.what());
+    }
+  }
+  for (const ParamOption& o : Table()) {
+    if (!seen.count(o.name)) tz.Fail(tz.last_line(), "missing '" + o.name + "'");
+  }
+  try {
+    CheckParams(p);
+  } catch (const std::invalid_argument& e) {
+    tz.Fail(tz.last_line(), e.what());
+  }
+  return p;
+}
+
+void CheckParams(const EvolutionParams& p) {
+  for (const ParamOption& o : Table()) {
+    EvolutionParams copy = p;
+    try {
+      o.parse(copy, o.format(p));
+    } catch (const InputError& e) {
+      throw std::invalid_argument(o.name + ": " + e.what());
+    }
+  }
+  if (p.tournament > p.population) {
+    throw std::invalid_argument("tournament " + std::to_string(p.tournament) +
+                                " is larger than the population " + std::to_string(p.population));
+  }
+  if (p.elite >= p.population) {
+    throw std::invalid_argument("elite " + std::to_string(p.elite) +
+                                " is not less than the population " + std::to_string(p.population));
+  }
+  if (static_cast<long>(p.population) * p.trials > kMaxLanes) {
+    throw std::invalid_argument("population x trials (" +
+                                std::to_string(static_cast<long>(p.population) * p.trials) +
+                                " lanes) is more than " + std::to_string(kMaxLanes));
+  }
+}
+
+}  // namespace codi

@@ -1,0 +1,68 @@
+// evolve_options.h: the parameters of an evolution run, and every option of codi evolve and
+// codi replay, declared once, with its default (EvolutionParams' initializer), range and help
+// text. The one table parses the command
+// line, writes and reads params.txt, and prints --help. Anything unknown, repeated, out of range
+// or overflowing is rejected with the key (and the file's line) named.
+#ifndef CODI_HOST_EVOLVE_OPTIONS_H_
+#define CODI_HOST_EVOLVE_OPTIONS_H_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "host/controller.h"
+#include "sim/engine_types.h"
+
+namespace codi {
+
+// The bundled default world (worlds/default.world of the source tree).
+extern const char* const kDefaultWorld;
+
+struct EvolutionParams {
+  std::string world = kDefaultWorld;
+  int population = 100;
+  int generations = 100;
+  std::uint64_t seed = 1;
+  double density = 0.1;    // neuron-seed probability per cell, initial genomes and mutation
+  double mutation = 0.02;  // probability per cell of a mutation
+  double crossover = 0.9;  // probability that a child is a two-point crossover of two parents
+  int tournament = 3;
+  int elite = 2;
+  int trials = 1;
+  EpisodeParams episode;
+  int threshold = 2;
+  Dendrite dendrite = Dendrite::kXor;
+  std::string engine = "packed";
+  int threads = 2;
+  bool keep_going = false;  // run every generation even after fitness 1.0
+};
+
+// Throws std::invalid_argument with a one-line reason unless every parameter is in its range
+// (the table's) and they fit together (tournament and elite within the population, the
+// lanes of a generation within kMaxLanes).
+void CheckParams(const EvolutionParams& p);
+
+struct ParamOption {
+  std::string name;   // the flag without "--", and the key in params.txt
+  std::string value;  // the value's name in --help; "" for a flag that takes no value
+  std::string help;   // one line, with the range
+  bool replay;        // codi replay takes it as well
+  // The value as params.txt holds it, and back (throws InputError "expected ...").
+  std::function<std::string(const EvolutionParams&)> format;
+  std::function<void(EvolutionParams&, const std::string&)> parse;
+  bool quoted = false;  // params.txt holds the value in quotes (a path)
+};
+
+// The table, in params.txt order.
+const std::vector<ParamOption>& ParamOptions();
+
+// params.txt: "codi-evolve 1", then one "key value" line per option (strings quoted).
+std::string FormatParams(const EvolutionParams& p);
+// Throws InputError "NAME:LINE: ..." for a missing header, an unknown, repeated or missing
+// key, a bad value, or parameters that do not fit together (CheckParams).
+EvolutionParams ParseParams(const std::string& text, const std::string& name);
+
+}  // namespace codi
+
+#endif  // CODI_HOST_EVOLVE_OPTIONS_H_

@@ -94,7 +94,8 @@ Genome Evolution::Mutated(Genome g, SplitMix64& rng) const {
   return g;
 }
 
-const GenerationLog& Evolution::Step(double elapsed_before) {
+const GenerationLog& Evolution::Step() {
+  const double elapsed_before = state_.log.empty() ? 0 : state_.log.back().elapsed;
   const auto t0 = std::chrono::steady_clock::now();
   const int pop = params_.population, trials = params_.trials;
   const std::vector<Genome>& population = state_.population;

@@ -36,7 +36,7 @@ class Evolution {
   // Generation 0: seeded random genomes.
   void Start();
   // Evaluates the current population, logs it, keeps the best and breeds the next one.
-  const GenerationLog& Step(double elapsed_before);
+  const GenerationLog& Step();
   bool Done() const;
 
   int generation() const { return state_.generation; }  // the next to evaluate

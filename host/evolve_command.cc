@@ -147,8 +147,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
             << (resume ? ", resumed at generation " + std::to_string(ev.generation()) : "")
             << (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") << "\n";
   while (!ev.Done()) {
-    const double before = ev.log().empty() ? 0 : ev.log().back().elapsed;
-    ev.Step(before);
+    ev.Step();
     WriteFileAtomic(dir + "/log.csv", Csv(ev.log()));
     WriteFileAtomic(dir + "/log.json", Json(ev.log()));
     WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));

@@ -1,11 +1,18 @@
 // The codi program as a user runs it: exit codes, one-line errors, no partial output files.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -318,6 +325,192 @@ TEST(Cli, EvolveAndReplayRejectBadInput) {
     EXPECT_EQ(Lines(r.err).size(), 1u) << r.err;
   }
   EXPECT_FALSE(Exists(TempDir() + "/never"));
+}
+
+// Each of these inputs once hung, crashed or was accepted with a wrong result.
+TEST(Cli, BinaryWorldAndCheckpointInputsFailCleanly) {
+  const std::string dir = TempDir() + "/bad-inputs";
+  std::filesystem::create_directories(dir);
+  // A NUL byte made the genome tokenizer loop for ever (timeout ends it if it ever does again).
+  std::ofstream(dir + "/nul.genome") << std::string(
+      "codi-genome 1\nsize 1 1 1\n0\0"
+      "0\n",
+      27);
+  ExpectOneLineError(RunCodi("run --genome " + dir + "/nul.genome"), "control byte 0x00");
+  const std::string head = "codi-world 1\nsize 1000 1000\n";
+  const std::pair<std::string, std::string> worlds[] = {
+      {head + "start 500 125 1e308\n", "w.world:3: expected a number for heading_deg"},
+      {head + "start 0x1f4 125 0\n", "found '0x1f4'"},
+      {head + "centre 5 5\ncentre 6 6\nstart 500 125 0\n", "w.world:4: 'centre' given twice"},
+      {"codi-world 1\nsize 100000 100000\n", "100..20000 mm"},
+  };
+  for (const auto& [text, message] : worlds) {
+    Write(dir + "/w.world", text);
+    ExpectOneLineError(RunCodi("drive --world " + dir + "/w.world --speeds 1 1"), message);
+    Result ev = RunCodi("evolve --world " + dir + "/w.world --out " + dir + "/never");
+    EXPECT_EQ(ev.status, 1) << ev.err;
+    EXPECT_NE(ev.err.find(message), std::string::npos) << ev.err;
+  }
+  EXPECT_FALSE(Exists(dir + "/never"));
+  // 4096 walls, the most a world may have, load at once; one more is an error.
+  std::string many = "codi-world 1\nsize 20000 20000\nstart 18000 10000 0\n";
+  for (int i = 0; i < 4096; ++i) {
+    many +=
+        "wall " + std::to_string(100 + i * 4) + " 100 " + std::to_string(100 + i * 4) + " 19900\n";
+  }
+  Write(dir + "/many.world", many);
+  EXPECT_EQ(RunCodi("drive --world " + dir + "/many.world --speeds 1 1 --steps 1").status, 0);
+  Write(dir + "/many.world", many + "wall 1 1 2 2\n");
+  ExpectOneLineError(RunCodi("drive --world " + dir + "/many.world --speeds 1 1"),
+                     "at most 4096 walls and boxes");
+  // A checkpoint at generation 0 that claims a full lap made --resume read an empty log.
+  const std::string run = dir + "/run";
+  ASSERT_EQ(RunCodi("evolve --world " + kWorld +
+                    " --population 4 --generations 1 --max-samples 50 "
+                    "--out " +
+                    run)
+                .status,
+            0);
+  std::string cp = Slurp(run + "/checkpoint");
+  Write(run + "/checkpoint", "codi-checkpoint 1\ngeneration 0\nbest-fitness 1\nbest none\n" +
+                                 cp.substr(cp.find("genome ")));
+  Result bad = RunCodi("evolve --resume " + run);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("checkpoint:3: the best fitness 1 is not the log's best so far -1"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(Lines(bad.err).size(), 1u) << bad.err;
+}
+
+// Runs codi in folder cwd (shell words in args are the caller's to quote).
+Result RunCodiIn(const std::string& cwd, const std::string& args) {
+  return RunCodi("--help >/dev/null; cd '" + cwd + "' && " + std::string(CODI_BIN) + " " + args);
+}
+
+TEST(Cli, RunsInFoldersWithSpacesResumeFromAnywhereAndWithoutACheckpoint) {
+  const std::string base = TempDir() + "/a folder";
+  std::filesystem::create_directories(base + "/worlds here");
+  std::filesystem::copy_file(kWorld, base + "/worlds here/my world.world",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string common = "--population 6 --max-samples 200 --seed 3";
+  Result first = RunCodiIn(base, "evolve --world 'worlds here/my world.world' " + common +
+                                     " --generations 2 --out 'run one'");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(
+      Slurp(base + "/run one/params.txt").find("world \"" + base + "/worlds here/my world.world\""),
+      std::string::npos);
+  // Resumed from another folder, the run finds its world.
+  Result more = RunCodiIn("/", "evolve --resume '" + base + "/run one' --generations 3");
+  ASSERT_EQ(more.status, 0) << more.err;
+  Result straight = RunCodiIn(base, "evolve --world 'worlds here/my world.world' " + common +
+                                        " --generations 3 --out straight");
+  ASSERT_EQ(straight.status, 0) << straight.err;
+  EXPECT_EQ(LogResults(Slurp(base + "/run one/log.csv")),
+            LogResults(Slurp(base + "/straight/log.csv")));
+  // A run killed before its first checkpoint holds only params.txt: it resumes from the start,
+  // and the unfinished files a killed writer left are removed.
+  const std::string bare = base + "/bare";
+  std::filesystem::create_directories(bare);
+  std::filesystem::copy_file(base + "/straight/params.txt", bare + "/params.txt");
+  Write(bare + "/checkpoint.tmp.999999", "codi-check");
+  Result resumed = RunCodi("evolve --resume '" + bare + "'");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("removed 1 unfinished file"), std::string::npos) << resumed.err;
+  EXPECT_FALSE(Exists(bare + "/checkpoint.tmp.999999"));
+  EXPECT_EQ(LogResults(Slurp(bare + "/log.csv")), LogResults(Slurp(base + "/straight/log.csv")));
+  EXPECT_EQ(Slurp(bare + "/best.genome"), Slurp(base + "/straight/best.genome"));
+}
+
+TEST(Cli, ReplayOfANoisyRunGivesTheLoggedFitness) {
+  const std::string run = TempDir() + "/noisy";
+  Result ev = RunCodi("evolve --world " + kWorld +
+                      " --population 8 --generations 3 --trials 3 "
+                      "--noise on --max-samples 400 --seed 11 --out " +
+                      run);
+  ASSERT_EQ(ev.status, 0) << ev.err;
+  const std::vector<std::string> log = Lines(Slurp(run + "/log.csv"));
+  const std::string last = log.back();
+  // best_so_far, the fifth column.
+  std::size_t at = 0;
+  for (int k = 0; k < 4; ++k) at = last.find(',', at) + 1;
+  const std::string best = last.substr(at, last.find(',', at) - at);
+  ASSERT_NE(best, "0.000000");  // the robots move: the comparison means something
+  Result rep = RunCodi("replay --params " + run + "/params.txt --genome " + run +
+                       "/best.genome --trial 2 --out " + run + "/replay");
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  EXPECT_NE(rep.out.find("trial 2: fitness "), std::string::npos) << rep.out;
+  EXPECT_NE(rep.out.find("mean fitness " + best + "\n"), std::string::npos)
+      << rep.out << "logged " << best;
+  // Without the run's noise the replay is another episode.
+  Result quiet = RunCodi("replay --params " + run + "/params.txt --genome " + run +
+                         "/best.genome --noise off --out " + run + "/replay");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_NE(quiet.out.substr(quiet.out.find("trials:")), rep.out.substr(rep.out.find("trials:")));
+  ExpectOneLineError(
+      RunCodi("replay --params " + run + "/params.txt --genome " + run + "/best.genome --trial 3"),
+      "--trial: expected an integer 0..2");
+}
+
+// SIGKILL at random moments (seeded), then resume, until the run is done: the results are
+// those of a run never interrupted. The checkpoint of 1000 genomes is large, so that some kills
+// land during a write.
+TEST(Cli, KilledRunsResumeToTheSameResults) {
+  const std::string dir = TempDir() + "/killed", straight = TempDir() + "/unkilled";
+  const std::string opts = "--world " + kWorld +
+                           " --population 1000 --generations 30 --max-samples 60 --settle 1 "
+                           "--seed 4 --threads 1 --keep-going";
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(RunCodi("evolve " + opts + " --out " + straight).status, 0);
+  // Kills come within a sixth of a whole run's time, so that each session gets some way.
+  const int span = static_cast<int>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0)
+          .count() /
+      6);
+  std::mt19937 rng(12345);
+  int kills = 0, mid_write = 0;
+  bool done = false;
+  for (int attempt = 0; attempt < 60 && !done; ++attempt) {
+    const bool fresh = !Exists(dir + "/params.txt");
+    std::vector<std::string> argv = {CODI_BIN, "evolve"};
+    std::istringstream words(fresh ? opts + " --out " + dir : "--resume " + dir);
+    for (std::string w; words >> w;) argv.push_back(w);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      std::freopen("/dev/null", "w", stderr);
+      std::freopen("/dev/null", "w", stdout);
+      std::vector<char*> args;
+      for (std::string& a : argv) args.push_back(a.data());
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(
+        std::uniform_int_distribution<int>(1000, attempt < 40 ? span : 100 * span)(rng)));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) {
+      ASSERT_EQ(WEXITSTATUS(status), 0);
+      done = true;
+    } else {
+      ++kills;
+      for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().filename().string().find(".tmp.") != std::string::npos) {
+          ++mid_write;
+          break;
+        }
+      }
+    }
+  }
+  ASSERT_TRUE(done) << "the run never finished";
+  EXPECT_GE(kills, 5);
+  std::cerr << kills << " kills, " << mid_write << " during a write\n";
+  EXPECT_EQ(LogResults(Slurp(dir + "/log.csv")), LogResults(Slurp(straight + "/log.csv")));
+  EXPECT_EQ(Slurp(dir + "/best.genome"), Slurp(straight + "/best.genome"));
+  EXPECT_EQ(
+      Slurp(dir + "/checkpoint").substr(Slurp(dir + "/checkpoint").find("genome ")),
+      Slurp(straight + "/checkpoint").substr(Slurp(straight + "/checkpoint").find("genome ")));
 }
 
 }  // namespace

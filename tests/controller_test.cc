@@ -236,14 +236,14 @@ std::string Results(const Evolution& ev) {
 std::string RunAll(const EvolutionParams& p) {
   Evolution ev(p);
   ev.Start();
-  while (!ev.Done()) ev.Step(0);
+  while (!ev.Done()) ev.Step();
   return Results(ev);
 }
 
 TEST(Evolution, SameSeedSameRunDifferentSeedDifferentRun) {
   Evolution ev(Small("packed"));
   ev.Start();
-  while (!ev.Done()) ev.Step(0);
+  while (!ev.Done()) ev.Step();
   EXPECT_GT(ev.best_fitness(), 0.01);  // the robots do move: the comparisons below mean something
   const std::string a = Results(ev);
   EXPECT_EQ(RunAll(Small("packed")), a);
@@ -263,7 +263,7 @@ TEST(Evolution, EveryEngineGivesTheSameRun) {
   p.trials = 2;
   Evolution ev(p);
   ev.Start();
-  while (!ev.Done()) ev.Step(0);
+  while (!ev.Done()) ev.Step();
   EXPECT_GT(ev.best_fitness(), 0.01);
   const std::string packed = Results(ev);
   p.engine = "reference";
@@ -277,13 +277,13 @@ TEST(Evolution, ResumeEqualsAnUninterruptedRun) {
   const std::string straight = RunAll(p);
   Evolution first(p);
   first.Start();
-  first.Step(0);
-  first.Step(0);
+  first.Step();
+  first.Step();
   const std::string cp = first.Checkpoint();
   Evolution second(p);
   second.Restore(cp, "checkpoint");
   EXPECT_EQ(second.generation(), 2);
-  while (!second.Done()) second.Step(0);
+  while (!second.Done()) second.Step();
   EXPECT_EQ(Results(second), straight);
   EXPECT_THROW(second.Restore("codi-checkpoint 1\ngeneration 3\n", "cp"), std::invalid_argument);
   EXPECT_THROW(second.Restore("nonsense\n", "cp"), std::invalid_argument);

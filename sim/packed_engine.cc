@@ -103,6 +103,7 @@ class PackedEngine : public Engine {
   std::string name() const override { return "packed"; }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
+  int block_lanes() const { return 64 * words_; }
 
   void Load(const Genome& genome) override {
     CheckGenome(genome);
@@ -419,6 +420,11 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
 std::string PackedIsaOf(const Engine& engine) {
   const auto* p = dynamic_cast<const PackedEngine*>(&engine);
   return p ? p->isa() : std::string();
+}
+
+int PackedBlockLanes(const Engine& engine) {
+  const auto* p = dynamic_cast<const PackedEngine*>(&engine);
+  return p ? p->block_lanes() : 0;
 }
 
 }  // namespace codi

@@ -2,6 +2,7 @@
 // after every step; a failure names the first differing cell.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -53,19 +54,23 @@ TEST_P(LockstepTest, ReferenceAndVerilatorAgreeOnEveryStep) {
   }
 }
 
+// Every size the build made a model of (CODI_VERILATOR_SIZES): small ones with every dendrite
+// mode and several thresholds, large ones (over 4096 cells) with two cases of fewer steps.
 std::vector<Case> Cases() {
   std::vector<Case> out;
-  const Size small[] = {{1, 1, 1}, {5, 5, 5}, {7, 3, 5}, {8, 8, 8}};
   std::uint64_t seed = 1;
-  for (const Size& s : small) {
+  for (const Size& s : VerilatorSizes()) {
+    if (s.cells() > 4096) {
+      out.push_back({s, Dendrite::kXor, 2, seed++, 12});
+      out.push_back({s, Dendrite::kOr, 0, seed++, 12});
+      continue;
+    }
     for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
       for (int t : {0, 2, 6}) {
         for (int rep = 0; rep < 2; ++rep) out.push_back({s, d, t, seed++, 60});
       }
     }
   }
-  out.push_back({{24, 24, 24}, Dendrite::kXor, 2, seed++, 12});
-  out.push_back({{24, 24, 24}, Dendrite::kOr, 0, seed++, 12});
   return out;
 }
 
@@ -88,6 +93,44 @@ TEST(VerilatorEngine, UnbuiltSizeIsRejectedWithTheSizesBuilt) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("no model of size 6x6x6"), std::string::npos) << msg;
     for (const Size& s : VerilatorSizes()) EXPECT_NE(msg.find(s.str()), std::string::npos) << msg;
+  }
+}
+
+// Threads of this process, from /proc.
+int ThreadCount() {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/task"))
+    n += !e.path().empty();
+  return n;
+}
+
+TEST(VerilatorEngine, ABatchStartsNoThreads) {
+  // A model's context left at its default starts (cores - 1) idle worker threads: 64 lanes on
+  // a 2-core machine made 64 threads, 4096 x 8 lanes exhausted the process table.
+  MachineParams p;
+  p.size = VerilatorSizes().front();
+  EngineOptions o;
+  o.lanes = 64;
+  const int before = ThreadCount();
+  auto e = MakeEngine("verilator", p, o);
+  e->Load(RandomGenome(p.size, 3, 0.2));
+  e->Grow();
+  EXPECT_EQ(ThreadCount(), before);
+}
+
+TEST(SingleMachineEngine, PerLaneCallsTakeExactlyOneLane) {
+  MachineParams p;
+  p.size = {3, 3, 3};
+  for (const char* name : {"reference", "verilator"}) {
+    if (std::string(name) == "verilator") p.size = VerilatorSizes().front();
+    auto e = MakeEngine(name, p);
+    EXPECT_EQ(e->lanes(), 1);
+    const Genome g = RandomGenome(p.size, 1, 0.2);
+    EXPECT_THROW(e->LoadLanes({g, g}), std::invalid_argument) << name;
+    EXPECT_THROW(e->SignalLanes(LaneInject(2), 1), std::invalid_argument) << name;
+    EXPECT_THROW(e->LaneCell(1, 0), std::out_of_range) << name;
+    e->LoadLanes({g});
+    EXPECT_EQ(e->LaneCell(0, 0), e->Cell(0));
   }
 }
 

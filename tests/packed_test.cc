@@ -143,6 +143,31 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
 
+// The 512-lane block is the only one whose kernel uses 512-bit vectors: against the reference
+// in every lane, on one thread, and with two threads sharing its rows, both dendrite modes.
+TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
+  MachineParams p;
+  p.size = {5, 5, 5};
+  EngineOptions o;
+  o.lanes = 512;
+  o.threads = 1;
+  EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 512);
+  p.size = {11, 11, 11};  // the smallest cube whose step is long enough to share its rows
+  o.threads = 2;
+  EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 512);
+  EXPECT_EQ(PackedBlockLanes(*MakeEngine("reference", p)), 0);
+  std::uint64_t seed = 600;
+  for (const std::string& isa : PackedIsas()) {
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      RunLockstep({isa, 512, 1, {5, 5, 5}, d, d == Dendrite::kXor ? 2 : 1, seed++, 24},
+                  "reference");
+      if (isa == PackedIsas().front()) {
+        RunLockstep({isa, 512, 2, {11, 11, 11}, d, 2, seed++, 6}, "reference");
+      }
+    }
+  }
+}
+
 TEST(PackedEngine, AgreesWithVerilatorAt5x5x5And24x24x24) {
   const std::string isa = PackedIsas().front();
   RunLockstep({isa, 4, 2, {5, 5, 5}, Dendrite::kXor, 2, 77, 40}, "verilator");

@@ -12,9 +12,24 @@ endif()
 option(CODI_WERROR "Treat compiler warnings in the project's own code as errors" OFF)
 option(CODI_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(CODI_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(CODI_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+set(CODI_SANITIZE "" CACHE STRING
+    "Sanitizers for the whole build: empty, 'address,undefined' or 'thread' (clang or gcc)")
 # Grid sizes for which a Verilator model of the RTL is built (XxYxZ).
 set(CODI_VERILATOR_SIZES "1x1x1;5x5x5;7x3x5;8x8x8;24x24x24" CACHE STRING
     "Sizes of the Verilator models to build")
+
+if(CODI_SANITIZE)
+  add_compile_options(-fsanitize=${CODI_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CODI_SANITIZE})
+endif()
+if(CODI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CODI_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Coverage for libFuzzer in every library; each harness links the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(CodiWarnings)

@@ -27,6 +27,7 @@ Args::Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& s
         throw UsageError("option '" + w + "' needs " + std::to_string(it->second) +
                          (it->second == 1 ? " value" : " values"));
       }
+      if (words[i + 1].empty()) throw UsageError("option '" + w + "' needs a value, found ''");
       vals.push_back(words[++i]);
     }
   }

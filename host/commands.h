@@ -16,6 +16,15 @@ int DriveCommand(const std::vector<std::string>& args);
 int EvolveCommand(const std::vector<std::string>& args);
 int ReplayCommand(const std::vector<std::string>& args);
 
+// Each command's command line checked as the command checks it, without reading a file or
+// running anything: throws UsageError (or InputError) exactly where the command would.
+void CheckRunCommandLine(const std::vector<std::string>& args);
+void CheckRandomGenomeCommandLine(const std::vector<std::string>& args);
+void CheckSenseCommandLine(const std::vector<std::string>& args);
+void CheckDriveCommandLine(const std::vector<std::string>& args);
+void CheckEvolveCommandLine(const std::vector<std::string>& args);
+void CheckReplayCommandLine(const std::vector<std::string>& args);
+
 }  // namespace codi
 
 #endif  // CODI_HOST_COMMANDS_H_

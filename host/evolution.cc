@@ -45,7 +45,10 @@ robot::Pose TrialStart(const robot::World& world, std::uint64_t seed, int trial)
   SplitMix64 rng(StreamSeed(seed, kTrial, static_cast<std::uint64_t>(trial)));
   for (int attempt = 0; attempt < 100; ++attempt) {
     robot::Pose p = start;
-    p.p += robot::Vec2(40 * rng.uniform() - 20, 40 * rng.uniform() - 20);
+    // One draw per statement: the order of a call's arguments is up to the compiler.
+    const double dx = 40 * rng.uniform() - 20;
+    const double dy = 40 * rng.uniform() - 20;
+    p.p += robot::Vec2(dx, dy);
     p.heading += (30 * rng.uniform() - 15) * M_PI / 180;
     if (world.Clearance(p.p) > robot::kBodyRadius + 5) return p;
   }

@@ -94,21 +94,25 @@ void Progress(const Evolution& ev, bool tty) {
   }
 }
 
-}  // namespace
+struct EvolveOptions {
+  bool help = false;
+  bool resume = false;
+  std::string dir;
+  EvolutionParams params;  // from the flags; on --resume, from DIR/params.txt when run
+};
 
-int EvolveCommand(const std::vector<std::string>& words) {
+// The command line alone, without reading any file.
+EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out) {
   std::vector<FlagSpec> flags = ParamFlags(false);
   flags.push_back({"out", 1});
   flags.push_back({"resume", 1});
   Args args(words, flags);
-  if (args.help()) {
-    std::cout << EvolveHelp();
-    return 0;
-  }
-  EvolutionParams p;
-  std::string dir = args.get("out", "out/evolve");
-  const bool resume = args.has("resume");
-  if (resume) {
+  EvolveOptions o;
+  o.help = args.help();
+  if (o.help) return o;
+  o.resume = args.has("resume");
+  o.dir = o.resume ? args.get("resume", "") : args.get("out", "out/evolve");
+  if (o.resume) {
     for (const FlagSpec& f : flags) {
       if (f.name != "resume" && f.name != "generations" && args.has(f.name)) {
         throw UsageError("--" + f.name +
@@ -116,11 +120,31 @@ int EvolveCommand(const std::vector<std::string>& words) {
                          "params.txt)");
       }
     }
-    dir = args.get("resume", "");
-    p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
   }
-  ApplyParamFlags(args, false, &p);
-  if (!resume) {
+  ApplyParamFlags(args, false, &o.params);
+  if (!o.resume) CheckParams(o.params);
+  if (args_out) *args_out = args;
+  return o;
+}
+
+}  // namespace
+
+void CheckEvolveCommandLine(const std::vector<std::string>& words) { ParseEvolve(words, nullptr); }
+
+int EvolveCommand(const std::vector<std::string>& words) {
+  Args args({}, {});
+  EvolveOptions o = ParseEvolve(words, &args);
+  if (o.help) {
+    std::cout << EvolveHelp();
+    return 0;
+  }
+  const bool resume = o.resume;
+  const std::string dir = o.dir;
+  EvolutionParams p = o.params;
+  if (resume) {
+    p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
+    ApplyParamFlags(args, false, &p);  // --generations
+  } else {
     p.world = std::filesystem::absolute(p.world).lexically_normal().string();
     if (std::filesystem::exists(dir + "/checkpoint")) {
       throw UsageError(dir + " already holds a run (use --resume " + dir +

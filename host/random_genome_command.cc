@@ -22,25 +22,47 @@ the same genome.
   --neuron-density P    probability that a cell is a neuron seed, 0..1 (default 0.05)
   --out FILE            output file, written atomically (default: standard output)
 )";
-}  // namespace
 
-int RandomGenomeCommand(const std::vector<std::string>& words) {
+struct RandomGenomeOptions {
+  bool help = false;
+  Size size;
+  std::uint64_t seed = 0;
+  double density = 0.05;
+  std::string out;
+};
+
+RandomGenomeOptions ParseRandomGenome(const std::vector<std::string>& words) {
   Args args(words, {{"size", 3}, {"seed", 1}, {"neuron-density", 1}, {"out", 1}});
-  if (args.help()) {
-    std::cout << kHelp;
-    return 0;
-  }
+  RandomGenomeOptions o;
+  o.help = args.help();
+  if (o.help) return o;
   args.require("size");
   args.require("seed");
   const auto& dims = args.all("size");
-  Size size{static_cast<int>(args.integer("size", dims[0], 1, kMaxDim)),
-            static_cast<int>(args.integer("size", dims[1], 1, kMaxDim)),
-            static_cast<int>(args.integer("size", dims[2], 1, kMaxDim))};
-  const std::uint64_t seed = args.seed("seed", args.get("seed", ""));
-  const double density = args.real("neuron-density", args.get("neuron-density", "0.05"), 0, 1);
-  const std::string text = FormatGenome(RandomGenome(size, seed, density));
-  if (args.has("out")) {
-    WriteFileAtomic(args.get("out", ""), text);
+  o.size = Size{static_cast<int>(args.integer("size", dims[0], 1, kMaxDim)),
+                static_cast<int>(args.integer("size", dims[1], 1, kMaxDim)),
+                static_cast<int>(args.integer("size", dims[2], 1, kMaxDim))};
+  o.seed = args.seed("seed", args.get("seed", ""));
+  o.density = args.real("neuron-density", args.get("neuron-density", "0.05"), 0, 1);
+  o.out = args.get("out", "");
+  return o;
+}
+
+}  // namespace
+
+void CheckRandomGenomeCommandLine(const std::vector<std::string>& words) {
+  ParseRandomGenome(words);
+}
+
+int RandomGenomeCommand(const std::vector<std::string>& words) {
+  const RandomGenomeOptions o = ParseRandomGenome(words);
+  if (o.help) {
+    std::cout << kHelp;
+    return 0;
+  }
+  const std::string text = FormatGenome(RandomGenome(o.size, o.seed, o.density));
+  if (!o.out.empty()) {
+    WriteFileAtomic(o.out, text);
   } else {
     std::cout << text;
   }

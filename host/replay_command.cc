@@ -44,28 +44,51 @@ std::string ReplayHelp() {
          HelpLine("--out DIR", "where the pictures go (default out/replay)");
 }
 
-}  // namespace
+struct ReplayOptions {
+  bool help = false;
+  std::string genome, params_file, dir;
+  long trial = 0;
+};
 
-int ReplayCommand(const std::vector<std::string>& words) {
+// The command line alone, without reading any file.
+ReplayOptions ParseReplay(const std::vector<std::string>& words, Args* args_out) {
   std::vector<FlagSpec> flags = ParamFlags(true);
   for (const char* f : {"genome", "params", "trial", "out"}) flags.push_back({f, 1});
   Args args(words, flags);
-  if (args.help()) {
+  ReplayOptions o;
+  o.help = args.help();
+  if (o.help) return o;
+  args.require("genome");
+  EvolutionParams defaults;
+  ApplyParamFlags(args, true, &defaults);  // each value in its range
+  o.genome = args.get("genome", "");
+  o.params_file = args.get("params", "");
+  o.trial = args.integer("trial", args.get("trial", "0"), 0, 63);
+  o.dir = args.get("out", "out/replay");
+  if (args_out) *args_out = args;
+  return o;
+}
+
+}  // namespace
+
+void CheckReplayCommandLine(const std::vector<std::string>& words) { ParseReplay(words, nullptr); }
+
+int ReplayCommand(const std::vector<std::string>& words) {
+  Args args({}, {});
+  const ReplayOptions o = ParseReplay(words, &args);
+  if (o.help) {
     std::cout << ReplayHelp();
     return 0;
   }
-  args.require("genome");
   EvolutionParams p;
-  if (args.has("params")) {
-    p = ParseParams(ReadTextFile(args.get("params", "")), args.get("params", ""));
-  }
+  if (!o.params_file.empty()) p = ParseParams(ReadTextFile(o.params_file), o.params_file);
   ApplyParamFlags(args, true, &p);
   CheckParams(p);
   const int trial =
       static_cast<int>(args.integer("trial", args.get("trial", "0"), 0, p.trials - 1));
-  const std::string dir = args.get("out", "out/replay");
+  const std::string dir = o.dir;
 
-  const std::string genome_path = args.get("genome", "");
+  const std::string genome_path = o.genome;
   const Genome genome = ReadGenomeFile(genome_path);
   if (genome.size != kControllerSize) {
     throw InputError(genome_path + ": the controller is " + kControllerSize.str() +
@@ -76,9 +99,9 @@ int ReplayCommand(const std::vector<std::string>& words) {
   m.size = kControllerSize;
   m.threshold = p.threshold;
   m.dendrite = p.dendrite;
-  EngineOptions o;
-  o.lanes = p.trials;
-  auto engine = MakeEngine(p.engine, m, o);
+  EngineOptions lanes_of_trials;
+  lanes_of_trials.lanes = p.trials;
+  auto engine = MakeEngine(p.engine, m, lanes_of_trials);
   // Lane 0 runs the trial drawn; the others follow in trial order.
   const std::vector<LaneStart> trial_starts = TrialStarts(world, p.seed, p.trials);
   std::vector<int> order{trial};

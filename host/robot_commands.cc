@@ -47,24 +47,73 @@ have made the body touch a wall; the robot stays where it was and the run stops.
   --svg OUT.svg         draw the world and the trajectory, written atomically
 )";
 
-}  // namespace
+struct SenseOptions {
+  bool help = false;
+  std::string world;
+  robot::Pose pose;
+  bool noisy = false;
+  std::uint64_t seed = 1;
+};
 
-int SenseCommand(const std::vector<std::string>& words) {
+SenseOptions ParseSense(const std::vector<std::string>& words) {
   Args args(words, {{"world", 1}, {"pose", 3}, {"noise", 1}, {"seed", 1}});
-  if (args.help()) {
-    std::cout << kSenseHelp;
-    return 0;
-  }
+  SenseOptions o;
+  o.help = args.help();
+  if (o.help) return o;
   args.require("world");
   args.require("pose");
   const auto& pose_text = args.all("pose");
-  robot::Pose pose;
-  pose.p = robot::Vec2(args.real("pose", pose_text[0], -1e6, 1e6),
-                       args.real("pose", pose_text[1], -1e6, 1e6));
-  pose.heading = args.real("pose", pose_text[2], -1e6, 1e6) * M_PI / 180;
-  const bool noisy = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
-  SplitMix64 rng(args.seed("seed", args.get("seed", "1")));
-  const robot::World world = robot::ReadWorldFile(args.get("world", ""));
+  o.pose.p = robot::Vec2(args.real("pose", pose_text[0], -1e6, 1e6),
+                         args.real("pose", pose_text[1], -1e6, 1e6));
+  o.pose.heading = args.real("pose", pose_text[2], -360, 360) * M_PI / 180;
+  o.noisy = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
+  o.seed = args.seed("seed", args.get("seed", "1"));
+  o.world = args.get("world", "");
+  return o;
+}
+
+struct DriveOptions {
+  bool help = false;
+  std::string world, svg;
+  int left = 0, right = 0;
+  long steps = 100;
+  bool noisy = false;
+  std::uint64_t seed = 1;
+};
+
+DriveOptions ParseDrive(const std::vector<std::string>& words) {
+  Args args(words,
+            {{"world", 1}, {"speeds", 2}, {"steps", 1}, {"noise", 1}, {"seed", 1}, {"svg", 1}});
+  DriveOptions o;
+  o.help = args.help();
+  if (o.help) return o;
+  args.require("world");
+  args.require("speeds");
+  o.left = static_cast<int>(args.integer("speeds", args.all("speeds")[0], -10, 10));
+  o.right = static_cast<int>(args.integer("speeds", args.all("speeds")[1], -10, 10));
+  o.steps = args.integer("steps", args.get("steps", "100"), 0, 10000000);
+  o.noisy = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
+  o.seed = args.seed("seed", args.get("seed", "1"));
+  o.world = args.get("world", "");
+  o.svg = args.get("svg", "");
+  return o;
+}
+
+}  // namespace
+
+void CheckSenseCommandLine(const std::vector<std::string>& words) { ParseSense(words); }
+void CheckDriveCommandLine(const std::vector<std::string>& words) { ParseDrive(words); }
+
+int SenseCommand(const std::vector<std::string>& words) {
+  const SenseOptions o = ParseSense(words);
+  if (o.help) {
+    std::cout << kSenseHelp;
+    return 0;
+  }
+  const robot::Pose pose = o.pose;
+  const bool noisy = o.noisy;
+  SplitMix64 rng(o.seed);
+  const robot::World world = robot::ReadWorldFile(o.world);
   if (world.Clearance(pose.p) <= robot::kBodyRadius) {
     throw std::runtime_error("--pose: the robot would be inside or against a wall or box");
   }
@@ -78,21 +127,16 @@ int SenseCommand(const std::vector<std::string>& words) {
 }
 
 int DriveCommand(const std::vector<std::string>& words) {
-  Args args(words,
-            {{"world", 1}, {"speeds", 2}, {"steps", 1}, {"noise", 1}, {"seed", 1}, {"svg", 1}});
-  if (args.help()) {
+  const DriveOptions o = ParseDrive(words);
+  if (o.help) {
     std::cout << kDriveHelp;
     return 0;
   }
-  args.require("world");
-  args.require("speeds");
-  const int left = static_cast<int>(args.integer("speeds", args.all("speeds")[0], -10, 10));
-  const int right = static_cast<int>(args.integer("speeds", args.all("speeds")[1], -10, 10));
-  const long steps = args.integer("steps", args.get("steps", "100"), 0, 10000000);
-  const bool noisy = args.choice("noise", args.get("noise", "off"), {"on", "off"}) == "on";
-  SplitMix64 rng(args.seed("seed", args.get("seed", "1")));
-  SplitMix64* noise = noisy ? &rng : nullptr;
-  const robot::World world = robot::ReadWorldFile(args.get("world", ""));
+  const int left = o.left, right = o.right;
+  const long steps = o.steps;
+  SplitMix64 rng(o.seed);
+  SplitMix64* noise = o.noisy ? &rng : nullptr;
+  const robot::World world = robot::ReadWorldFile(o.world);
 
   robot::Pose pose = world.start();
   robot::LapFitness fitness(world.centre(), pose.p);
@@ -121,8 +165,7 @@ int DriveCommand(const std::vector<std::string>& words) {
     }
   }
   std::cout << out;
-  if (args.has("svg"))
-    WriteFileAtomic(args.get("svg", ""), robot::TrajectorySvg(world, path, crashed));
+  if (!o.svg.empty()) WriteFileAtomic(o.svg, robot::TrajectorySvg(world, path, crashed));
   return 0;
 }
 

@@ -40,9 +40,16 @@ struct Summary {
   bool grown = false;
   int counts[4] = {0, 0, 0, 0};
 };
-}  // namespace
 
-int RunCommand(const std::vector<std::string>& words) {
+struct RunOptions {
+  bool help = false;
+  std::string engine, genome, inject, dump, vcd;
+  MachineParams params;
+  long grow_steps = -1;  // -1: until nothing changes
+  long signal_steps = 0;
+};
+
+RunOptions ParseRun(const std::vector<std::string>& words) {
   Args args(words, {{"genome", 1},
                     {"engine", 1},
                     {"threshold", 1},
@@ -52,31 +59,50 @@ int RunCommand(const std::vector<std::string>& words) {
                     {"inject", 1},
                     {"dump", 1},
                     {"vcd", 1}});
-  if (args.help()) {
+  RunOptions o;
+  o.help = args.help();
+  if (o.help) return o;
+  args.require("genome");
+  o.engine = args.choice("engine", args.get("engine", "reference"), EngineNames());
+  o.params.threshold =
+      static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
+  o.params.dendrite = DendriteFlag(args, Dendrite::kXor);
+  const std::string grow = args.get("grow", "auto");
+  o.grow_steps = grow == "auto" ? -1 : args.integer("grow", grow, 0, 1000000);
+  o.signal_steps = args.integer("signal", args.get("signal", "0"), 0, 100000000);
+  if (args.has("vcd") && o.engine != "verilator") {
+    throw UsageError("--vcd needs --engine verilator");
+  }
+  o.genome = args.get("genome", "");
+  o.inject = args.get("inject", "");
+  o.dump = args.get("dump", "");
+  o.vcd = args.get("vcd", "");
+  return o;
+}
+
+}  // namespace
+
+void CheckRunCommandLine(const std::vector<std::string>& words) { ParseRun(words); }
+
+int RunCommand(const std::vector<std::string>& words) {
+  const RunOptions o = ParseRun(words);
+  if (o.help) {
     std::cout << kHelp;
     return 0;
   }
-  args.require("genome");
-  const std::string engine_name =
-      args.choice("engine", args.get("engine", "reference"), EngineNames());
-  MachineParams params;
-  params.threshold = static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
-  params.dendrite = DendriteFlag(args, Dendrite::kXor);
-  const std::string grow = args.get("grow", "auto");
-  const long grow_steps = grow == "auto" ? -1 : args.integer("grow", grow, 0, 1000000);
-  const long signal_steps = args.integer("signal", args.get("signal", "0"), 0, 100000000);
-  const bool have_vcd = args.has("vcd");
-  if (have_vcd && engine_name != "verilator") {
-    throw UsageError("--vcd needs --engine verilator");
-  }
+  const std::string engine_name = o.engine;
+  MachineParams params = o.params;
+  const long grow_steps = o.grow_steps;
+  const long signal_steps = o.signal_steps;
+  const bool have_vcd = !o.vcd.empty();
 
-  const std::string genome_path = args.get("genome", "");
+  const std::string genome_path = o.genome;
   const Genome genome = ReadGenomeFile(genome_path);
   params.size = genome.size;
   InjectSchedule schedule;
   schedule.size = genome.size;
-  if (args.has("inject")) {
-    const std::string inject_path = args.get("inject", "");
+  if (!o.inject.empty()) {
+    const std::string inject_path = o.inject;
     schedule = ReadInjectFile(inject_path);
     if (schedule.size != genome.size) {
       throw FormatError(inject_path + ": size " + schedule.size.str() +
@@ -86,7 +112,7 @@ int RunCommand(const std::vector<std::string>& words) {
   }
 
   std::unique_ptr<Engine> engine = MakeEngine(engine_name, params);
-  const std::string vcd_path = args.get("vcd", "");
+  const std::string vcd_path = o.vcd;
   const std::string vcd_tmp = have_vcd ? TempPathFor(vcd_path) : "";
   if (have_vcd) engine->StartTrace(vcd_tmp);
 
@@ -118,8 +144,8 @@ int RunCommand(const std::vector<std::string>& words) {
     throw std::runtime_error(vcd_path + ": cannot write");
   }
   const std::string text = FormatStateDump(dump);
-  if (args.has("dump")) {
-    WriteFileAtomic(args.get("dump", ""), text);
+  if (!o.dump.empty()) {
+    WriteFileAtomic(o.dump, text);
   } else {
     std::cout << text;
   }

@@ -3,7 +3,8 @@
 # builds it in build/. Used by run-example.sh and test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-packages=(g++ cmake make verilator yosys libgtest-dev libbenchmark-dev libeigen3-dev clang-format)
+packages=(g++ cmake make verilator yosys libgtest-dev libbenchmark-dev libeigen3-dev clang-format
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -21,6 +21,12 @@ string(SHA1 rtl_hash "${rtl_hashes}")
 # All models live in one library of generated code, built without the project's warnings.
 add_library(codi_vmodels STATIC)
 set_target_properties(codi_vmodels PROPERTIES COMPILE_WARNING_AS_ERROR OFF)
+# Verilator's trace runtime (verilated_trace_imp.h) stores 64-bit values into its 32-bit
+# trace buffer at 4-byte alignment, on purpose; UndefinedBehaviorSanitizer reports each store.
+# The models and that runtime are built without the alignment check; every other check stays.
+if(CODI_SANITIZE MATCHES "undefined")
+  target_compile_options(codi_vmodels PRIVATE -fno-sanitize=alignment)
+endif()
 set(model_includes "")
 set(model_list "")
 foreach(size ${CODI_VERILATOR_SIZES})

@@ -22,8 +22,11 @@ codi_add_test(packed_test LIBS codi_engine_factory SOURCES packed_test.cc)
 codi_add_test(robot_test LIBS codi_robot SOURCES robot_test.cc)
 codi_add_test(controller_test LIBS codi_host SOURCES controller_test.cc)
 codi_add_test(evolve_files_test LIBS codi_host SOURCES evolve_files_test.cc)
+codi_add_test(golden_test LIBS codi_host SOURCES golden_test.cc)
 codi_add_test(cli_test LIBS codi_format SOURCES cli_test.cc)
 add_dependencies(cli_test codi)
+
+add_subdirectory(fuzz)
 
 add_test(NAME format.clang-format
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)

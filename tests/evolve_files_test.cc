@@ -77,7 +77,8 @@ TEST(Params, MalformedFilesNameTheLineAndKey) {
        "tournament 9 is larger than the population 4"},
       {std::string("codi-evolve 1\nworld a\0b\n", 22), "control byte 0x00"},
   };
-  for (const auto& [text, message] : cases) {
+  for (const auto& c : cases) {
+    const std::string &text = c.first, &message = c.second;
     const std::string err = ErrorOf([&] { ParseParams(text, "params.txt"); });
     EXPECT_NE(err.find(message), std::string::npos) << "got: " << err << "\nwant: " << message;
     EXPECT_EQ(err.find('\n'), std::string::npos) << err;
@@ -126,7 +127,8 @@ TEST(Checkpoint, InconsistentFilesAreRejected) {
       {Replace(g0, "best none", "best 00"), "cp:4: expected 'best none' at generation 0"},
       {g2.substr(0, g2.rfind("genome ")), "expected 4 genomes, found 3"},
   };
-  for (const auto& [text, message] : cases) {
+  for (const auto& c : cases) {
+    const std::string &text = c.first, &message = c.second;
     const std::string err = ErrorOf([&] { ParseCheckpoint(text, "cp", 4); });
     EXPECT_NE(err.find(message), std::string::npos) << "got: " << err << "\nwant: " << message;
   }

@@ -11,6 +11,7 @@
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
 #include "sim/packed_engine.h"
+#include "sim/verilator_engine.h"
 #include "tests/engine_compare.h"
 
 namespace codi {
@@ -168,10 +169,16 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
   }
 }
 
-TEST(PackedEngine, AgreesWithVerilatorAt5x5x5And24x24x24) {
+TEST(PackedEngine, AgreesWithVerilatorAtEverySizeBuilt) {
   const std::string isa = PackedIsas().front();
-  RunLockstep({isa, 4, 2, {5, 5, 5}, Dendrite::kXor, 2, 77, 40}, "verilator");
-  RunLockstep({isa, 2, 1, {24, 24, 24}, Dendrite::kOr, 0, 78, 10}, "verilator");
+  std::uint64_t seed = 77;
+  for (const Size& s : VerilatorSizes()) {
+    const bool large = s.cells() > 4096;
+    RunLockstep({isa, large ? 2 : 4, large ? 1 : 2, s, seed % 2 ? Dendrite::kOr : Dendrite::kXor,
+                 static_cast<int>(seed % 3) * 2, seed, large ? 10 : 40},
+                "verilator");
+    ++seed;
+  }
 }
 
 TEST(PackedEngine, EveryKernelGivesTheSameBits) {

@@ -11,6 +11,7 @@ target_compile_definitions(codi_host PRIVATE
 codi_set_warnings(codi_host)
 
 add_library(codi_cli STATIC
+  analyze_command.cc
   cli.cc
   evolve_command.cc
   replay_command.cc
@@ -18,7 +19,7 @@ add_library(codi_cli STATIC
   random_genome_command.cc
   robot_commands.cc
   run_command.cc)
-target_link_libraries(codi_cli PUBLIC codi_host)
+target_link_libraries(codi_cli PUBLIC codi_host codi_analysis)
 codi_set_warnings(codi_cli)
 
 add_executable(codi main.cc)

@@ -15,6 +15,7 @@ int SenseCommand(const std::vector<std::string>& args);
 int DriveCommand(const std::vector<std::string>& args);
 int EvolveCommand(const std::vector<std::string>& args);
 int ReplayCommand(const std::vector<std::string>& args);
+int AnalyzeCommand(const std::vector<std::string>& args);
 
 // Each command's command line checked as the command checks it, without reading a file or
 // running anything: throws UsageError (or InputError) exactly where the command would.
@@ -24,6 +25,7 @@ void CheckSenseCommandLine(const std::vector<std::string>& args);
 void CheckDriveCommandLine(const std::vector<std::string>& args);
 void CheckEvolveCommandLine(const std::vector<std::string>& args);
 void CheckReplayCommandLine(const std::vector<std::string>& args);
+void CheckAnalyzeCommandLine(const std::vector<std::string>& args);
 
 }  // namespace codi
 

@@ -22,6 +22,7 @@ commands:
   drive           drive the Khepera with fixed motor values, one line per step
   evolve          evolve controllers that drive the Khepera clockwise round a world
   replay          run one controller episode and draw its trajectory and signals
+  analyze         read the network a genome grows into: neurons, links, signs, delays
 
 'codi COMMAND --help' describes a command.
 )";
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     if (cmd == "drive") return codi::DriveCommand(words);
     if (cmd == "evolve") return codi::EvolveCommand(words);
     if (cmd == "replay") return codi::ReplayCommand(words);
+    if (cmd == "analyze") return codi::AnalyzeCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
     return 2;
   } catch (const codi::UsageError& e) {

@@ -23,6 +23,7 @@ codi_add_test(robot_test LIBS codi_robot SOURCES robot_test.cc)
 codi_add_test(controller_test LIBS codi_host SOURCES controller_test.cc)
 codi_add_test(evolve_files_test LIBS codi_host SOURCES evolve_files_test.cc)
 codi_add_test(golden_test LIBS codi_host SOURCES golden_test.cc)
+codi_add_test(network_test LIBS codi_analysis codi_engine_factory SOURCES network_test.cc)
 codi_add_test(cli_test LIBS codi_format SOURCES cli_test.cc)
 add_dependencies(cli_test codi)
 

@@ -35,13 +35,15 @@ const std::vector<Library>& Libraries() {
        {"sim/engine_factory"},
        {"codi_common", "codi_format", "codi_engines", "codi_verilator"}},
       {"codi_robot", {"robot/"}, {"codi_common"}},
+      {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format", "codi_engines"}},
       {"codi_host",
        {"host/checkpoint", "host/controller", "host/evolution", "host/evolve_options"},
-       {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot"}},
+       {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
+        "codi_analysis"}},
       {"codi_cli",
        {"host/"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
-        "codi_host"}},
+        "codi_analysis", "codi_host"}},
   };
   return kLibraries;
 }
@@ -72,7 +74,8 @@ struct Tree {
 Tree ReadTree() {
   Tree tree;
   const fs::path root = CODI_SOURCE_DIR;
-  for (const char* dir : {"common", "format", "sim", "robot", "host", "tests", "bench"}) {
+  for (const char* dir :
+       {"common", "format", "sim", "robot", "analysis", "host", "tests", "bench"}) {
     for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".h" && ext != ".cc") continue;
@@ -182,6 +185,7 @@ TEST(Layout, TheLibraryTableSeesAViolation) {
   EXPECT_EQ(LibraryOf("host/run_command.cc"), "codi_cli");
   EXPECT_EQ(LibraryOf("tests/x.cc"), "");
   const Library& robot = Libraries()[5];
+  EXPECT_EQ(LibraryOf("analysis/network.cc"), "codi_analysis");
   ASSERT_STREQ(robot.name, "codi_robot");
   EXPECT_EQ(std::count_if(robot.uses.begin(), robot.uses.end(),
                           [](const char* u) { return std::string(u) == "codi_engines"; }),

@@ -3,6 +3,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +18,8 @@
 #include "host/cli.h"
 #include "host/commands.h"
 #include "host/controller.h"
+#include "host/evolution.h"
+#include "host/evolve_options.h"
 #include "sim/engine_factory.h"
 
 extern char** environ;
@@ -24,9 +28,9 @@ namespace codi {
 
 namespace {
 
-const char kHelp[] =
-    R"(usage: codi analyze --genome G [--robot] [--threshold T] [--dendrite xor|or]
-                    [--engine E] [--out DIR]
+const char kUsage[] =
+    R"(usage: codi analyze --genome G [--robot [--lesion]] [--params FILE] [--threshold T]
+                    [--dendrite xor|or] [--engine E] [--out DIR] [episode options]
 
 Grows genome G and reads its network from the grown state: every neuron (numbered
 1.. in cell-index order) with its axon and dendrite trees, and every link A -> B: the
@@ -39,8 +43,22 @@ and which sensor), output (which wheel), hidden (on a path of links from an inpu
 to an output) or dummy (on none). Writes DIR/network.json, DIR/network.dot and
 DIR/network.svg (Graphviz: inputs left, outputs right, dummies grey, inhibitory
 links dotted, excitatory solid, delays on the edges) and prints a summary.
+With --lesion it also runs the controller's episode (trial 0 of --params, or the
+options below) once intact and once per neuron with that neuron clamped silent
+(spec section 7), all in one batch, and ranks the neurons by what their loss
+changes: fitness, how far the path strays from the intact one (mean distance over
+the intact episode's samples) and the share of samples whose wheel speeds differ.
+Dummy neurons change nothing. Writes DIR/lesions.csv.
 
 )";
+
+std::string Help() {
+  return kUsage + HelpLine("--genome G", "the genome (codi-genome 1)") +
+         HelpLine("--robot", "roles of a 5x5x5 controller: input, output, hidden, dummy") +
+         HelpLine("--lesion", "with --robot: replay with each neuron clamped in turn") +
+         HelpLine("--params FILE", "an evolve run's params.txt (episode and machine options)") +
+         ParamHelp(true) + HelpLine("--out DIR", "where the files go (default out/analyze)");
+}
 
 struct Role {
   std::string name = "neuron";  // input, output, hidden, dummy, or neuron without --robot
@@ -135,39 +153,100 @@ void RunDot(const std::string& in, const std::string& out) {
 }
 
 struct AnalyzeOptions {
-  bool help = false, robot = false;
-  std::string genome, engine, dir;
-  MachineParams params;
+  bool help = false, robot = false, lesion = false;
+  std::string genome, params_file, dir;
 };
 
-AnalyzeOptions ParseAnalyze(const std::vector<std::string>& words) {
-  Args args(
-      words,
-      {{"genome", 1}, {"robot", 0}, {"threshold", 1}, {"dendrite", 1}, {"engine", 1}, {"out", 1}});
+AnalyzeOptions ParseAnalyze(const std::vector<std::string>& words, Args* args_out) {
+  std::vector<FlagSpec> flags = ParamFlags(true);
+  for (const char* f : {"genome", "params", "out"}) flags.push_back({f, 1});
+  flags.push_back({"robot", 0});
+  flags.push_back({"lesion", 0});
+  Args args(words, flags);
   AnalyzeOptions o;
   o.help = args.help();
   if (o.help) return o;
   args.require("genome");
+  EvolutionParams defaults;
+  ApplyParamFlags(args, true, &defaults);  // each value in its range
   o.robot = args.has("robot");
+  o.lesion = args.has("lesion");
+  if (o.lesion && !o.robot) throw UsageError("--lesion needs --robot");
   o.genome = args.get("genome", "");
-  o.engine = args.choice("engine", args.get("engine", "reference"), EngineNames());
-  o.params.threshold =
-      static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
-  o.params.dendrite = DendriteFlag(args, Dendrite::kXor);
+  o.params_file = args.get("params", "");
   o.dir = args.get("out", "out/analyze");
+  if (args_out) *args_out = args;
   return o;
+}
+
+struct Lesion {
+  int neuron = 0;  // id; 0: intact
+  EpisodeResult result;
+  double distance = 0;  // mean distance from the intact path, mm
+  double wheels = 0;    // share of the intact samples with other wheel speeds
+};
+
+// The episode intact (lane 0) and with each neuron clamped (lane k: neuron k), one batch.
+std::vector<Lesion> Lesions(const Network& net, const Genome& genome, const EvolutionParams& p) {
+  const robot::World world = robot::ReadWorldFile(p.world);
+  const int lanes = 1 + static_cast<int>(net.neurons.size());
+  MachineParams m;
+  m.size = kControllerSize;
+  m.threshold = p.threshold;
+  m.dendrite = p.dendrite;
+  EngineOptions o;
+  o.lanes = lanes;
+  auto engine = MakeEngine(p.engine, m, o);
+  LaneInject clamp(static_cast<std::size_t>(lanes));
+  for (std::size_t k = 0; k < net.neurons.size(); ++k) clamp[k + 1] = {net.neurons[k].cell};
+  std::vector<std::vector<TrackPoint>> tracks;
+  EpisodeExtras extras;
+  extras.clamp = &clamp;
+  extras.tracks = &tracks;
+  const LaneStart start = TrialStarts(world, p.seed, 1)[0];
+  const std::vector<EpisodeResult> results = RunEpisodes(
+      *engine, std::vector<Genome>(static_cast<std::size_t>(lanes), genome), world,
+      std::vector<LaneStart>(static_cast<std::size_t>(lanes), start), p.episode, extras);
+  const std::vector<TrackPoint>& intact = tracks[0];
+  std::vector<Lesion> out;
+  for (int l = 0; l < lanes; ++l) {
+    Lesion les;
+    les.neuron = l;
+    les.result = results[static_cast<std::size_t>(l)];
+    const std::vector<TrackPoint>& t = tracks[static_cast<std::size_t>(l)];
+    double dist = 0;
+    int differ = 0;
+    for (std::size_t i = 0; i < intact.size(); ++i) {
+      // A lane that ended early stays where it stopped, wheels still.
+      const TrackPoint q = i < t.size() ? t[i] : TrackPoint{t.back().pose, {0, 0}};
+      dist += (q.pose.p - intact[i].pose.p).norm();
+      differ += q.speeds != intact[i].speeds;
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(intact.size(), 1));
+    les.distance = dist / n;
+    les.wheels = differ / n;
+    out.push_back(les);
+  }
+  return out;
 }
 
 }  // namespace
 
-void CheckAnalyzeCommandLine(const std::vector<std::string>& words) { ParseAnalyze(words); }
+void CheckAnalyzeCommandLine(const std::vector<std::string>& words) {
+  ParseAnalyze(words, nullptr);
+}
 
 int AnalyzeCommand(const std::vector<std::string>& words) {
-  const AnalyzeOptions o = ParseAnalyze(words);
+  Args args({}, {});
+  const AnalyzeOptions o = ParseAnalyze(words, &args);
   if (o.help) {
-    std::cout << kHelp;
+    std::cout << Help();
     return 0;
   }
+  EvolutionParams ep;
+  if (!o.params_file.empty()) ep = ParseParams(ReadTextFile(o.params_file), o.params_file);
+  ApplyParamFlags(args, true, &ep);
+  CheckParams(ep);
   Genome genome = ReadGenomeFile(o.genome);
   if (o.robot) {
     if (genome.size != kControllerSize) {
@@ -176,9 +255,11 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     }
     genome = ForceIoNeurons(genome);
   }
-  MachineParams p = o.params;
+  MachineParams p;
+  p.threshold = ep.threshold;
+  p.dendrite = ep.dendrite;
   p.size = genome.size;
-  auto engine = MakeEngine(o.engine, p);
+  auto engine = MakeEngine(ep.engine, p);
   engine->Load(genome);
   for (int step = 0; engine->Grow(); ++step) {
     if (step > genome.size.cells()) throw std::logic_error("growth did not complete");
@@ -216,6 +297,32 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     }
   }
   std::printf("network in %s/ (network.json, network.dot, network.svg)\n", o.dir.c_str());
+  if (!o.lesion) return 0;
+
+  std::vector<Lesion> lesions = Lesions(net, genome, ep);
+  const Lesion intact = lesions[0];
+  std::vector<Lesion> ranked(lesions.begin() + 1, lesions.end());
+  std::stable_sort(ranked.begin(), ranked.end(), [&](const Lesion& a, const Lesion& b) {
+    const double da = std::fabs(a.result.fitness - intact.result.fitness);
+    const double db = std::fabs(b.result.fitness - intact.result.fitness);
+    if (da != db) return da > db;
+    if (a.distance != b.distance) return a.distance > b.distance;
+    return a.wheels > b.wheels;
+  });
+  std::string csv = "neuron,role,fitness,end,samples,mean_distance_mm,wheels_differ\n";
+  std::printf("lesions (world %s): intact fitness %.4f, %s after %d samples\n", ep.world.c_str(),
+              intact.result.fitness, EpisodeEndName(intact.result.end), intact.result.samples);
+  std::printf("%6s %-7s %8s %-12s %8s %9s %7s\n", "neuron", "role", "fitness", "end", "samples",
+              "dist_mm", "wheels");
+  for (const Lesion& l : ranked) {
+    const std::string& role = roles[static_cast<std::size_t>(l.neuron - 1)].name;
+    std::printf("%6d %-7s %8.4f %-12s %8d %9.1f %6.1f%%\n", l.neuron, role.c_str(),
+                l.result.fitness, EpisodeEndName(l.result.end), l.result.samples, l.distance,
+                100 * l.wheels);
+    csv += Printf("%d,%s,%.6f,%s,%d,%.3f,%.6f\n", l.neuron, role.c_str(), l.result.fitness,
+                  EpisodeEndName(l.result.end), l.result.samples, l.distance, l.wheels);
+  }
+  WriteFileAtomic(o.dir + "/lesions.csv", csv);
   return 0;
 }
 

@@ -105,6 +105,16 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
                                        const robot::World& world,
                                        const std::vector<LaneStart>& starts,
                                        const EpisodeParams& params, EpisodeObserver* observer) {
+  EpisodeExtras extras;
+  extras.observer = observer;
+  return RunEpisodes(engine, genomes, world, starts, params, extras);
+}
+
+std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
+                                       const robot::World& world,
+                                       const std::vector<LaneStart>& starts,
+                                       const EpisodeParams& params, const EpisodeExtras& extras) {
+  EpisodeObserver* const observer = extras.observer;
   const int lanes = engine.lanes();
   if (static_cast<int>(genomes.size()) != lanes || static_cast<int>(starts.size()) != lanes) {
     throw std::invalid_argument("RunEpisodes: one genome and one start per lane");
@@ -119,6 +129,8 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   for (int step = 0; engine.Grow(); ++step) {
     if (step > kControllerSize.cells()) throw std::logic_error("growth did not complete");
   }
+  if (extras.clamp) engine.SetClampLanes(*extras.clamp);
+  if (extras.tracks) extras.tracks->assign(static_cast<std::size_t>(lanes), {});
 
   const std::size_t n = static_cast<std::size_t>(lanes);
   const std::size_t words = (n + 63) / 64;
@@ -156,7 +168,9 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       for (int slot = 0; slot < 4; ++slot) {
         const int s = ScaleSensor(v[slot]);
         if (l == 0) scaled0[static_cast<std::size_t>(slot)] = s;
-        for (int k : in.region[slot][RegionLevel(s)]) {
+        if (params.coding == InputCoding::kBinary && s <= params.binary_threshold) continue;
+        const int level = params.coding == InputCoding::kBinary ? 1 : RegionLevel(s);
+        for (int k : in.region[slot][level]) {
           plan.masks[static_cast<std::size_t>(k) * words + l / 64] |= std::uint64_t{1} << (l % 64);
         }
       }
@@ -177,6 +191,9 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       if (!active[l]) continue;
       EpisodeResult& r = result[l];
       ++r.samples;
+      if (extras.tracks) {
+        (*extras.tracks)[l].push_back({pose[l], {MotorSpeed(left[l]), MotorSpeed(right[l])}});
+      }
       const bool crashed = robot::Move(world, &pose[l], MotorSpeed(left[l]), MotorSpeed(right[l]),
                                        params.noise ? &noise[l] : nullptr);
       bool done = false;

@@ -39,10 +39,18 @@ int MotorSpeed(CellWord output);
 enum class EpisodeEnd { kCrash, kLap, kSampleLimit };
 const char* EpisodeEndName(EpisodeEnd end);
 
+// How a scaled sensor value s (1 near .. 32 far) becomes inject bits on its input face:
+// kRange, the seed paper's "dividing input range" (spec section 8: the region of level
+// RegionLevel(s)); kBinary, its original model: the face-centre neuron alone, injected only
+// when s exceeds the binary threshold.
+enum class InputCoding { kRange, kBinary };
+
 struct EpisodeParams {
   int settle = 4;           // signaling steps per sensor sample
   int max_samples = 30000;  // samples (robot steps) before the episode ends
   bool noise = false;       // sensor and motor noise
+  InputCoding coding = InputCoding::kRange;
+  int binary_threshold = 16;  // kBinary: inject when s > this
 };
 
 struct LaneStart {
@@ -90,6 +98,20 @@ struct EpisodeTrace : EpisodeObserver {
   void Ended(const robot::Pose& pose) override;
 };
 
+// A lane's robot at one sample: its pose before the move and the wheel speeds chosen.
+struct TrackPoint {
+  robot::Pose pose;
+  std::array<int, 2> speeds{};
+};
+
+// What an episode batch may do besides running: watch lane 0, clamp neurons (lesions), and
+// record every lane's track.
+struct EpisodeExtras {
+  EpisodeObserver* observer = nullptr;  // watches lane 0
+  const LaneInject* clamp = nullptr;    // clamp bits per lane (spec 7), set after growth
+  std::vector<std::vector<TrackPoint>>* tracks = nullptr;  // per lane, one point per sample
+};
+
 // Loads genomes[lane] (with the I/O neurons forced) into the engine's lanes, grows them to
 // completion and runs one episode per lane from starts[lane] in world. Lanes whose episode has
 // ended get no more input and are ignored. observer, when not null, watches lane 0.
@@ -97,6 +119,10 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
                                        const robot::World& world,
                                        const std::vector<LaneStart>& starts,
                                        const EpisodeParams& params, EpisodeObserver* observer);
+std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
+                                       const robot::World& world,
+                                       const std::vector<LaneStart>& starts,
+                                       const EpisodeParams& params, const EpisodeExtras& extras);
 
 }  // namespace codi
 

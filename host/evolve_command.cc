@@ -14,6 +14,7 @@
 #include "host/commands.h"
 #include "host/evolution.h"
 #include "host/evolve_options.h"
+#include "robot/svg.h"
 
 namespace codi {
 
@@ -33,8 +34,8 @@ the mean over the trials. Each generation is evaluated as one batch, one engine 
 per genome and trial. Every random number comes from the seed, so a run is
 reproduced exactly, on any engine; trial t's start pose and noise depend only on
 the seed and t. DIR holds params.txt, a checkpoint from the start, and after every
-generation log.csv, log.json and best.genome (the best so far, I/O neurons forced),
-each written atomically; --resume DIR continues a stopped or killed run with the
+generation log.csv, log.json, fitness.svg (best, mean and spread per generation) and
+best.genome (the best so far, I/O neurons forced), each written atomically; --resume DIR continues a stopped or killed run with the
 same results.
 
 )";
@@ -67,6 +68,19 @@ std::string Json(const std::vector<GenerationLog>& log) {
         i + 1 < log.size() ? "," : "");
   }
   return s + "]\n";
+}
+
+// Best, mean and mean +- spread of the fitness per generation.
+std::string FitnessSvg(const std::vector<GenerationLog>& log) {
+  robot::Series best{"best", {}}, mean{"mean", {}}, hi{"mean + spread", {}},
+      lo{"mean - spread", {}};
+  for (const GenerationLog& e : log) {
+    best.values.push_back(e.best);
+    mean.values.push_back(e.mean);
+    hi.values.push_back(std::min(1.0, e.mean + e.spread));
+    lo.values.push_back(std::max(0.0, e.mean - e.spread));
+  }
+  return robot::LinePlotSvg("fitness per generation (0..1)", {best, mean, hi, lo}, false);
 }
 
 std::string Clock(double seconds) {
@@ -175,6 +189,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
     WriteFileAtomic(dir + "/log.csv", Csv(ev.log()));
     WriteFileAtomic(dir + "/log.json", Json(ev.log()));
     WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));
+    WriteFileAtomic(dir + "/fitness.svg", FitnessSvg(ev.log()));
     WriteFileAtomic(checkpoint, ev.Checkpoint());
     Progress(ev, tty);
   }

@@ -92,6 +92,24 @@ const std::vector<ParamOption>& Table() {
        [](EvolutionParams& p, const std::string& text) {
          p.episode.noise = ToOnOff(text, "noise");
        }},
+      {"input-coding", "C",
+       "range (spec 8: a region per distance) or binary (the face centre, when far)", true,
+       [](const EvolutionParams& p) {
+         return std::string(p.episode.coding == InputCoding::kBinary ? "binary" : "range");
+       },
+       [](EvolutionParams& p, const std::string& text) {
+         p.episode.coding = ToChoice(text, {"range", "binary"}) == "binary" ? InputCoding::kBinary
+                                                                            : InputCoding::kRange;
+       },
+       false, true},
+      [] {
+        ParamOption o =
+            Int("binary-threshold", "S",
+                "binary coding: inject when the scaled value (1 near, 32 far) exceeds S", true, 0,
+                32, [](EvolutionParams& p) -> int& { return p.episode.binary_threshold; });
+        o.optional = true;
+        return o;
+      }(),
       Int("threshold", "T", "neuron threshold", true, 0, 6,
           [](EvolutionParams& p) -> int& { return p.threshold; }),
       {"dendrite", "M", "dendrite combine, xor or or", true,
@@ -162,7 +180,7 @@ EvolutionParams ParseParams(const std::string& text, const std::string& name) {
     }
   }
   for (const ParamOption& o : Table()) {
-    if (!seen.count(o.name)) tz.Fail(tz.last_line(), "missing '" + o.name + "'");
+    if (!seen.count(o.name) && !o.optional) tz.Fail(tz.last_line(), "missing '" + o.name + "'");
   }
   try {
     CheckParams(p);

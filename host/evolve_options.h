@@ -51,7 +51,9 @@ struct ParamOption {
   // The value as params.txt holds it, and back (throws InputError "expected ...").
   std::function<std::string(const EvolutionParams&)> format;
   std::function<void(EvolutionParams&, const std::string&)> parse;
-  bool quoted = false;  // params.txt holds the value in quotes (a path)
+  bool quoted = false;    // params.txt holds the value in quotes (a path)
+  bool optional = false;  // a key added after params.txt files were first written: a file
+                          // without it means the default
 };
 
 // The table, in params.txt order.

@@ -25,6 +25,9 @@
 //   - inject: OP_INJECT writes the inject bits of cells 64*addr .. 64*addr+63 from data[63:0]
 //     (bit j is cell 64*addr+j); the next OP_SIGNAL uses and clears them. They act on NEURON
 //     cells only.
+//   - clamp: OP_CLAMP writes the clamp bits of cells 64*addr .. 64*addr+63 from data[63:0]; a
+//     clamped NEURON ends every OP_SIGNAL with sig 0 and acc 0, inject or not, until the bits
+//     are written again; OP_LOAD clears them (spec section 7, for lesion studies).
 //   - config: OP_CONFIG sets the threshold (data[2:0]) and the dendrite mode (data[3]).
 //   - readout: rd_word_o is the canonical 10-bit word (spec section 3) of cell rd_addr_i, read
 //     combinationally from the state registers (an asynchronous read port); 0 beyond the array.
@@ -184,9 +187,9 @@ module codi_machine #(
   // Cell state      //
   /////////////////////
   // type t1:t0 (0 BLANK, 1 NEURON, 2 AXON, 3 DENDRITE), gate g2:g0, sig, acc a3:a0,
-  // gene mask m0..m5, gene seed k1:k0, inject bit inj.
+  // gene mask m0..m5, gene seed k1:k0, inject bit inj, clamp bit clamp.
   reg [63:0] t0_q [0:NSA-1], t1_q [0:NSA-1], g0_q [0:NSA-1], g1_q [0:NSA-1], g2_q [0:NSA-1], sig_q [0:NSA-1], a0_q [0:NSA-1], a1_q [0:NSA-1], a2_q [0:NSA-1], a3_q [0:NSA-1];
-  reg [63:0] m0_q [0:NSA-1], m1_q [0:NSA-1], m2_q [0:NSA-1], m3_q [0:NSA-1], m4_q [0:NSA-1], m5_q [0:NSA-1], k0_q [0:NSA-1], k1_q [0:NSA-1], inj_q [0:NSA-1];
+  reg [63:0] m0_q [0:NSA-1], m1_q [0:NSA-1], m2_q [0:NSA-1], m3_q [0:NSA-1], m4_q [0:NSA-1], m5_q [0:NSA-1], k0_q [0:NSA-1], k1_q [0:NSA-1], inj_q [0:NSA-1], clamp_q [0:NSA-1];
   reg [63:0] t0_d [0:NSA-1], t1_d [0:NSA-1], g0_d [0:NSA-1], g1_d [0:NSA-1], g2_d [0:NSA-1], sig_d [0:NSA-1], a0_d [0:NSA-1], a1_d [0:NSA-1], a2_d [0:NSA-1], a3_d [0:NSA-1];
   wire [63:0] mask_px [0:NSA-1];
   wire [63:0] mask_mx [0:NSA-1];
@@ -257,6 +260,11 @@ module codi_machine #(
           always @(posedge clk_i) begin
             if (rst_i || op_q == OP_LOAD || op_q == OP_SIGNAL) inj_q[W] <= 64'd0;
             else if (op_q == OP_INJECT && op_addr == W) inj_q[W] <= data_q;
+          end
+          // the clamp bits: written per word, kept until written again or OP_LOAD
+          always @(posedge clk_i) begin
+            if (rst_i || op_q == OP_LOAD) clamp_q[W] <= 64'd0;
+            else if (op_q == OP_CLAMP && op_addr == W) clamp_q[W] <= data_q;
           end
         end
       end
@@ -501,7 +509,7 @@ module codi_machine #(
           else dend_sig = ra0 ^ ra1 ^ ra2 ^ ra3 ^ ra4 ^ ra5 ^ from_gate;
           // NEURON: s = acc + (excitatory inputs) - (inhibitory inputs) over the four faces
           // off its axon axis; it fires when s > T and saturates at -8 when s < -8. An inject
-          // bit fires it.
+          // bit fires it; a clamp bit silences and resets it, inject or not.
           lat_x = neuron & (g2_q[{1'b0, vi}] | g1_q[{1'b0, vi}]);
           lat_y = neuron & ~g1_q[{1'b0, vi}];
           lat_z = neuron & ~g2_q[{1'b0, vi}];
@@ -547,8 +555,8 @@ module codi_machine #(
           gt = s3 | gt;
           fire = ~s4 & gt;
           sat = s4 & ~s3;
-          spike = neuron & (inj_q[{1'b0, vi}] | fire);
-          keep = neuron & ~spike;
+          spike = neuron & ~clamp_q[{1'b0, vi}] & (inj_q[{1'b0, vi}] | fire);
+          keep = neuron & ~clamp_q[{1'b0, vi}] & ~spike;
           t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
           t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
           g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];

@@ -47,6 +47,14 @@ class Engine {
   // n signaling steps without inject.
   virtual void SignalSteps(int n);
 
+  // Clamp bits (spec section 7): every signaling step from now on ends with sig = 0, acc = 0 in
+  // each listed NEURON cell (clamp wins over inject; other cells ignore it), until the clamp
+  // bits are set again; Load clears them. SetClamp gives every lane the same cells;
+  // SetClampLanes gives clamp[lane] to each lane (clamp.size() == lanes()). An empty list
+  // clears the lane's clamp bits.
+  virtual void SetClamp(const std::vector<int>& cells) = 0;
+  virtual void SetClampLanes(const LaneInject& clamp) = 0;
+
   // The word of a cell of lane 0, or of the given lane.
   virtual CellWord Cell(int index) const = 0;
   virtual CellWord LaneCell(int lane, int index) const = 0;

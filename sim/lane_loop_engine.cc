@@ -38,6 +38,13 @@ class LaneLoopEngine : public Engine {
       for (int i = 0; i < steps; ++i) lanes_[l]->Signal(inject[l]);
     }
   }
+  void SetClamp(const std::vector<int>& cells) override {
+    for (auto& e : lanes_) e->SetClamp(cells);
+  }
+  void SetClampLanes(const LaneInject& clamp) override {
+    CheckLaneCount(clamp.size(), lanes(), "clamp lists");
+    for (std::size_t l = 0; l < lanes_.size(); ++l) lanes_[l]->SetClamp(clamp[l]);
+  }
   void SignalSteps(int n) override {
     for (auto& e : lanes_) e->SignalSteps(n);
   }

@@ -187,6 +187,30 @@ class PackedEngine : public Engine {
 
   void SignalSteps(int n) override { Step(n); }
 
+  void SetClamp(const std::vector<int>& cells) override {
+    for (int i : cells) CheckCell(i, params_.size.cells());
+    for (Block& b : blocks_) {
+      ClearClamp(b);
+      for (int i : cells) SetClampWord(b, i, ~std::uint64_t{0}, -1);
+    }
+  }
+
+  void SetClampLanes(const LaneInject& clamp) override {
+    CheckLaneCount(clamp.size(), lanes_, "clamp lists");
+    for (const std::vector<int>& cells : clamp) {
+      for (int i : cells) CheckCell(i, params_.size.cells());
+    }
+    for (Block& b : blocks_) ClearClamp(b);
+    const int lanes_per_block = 64 * words_;
+    for (int l = 0; l < lanes_; ++l) {
+      Block& b = blocks_[static_cast<std::size_t>(l / lanes_per_block)];
+      const int in_block = l % lanes_per_block;
+      for (int i : clamp[static_cast<std::size_t>(l)]) {
+        SetClampWord(b, i, std::uint64_t{1} << (in_block % 64), in_block / 64);
+      }
+    }
+  }
+
   void CellInLanes(int index, std::vector<CellWord>* out) const override {
     CheckCell(index, params_.size.cells());
     out->resize(static_cast<std::size_t>(lanes_));
@@ -279,7 +303,30 @@ class PackedEngine : public Engine {
 
   void Loaded() {
     static_ready_ = false;
-    for (Block& b : blocks_) ClearInject(b);
+    for (Block& b : blocks_) {
+      ClearInject(b);
+      ClearClamp(b);
+    }
+  }
+
+  void SetClampWord(Block& b, int index, std::uint64_t bits, int word) {
+    const int p = Padded(index);
+    std::uint64_t* v = b.plane[packed::kClamp] + Index(p, 0);
+    if (word < 0) {
+      for (int w = 0; w < words_; ++w) v[w] |= bits;
+    } else {
+      v[word] |= bits;
+    }
+    if (std::find(b.clamped.begin(), b.clamped.end(), p) == b.clamped.end()) {
+      b.clamped.push_back(p);
+    }
+  }
+
+  void ClearClamp(Block& b) {
+    for (int p : b.clamped) {
+      std::fill_n(b.plane[packed::kClamp] + Index(p, 0), words_, 0);
+    }
+    b.clamped.clear();
   }
 
   void SetInjectWord(Block& b, int index, std::uint64_t bits, int word) {

@@ -225,7 +225,8 @@ void BuildRows(Block& b, const Geometry& g, int row0, int row1) {
 
 // Spec 6 and 7, the signaling step: AXON copies its parent, DENDRITE combines its inputs (XOR,
 // or OR), NEURON adds its inputs to its counter, fires above T and saturates at -8; an injected
-// NEURON fires. kInj holds the inject bits of every step of this call.
+// NEURON fires; a clamped NEURON ends with sig 0 and acc 0, injected or not. kInj holds the
+// inject bits of every step of this call, kClamp the clamp bits.
 template <int K, bool kOr>
 void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                  const std::uint64_t* sig_words, std::uint64_t* out_words) {
@@ -237,6 +238,7 @@ void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, i
   const V tb2 = (c.threshold & 4) ? ones : zero;
   V* rec = reinterpret_cast<V*>(b.record);
   const V* inj = reinterpret_cast<const V*>(b.plane[kInj]);
+  const V* clamp = reinterpret_cast<const V*>(b.plane[kClamp]);
   const int o0 = g.offset[0], o1 = g.offset[1], o2 = g.offset[2], o3 = g.offset[3],
             o4 = g.offset[4], o5 = g.offset[5];
   {
@@ -313,6 +315,15 @@ void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, i
       const V fire = inj[p] & st[kNeuron];
       out[p] |= fire;
       for (int k = 0; k < 4; ++k) st[kAcc + k] &= ~fire;
+    }
+    // Clamped neurons are silent and reset, after the inject bits: clamp wins.
+    for (int p : b.clamped) {
+      const int row = (p / g.pxy - 1) * g.y + (p % g.pxy) / g.px - 1;
+      if (row < row0 || row >= row1) continue;
+      V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
+      const V off = clamp[p] & st[kNeuron];
+      out[p] &= ~off;
+      for (int k = 0; k < 4; ++k) st[kAcc + k] &= ~off;
     }
   }
 }

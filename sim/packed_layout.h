@@ -49,6 +49,7 @@ enum Plane : int {
   kSig,
   kSigNext,  // signal, current and next
   kInj,      // inject bits of the coming steps
+  kClamp,    // clamp bits, kept until set again (spec 7)
   kPlanes
 };
 
@@ -69,6 +70,7 @@ struct Block {
   std::uint64_t* plane[kPlanes] = {};  // each padded * K words, 64-byte aligned
   std::uint64_t* record = nullptr;     // padded * kRecord * K words
   std::vector<int> injected;           // padded cells whose kInj vector may be non-zero
+  std::vector<int> clamped;            // padded cells whose kClamp vector may be non-zero
 };
 
 struct SignalConfig {

@@ -9,6 +9,7 @@ namespace codi {
 ReferenceEngine::ReferenceEngine(const MachineParams& params) : params_(params) {
   CheckParams(params_);
   cells_.resize(static_cast<std::size_t>(params_.size.cells()));
+  clamped_.assign(cells_.size(), false);
 }
 
 int ReferenceEngine::Neighbour(int i, int d) const {
@@ -56,6 +57,16 @@ void ReferenceEngine::Load(const Genome& genome) {
     c.acc = 0;
     c.mask = GeneMask(gene);
   }
+  clamped_.assign(cells_.size(), false);
+}
+
+void ReferenceEngine::SetClamp(const std::vector<int>& cells) {
+  std::vector<bool> clamped(cells_.size(), false);
+  for (int i : cells) {
+    CheckCell(i, static_cast<int>(cells_.size()));
+    clamped[static_cast<std::size_t>(i)] = true;
+  }
+  clamped_ = std::move(clamped);
 }
 
 bool ReferenceEngine::SendsAxonGrowth(const CellState& n, int e) {
@@ -153,6 +164,11 @@ void ReferenceEngine::Signal(const std::vector<int>& inject) {
         break;
       }
       case kNeuron:
+        if (clamped_[static_cast<std::size_t>(i)]) {  // clamp wins over inject
+          out.sig = 0;
+          out.acc = 0;
+          break;
+        }
         if (injected[static_cast<std::size_t>(i)]) {
           out.sig = 1;
           out.acc = 0;

@@ -19,6 +19,7 @@ class ReferenceEngine : public SingleMachineEngine {
   void Load(const Genome& genome) override;
   bool Grow() override;
   void Signal(const std::vector<int>& inject) override;
+  void SetClamp(const std::vector<int>& cells) override;
   CellWord Cell(int index) const override;
 
  private:
@@ -40,6 +41,7 @@ class ReferenceEngine : public SingleMachineEngine {
 
   MachineParams params_;
   std::vector<CellState> cells_;
+  std::vector<bool> clamped_;  // the clamp bits (section 7), per cell
 };
 
 }  // namespace codi

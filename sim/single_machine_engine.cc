@@ -14,6 +14,11 @@ void SingleMachineEngine::SignalLanes(const LaneInject& inject, int steps) {
   for (int i = 0; i < steps; ++i) Signal(inject[0]);
 }
 
+void SingleMachineEngine::SetClampLanes(const LaneInject& clamp) {
+  CheckLaneCount(clamp.size(), 1, "clamp lists");
+  SetClamp(clamp[0]);
+}
+
 CellWord SingleMachineEngine::LaneCell(int lane, int index) const {
   CheckLane(lane, 1);
   return Cell(index);

@@ -14,6 +14,7 @@ class SingleMachineEngine : public Engine {
   int lanes() const final { return 1; }
   void LoadLanes(const std::vector<Genome>& genomes) final;
   void SignalLanes(const LaneInject& inject, int steps) final;
+  void SetClampLanes(const LaneInject& clamp) final;
   CellWord LaneCell(int lane, int index) const final;
 };
 

@@ -31,6 +31,7 @@ enum Op : std::uint8_t {
   kOpLoad = 4,
   kOpGrow = 5,
   kOpSignal = 6,
+  kOpClamp = 7,
 };
 
 template <class Model>
@@ -93,6 +94,19 @@ class VerilatorEngine : public SingleMachineEngine {
       if (words[w] != 0) Issue(kOpInject, static_cast<std::uint32_t>(w), words[w]);
     }
     Issue(kOpSignal, 0, 0);
+    Flush();
+  }
+
+  void SetClamp(const std::vector<int>& cells) override {
+    const int n = params_.size.cells();
+    std::vector<std::uint64_t> words(static_cast<std::size_t>((n + 63) / 64), 0);
+    for (int i : cells) {
+      CheckCell(i, n);
+      words[static_cast<std::size_t>(i) / 64] |= std::uint64_t{1} << (i % 64);
+    }
+    for (std::size_t w = 0; w < words.size(); ++w) {
+      Issue(kOpClamp, static_cast<std::uint32_t>(w), words[w]);
+    }
     Flush();
   }
 

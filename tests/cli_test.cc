@@ -60,8 +60,8 @@ void ExpectOneLineError(const Result& r, const std::string& words) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd :
-       {"--help", "run --help", "random-genome --help", "sense --help", "drive --help"}) {
+  for (const char* cmd : {"--help", "run --help", "random-genome --help", "sense --help",
+                          "drive --help", "evolve --help", "replay --help", "analyze --help"}) {
     Result r = RunCodi(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("usage: codi"), std::string::npos) << cmd;
@@ -511,6 +511,55 @@ TEST(Cli, KilledRunsResumeToTheSameResults) {
   EXPECT_EQ(
       Slurp(dir + "/checkpoint").substr(Slurp(dir + "/checkpoint").find("genome ")),
       Slurp(straight + "/checkpoint").substr(Slurp(straight + "/checkpoint").find("genome ")));
+}
+
+TEST(Cli, AnalyzeDrawsTheNetworkAndLesionsOfDummiesChangeNothing) {
+  const std::string dir = TempDir() + "/analyze";
+  const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
+  Result r = RunCodi("analyze --genome " + genome + " --robot --lesion --world " + kWorld +
+                     " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("neurons, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\ninput: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lesions (world "), std::string::npos) << r.out;
+  const std::string json = Slurp(dir + "/network.json");
+  for (const char* key : {"\"size\":[5,5,5]", "\"neurons\":[", "\"links\":[",
+                          "\"role\":\"input\",\"sensor\":", "\"motor\":\"left\"",
+                          "\"motor\":\"right\"", "\"face\":\"", "\"delays\":["}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(Slurp(dir + "/network.svg").rfind("<?xml", 0), 0u);
+  // lesions.csv: neuron,role,fitness,end,samples,mean_distance_mm,wheels_differ
+  const std::vector<std::string> rows = Lines(Slurp(dir + "/lesions.csv"));
+  ASSERT_GT(rows.size(), 5u);
+  const std::string intact = r.out.substr(r.out.find("intact fitness ") + 15, 6);
+  int dummies = 0, changed = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    std::vector<std::string> f;
+    std::istringstream in(rows[k]);
+    for (std::string v; std::getline(in, v, ',');) f.push_back(v);
+    ASSERT_EQ(f.size(), 7u) << rows[k];
+    if (f[1] == "dummy") {
+      ++dummies;
+      EXPECT_EQ(f[2].substr(0, 6), intact) << rows[k];
+      EXPECT_EQ(f[5], "0.000") << rows[k];
+      EXPECT_EQ(f[6], "0.000000") << rows[k];
+    }
+    changed += f[5] != "0.000";
+  }
+  EXPECT_GT(dummies, 0);
+  EXPECT_GT(changed, 0);  // some lesion matters: the check above means something
+  // Bad input.
+  const std::string small = TempDir() + "/small3.genome";
+  Write(small, "codi-genome 1\nsize 3 1 1\n40 00 00\n");
+  ExpectOneLineError(RunCodi("analyze --genome " + small + " --robot --out " + dir + "/x"),
+                     "--robot takes a 5x5x5 controller");
+  Result usage = RunCodi("analyze --genome " + genome + " --lesion");
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_NE(usage.err.find("--lesion needs --robot"), std::string::npos) << usage.err;
+  Result plain = RunCodi("analyze --genome " + small + " --out " + dir + "/plain");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(Slurp(dir + "/plain/network.json").find("\"role\":\"neuron\""), std::string::npos);
 }
 
 }  // namespace

@@ -98,6 +98,7 @@ class ScriptedEngine : public SingleMachineEngine {
   void Load(const Genome&) override {}
   bool Grow() override { return false; }
   void Signal(const std::vector<int>&) override {}
+  void SetClamp(const std::vector<int>&) override {}
   void SignalMasked(const CellLanes& inject, int steps) override {
     std::vector<int> cells;
     for (std::size_t k = 0; k < inject.cells.size(); ++k) {

@@ -48,6 +48,14 @@ TEST_P(LockstepTest, ReferenceAndVerilatorAgreeOnEveryStep) {
     const int count = static_cast<int>(rng.below(4)) == 0 ? 0 : static_cast<int>(rng.below(6));
     for (int k = 0; k < count; ++k)
       inject.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
+    if (rng.below(8) == 0) {  // new clamp bits, or none
+      std::vector<int> clamp;
+      const int clamped = rng.below(2) == 0 ? 0 : static_cast<int>(rng.below(10));
+      for (int k = 0; k < clamped; ++k)
+        clamp.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
+      ref->SetClamp(clamp);
+      rtl->SetClamp(clamp);
+    }
     ref->Signal(inject);
     rtl->Signal(inject);
     ASSERT_TRUE(SameLanes(*ref, *rtl, "after signaling step " + std::to_string(step)));

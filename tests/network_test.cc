@@ -83,11 +83,9 @@ int CheckImpulses(const std::string& engine, const Genome& g, const MachineParam
       if (last[l] >= 0) continue;
       const std::vector<CellWord> state = e->Dump(static_cast<int>(l));
       bool fired = false, any = false;
-      int k = 0;
       for (CellWord w : state) {
         any = any || CellSigOf(w);
         if (CellTypeOf(w) == kNeuron) fired = fired || (step > 1 && CellSigOf(w));
-        k += CellTypeOf(w) == kNeuron;
       }
       if (fired || !any) {  // a second spike, or nothing left moving
         last[l] = step - 1;

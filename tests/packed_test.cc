@@ -62,6 +62,17 @@ void RunLockstep(const Case& c, const std::string& oracle) {
         cells.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
       }
     }
+    if (rng.below(6) == 0) {  // new clamp bits: a few cells per lane, or none
+      LaneInject clamp(static_cast<std::size_t>(c.lanes));
+      for (std::vector<int>& cells : clamp) {
+        const int count = rng.below(2) == 0 ? 0 : static_cast<int>(rng.below(8));
+        for (int k = 0; k < count; ++k) {
+          cells.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
+        }
+      }
+      ref->SetClampLanes(clamp);
+      packed->SetClampLanes(clamp);
+    }
     const int repeat = 1 + static_cast<int>(rng.below(3));  // the host's settle steps
     ref->SignalLanes(inject, repeat);
     if (rng.below(2) == 0) {

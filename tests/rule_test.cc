@@ -275,6 +275,47 @@ TEST_P(RuleTest, InjectIsIgnoredOnNonNeuronCells) {
   EXPECT_EQ(e->Dump(), before);
 }
 
+TEST_P(RuleTest, ClampSilencesAndResetsANeuronAndWinsOverInject) {
+  auto e = Make(2);
+  auto t = DriveT(*e, 0, 6);
+  ASSERT_EQ(CellAccOf(t[5]), -4);
+  e->SetClamp({kT});
+  e->Signal({kS1, kT});  // T injected and clamped: clamp wins
+  EXPECT_EQ(e->Cell(kT), PackCell(kNeuron, 4, 0, 0));
+  for (int i = 0; i < 3; ++i) {
+    e->Signal({kS1});  // the clamp holds on later steps, with the inhibitory inputs arriving
+    EXPECT_EQ(e->Cell(kT), PackCell(kNeuron, 4, 0, 0)) << i;
+  }
+  e->SetClamp({});  // released: the inputs count again
+  e->Signal({kS1});
+  EXPECT_EQ(e->Cell(kT), PackCell(kNeuron, 4, 0, -2));
+}
+
+TEST_P(RuleTest, ClampIsIgnoredOnNonNeuronCellsAndClearedByLoad) {
+  auto e = Make();
+  e->Load(SignalLayout(0));
+  GrowAll(*e);
+  // Clamping the axons and the dendrite changes nothing: S1's spike still travels.
+  auto f = Make();
+  f->Load(SignalLayout(0));
+  GrowAll(*f);
+  e->SetClamp({k5.index(4, 3, 2), k5.index(4, 2, 2), k5.index(3, 2, 2), k5.index(0, 0, 0)});
+  e->Signal({kS1});
+  f->Signal({kS1});
+  for (int k = 0; k < 4; ++k) {
+    e->SignalSteps(1);
+    f->SignalSteps(1);
+    EXPECT_EQ(e->Dump(), f->Dump()) << "step " << k;
+  }
+  // A clamp of S1 set before Load is gone after it: the injected S1 fires.
+  e->SetClamp({kS1});
+  e->Load(SignalLayout(0));
+  GrowAll(*e);
+  e->Signal({kS1});
+  EXPECT_EQ(CellSigOf(e->Cell(kS1)), 1);
+  EXPECT_THROW(e->SetClamp({125}), std::out_of_range);
+}
+
 INSTANTIATE_TEST_SUITE_P(Engines, RuleTest, ::testing::Values("reference", "verilator", "packed"),
                          [](const auto& p) { return p.param; });
 

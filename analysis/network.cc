@@ -9,33 +9,6 @@ namespace codi {
 
 namespace {
 
-// The neighbour of cell i in direction d, or -1 outside the grid.
-int Neighbour(const Size& s, int i, int d) {
-  int x = i % s.x, y = (i / s.x) % s.y, z = i / (s.x * s.y);
-  switch (d) {
-    case 0:
-      ++x;
-      break;
-    case 1:
-      --x;
-      break;
-    case 2:
-      ++y;
-      break;
-    case 3:
-      --y;
-      break;
-    case 4:
-      ++z;
-      break;
-    default:
-      --z;
-      break;
-  }
-  if (x < 0 || y < 0 || z < 0 || x >= s.x || y >= s.y || z >= s.z) return -1;
-  return s.index(x, y, z);
-}
-
 // Does a cell (word w) pass its sig to its neighbour in direction d (spec 6, seen from the
 // cell)? An axon to every neighbour, a dendrite to its parent, a neuron along its axon axis.
 bool Sends(CellWord w, int d) {
@@ -109,7 +82,7 @@ Network ExtractNetwork(const std::vector<CellWord>& grown, const Genome& genome,
     for (;;) {
       chain.push_back(c);
       done[static_cast<std::size_t>(c)] = 1;
-      const int parent = Neighbour(s, c, CellGateOf(grown[static_cast<std::size_t>(c)]));
+      const int parent = NeighbourOf(s, c, CellGateOf(grown[static_cast<std::size_t>(c)]));
       if (parent < 0) break;
       const CellWord pw = grown[static_cast<std::size_t>(parent)];
       if (CellTypeOf(pw) == kNeuron) {
@@ -147,7 +120,7 @@ Network ExtractNetwork(const std::vector<CellWord>& grown, const Genome& genome,
     for (const auto& [src, depth] : sources) {
       const CellWord sw = grown[static_cast<std::size_t>(src)];
       for (int d = 0; d < kDirections; ++d) {
-        const int y = Neighbour(s, src, d);
+        const int y = NeighbourOf(s, src, d);
         if (y < 0 || !Sends(sw, d)) continue;
         const CellWord yw = grown[static_cast<std::size_t>(y)];
         const int from_y = Opp(d);  // where the spike comes from, seen from y
@@ -191,7 +164,7 @@ std::vector<int> NeuronReceptions(const std::vector<CellWord>& state, const Size
     int bits = 0;
     for (int f = 0; f < kDirections; ++f) {
       if (Axis(f) == Axis(CellGateOf(w))) continue;
-      const int nb = Neighbour(size, i, f);
+      const int nb = NeighbourOf(size, i, f);
       if (nb < 0) continue;
       const CellWord nw = state[static_cast<std::size_t>(nb)];
       // Seen from the neighbour, this neuron lies in direction Opp(f); a dendrite sends to

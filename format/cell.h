@@ -27,6 +27,8 @@ bool SizeIsValid(const Size& s);
 inline constexpr int kDirections = 6;
 constexpr int Opp(int d) { return d ^ 1; }
 constexpr int Axis(int d) { return d >> 1; }
+// The index of cell i's neighbour in direction d, or -1 outside the grid (no wrap-around).
+int NeighbourOf(const Size& s, int i, int d);
 
 enum CellType : std::uint8_t { kBlank = 0, kNeuron = 1, kAxon = 2, kDendrite = 3 };
 

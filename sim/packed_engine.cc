@@ -309,43 +309,32 @@ class PackedEngine : public Engine {
     }
   }
 
-  void SetClampWord(Block& b, int index, std::uint64_t bits, int word) {
+  // Sets bits (every word when word < 0) of cell index in plane k of b, listing the cell in
+  // cells (the cells whose vectors of that plane may be non-zero).
+  void SetPlaneBits(Block& b, int k, std::vector<int>* cells, int index, std::uint64_t bits,
+                    int word) {
     const int p = Padded(index);
-    std::uint64_t* v = b.plane[packed::kClamp] + Index(p, 0);
+    std::uint64_t* v = b.plane[k] + Index(p, 0);
     if (word < 0) {
       for (int w = 0; w < words_; ++w) v[w] |= bits;
     } else {
       v[word] |= bits;
     }
-    if (std::find(b.clamped.begin(), b.clamped.end(), p) == b.clamped.end()) {
-      b.clamped.push_back(p);
-    }
+    cells->push_back(p);
   }
-
-  void ClearClamp(Block& b) {
-    for (int p : b.clamped) {
-      std::fill_n(b.plane[packed::kClamp] + Index(p, 0), words_, 0);
-    }
-    b.clamped.clear();
-  }
-
   void SetInjectWord(Block& b, int index, std::uint64_t bits, int word) {
-    const int p = Padded(index);
-    std::uint64_t* v = b.plane[packed::kInj] + Index(p, 0);
-    if (word < 0) {
-      for (int w = 0; w < words_; ++w) v[w] |= bits;
-    } else {
-      v[word] |= bits;
-    }
-    b.injected.push_back(p);
+    SetPlaneBits(b, packed::kInj, &b.injected, index, bits, word);
   }
-
-  void ClearInject(Block& b) {
-    for (int p : b.injected) {
-      std::fill_n(b.plane[packed::kInj] + Index(p, 0), words_, 0);
-    }
-    b.injected.clear();
+  void SetClampWord(Block& b, int index, std::uint64_t bits, int word) {
+    SetPlaneBits(b, packed::kClamp, &b.clamped, index, bits, word);
   }
+  // Zeroes the listed cells of plane k and empties the list.
+  void ClearPlane(Block& b, int k, std::vector<int>* cells) {
+    for (int p : *cells) std::fill_n(b.plane[k] + Index(p, 0), words_, 0);
+    cells->clear();
+  }
+  void ClearInject(Block& b) { ClearPlane(b, packed::kInj, &b.injected); }
+  void ClearClamp(Block& b) { ClearPlane(b, packed::kClamp, &b.clamped); }
 
   // A share of a job: rows [row0, row1) of one block.
   struct Part {
@@ -400,8 +389,10 @@ class PackedEngine : public Engine {
       static_ready_ = true;
     }
     for (Block& b : blocks_) {
-      std::sort(b.injected.begin(), b.injected.end());
-      b.injected.erase(std::unique(b.injected.begin(), b.injected.end()), b.injected.end());
+      for (std::vector<int>* cells : {&b.injected, &b.clamped}) {
+        std::sort(cells->begin(), cells->end());
+        cells->erase(std::unique(cells->begin(), cells->end()), cells->end());
+      }
     }
     const std::vector<Part> parts = Parts(steps);
     if (steps > 0 && Split(parts)) {

@@ -12,34 +12,7 @@ ReferenceEngine::ReferenceEngine(const MachineParams& params) : params_(params) 
   clamped_.assign(cells_.size(), false);
 }
 
-int ReferenceEngine::Neighbour(int i, int d) const {
-  const Size& s = params_.size;
-  int x = i % s.x;
-  int y = (i / s.x) % s.y;
-  int z = i / (s.x * s.y);
-  switch (d) {
-    case 0:
-      ++x;
-      break;
-    case 1:
-      --x;
-      break;
-    case 2:
-      ++y;
-      break;
-    case 3:
-      --y;
-      break;
-    case 4:
-      ++z;
-      break;
-    default:
-      --z;
-      break;
-  }
-  if (x < 0 || x >= s.x || y < 0 || y >= s.y || z < 0 || z >= s.z) return -1;
-  return s.index(x, y, z);
-}
+int ReferenceEngine::Neighbour(int i, int d) const { return NeighbourOf(params_.size, i, d); }
 
 // Section 4: neurons from seeds, everything else BLANK; signals and counters cleared.
 void ReferenceEngine::Load(const Genome& genome) {

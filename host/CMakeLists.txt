@@ -4,8 +4,9 @@ add_library(codi_host STATIC
   checkpoint.cc
   controller.cc
   evolution.cc
-  evolve_options.cc)
-target_link_libraries(codi_host PUBLIC codi_engine_factory codi_robot)
+  evolve_options.cc
+  network_roles.cc)
+target_link_libraries(codi_host PUBLIC codi_engine_factory codi_robot codi_analysis)
 target_compile_definitions(codi_host PRIVATE
   CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
 codi_set_warnings(codi_host)

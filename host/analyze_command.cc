@@ -20,6 +20,7 @@
 #include "host/controller.h"
 #include "host/evolution.h"
 #include "host/evolve_options.h"
+#include "host/network_roles.h"
 #include "sim/engine_factory.h"
 
 extern char** environ;
@@ -58,39 +59,6 @@ std::string Help() {
          HelpLine("--lesion", "with --robot: replay with each neuron clamped in turn") +
          HelpLine("--params FILE", "an evolve run's params.txt (episode and machine options)") +
          ParamHelp(true) + HelpLine("--out DIR", "where the files go (default out/analyze)");
-}
-
-struct Role {
-  std::string name = "neuron";  // input, output, hidden, dummy, or neuron without --robot
-  int sensor = -1;
-  std::string motor;
-};
-
-std::vector<Role> Roles(const Network& net) {
-  std::vector<Role> roles(net.neurons.size());
-  std::vector<int> inputs, outputs;
-  for (std::size_t k = 0; k < net.neurons.size(); ++k) {
-    const int cell = net.neurons[k].cell;
-    Role& r = roles[k];
-    for (int slot = 0; slot < 4; ++slot) {
-      for (int c : RegionCells(slot, 3)) {
-        if (c == cell) r.sensor = kInputSensors[static_cast<std::size_t>(slot)];
-      }
-    }
-    if (r.sensor >= 0) {
-      r.name = "input";
-      inputs.push_back(net.neurons[k].id);
-    } else if (cell == LeftOutput() || cell == RightOutput()) {
-      r.name = "output";
-      r.motor = cell == LeftOutput() ? "left" : "right";
-      outputs.push_back(net.neurons[k].id);
-    }
-  }
-  const std::vector<bool> on = OnPaths(net, inputs, outputs);
-  for (std::size_t k = 0; k < roles.size(); ++k) {
-    if (roles[k].name == "neuron") roles[k].name = on[k] ? "hidden" : "dummy";
-  }
-  return roles;
 }
 
 std::string Dot(const Network& net, const std::vector<Role>& roles, bool robot) {
@@ -266,7 +234,7 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
   }
   const Network net = ExtractNetwork(engine->Dump(), genome, p.dendrite);
   std::vector<Role> roles(net.neurons.size());
-  if (o.robot) roles = Roles(net);
+  if (o.robot) roles = ControllerRoles(net);
   std::vector<std::string> extra;
   for (const Role& r : roles) {
     std::string e = "\"role\":\"" + r.name + "\"";

@@ -4,8 +4,10 @@
 #ifndef CODI_HOST_REPLAY_TRACE_H_
 #define CODI_HOST_REPLAY_TRACE_H_
 
+#include <array>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/controller.h"
@@ -35,11 +37,34 @@ class Decimated {
   long stride_ = 1, count_ = 0;
 };
 
+// Running sums for a Pearson correlation of two signals.
+struct Correlation {
+  double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  void Add(double x, double y);
+  // r in -1..1; 0 when either signal is constant.
+  double r() const;
+};
+
+// A wall approach: a run of samples in which some input sensor reads close (scaled value
+// <= 10, region level 1: only the face-centre neuron is injected).
+struct Approach {
+  long first = 0, last = 0;    // samples
+  int slots = 0;               // bit k: sensor kInputSensors[k] read close in the approach
+  double out_sum[2] = {0, 0};  // summed counters of the left and right output neurons
+  long forward = 0, back = 0, left_turn = 0, right_turn = 0, other = 0;  // wheel patterns
+  double turn = 0;  // heading change over the approach, radians, counter-clockwise positive
+};
+
 // Writes steps.csv to a temporary file beside path as the samples come, and renames it to
-// path in Finish(); a replay that fails leaves no partial steps.csv.
+// path in Finish(); a replay that fails leaves no partial steps.csv. Keeps, in bounded memory,
+// what the pictures and the report need: the path (decimated), the samples of the window
+// [first, last] (decimated past Decimated::kMaxPoints), the poses of the snapshot samples,
+// each neuron's correlation with the inputs and wheels over the window, and the wall
+// approaches that start in the window (at most kMaxApproaches).
 class ReplayTrace : public EpisodeObserver {
  public:
-  explicit ReplayTrace(std::string csv_path);
+  static constexpr std::size_t kMaxApproaches = 1000;
+  ReplayTrace(std::string csv_path, long first, long last, std::vector<long> snapshots);
   ~ReplayTrace() override;
   ReplayTrace(const ReplayTrace&) = delete;
   ReplayTrace& operator=(const ReplayTrace&) = delete;
@@ -52,13 +77,30 @@ class ReplayTrace : public EpisodeObserver {
   const std::vector<int>& neurons() const { return neurons_; }
   // The path through the poses kept, and the last pose.
   std::vector<robot::Pose> Path() const;
+  // The window's samples, and the sample number of each kept one.
   const Decimated<SampleRecord>& samples() const { return samples_; }
+  long first() const { return first_; }
+  long count() const { return written_; }  // samples in the episode
+  // The poses of the snapshot samples that the episode reached, in the order asked.
+  const std::vector<std::pair<long, robot::Pose>>& snapshots() const { return shots_; }
+  // corr[k][j]: neuron k's counter against the scaled input j (kInputSensors order), j < 4,
+  // and the left (4) and right (5) wheel speeds.
+  const std::vector<std::array<Correlation, 6>>& correlations() const { return corr_; }
+  const std::vector<Approach>& approaches() const { return approaches_; }
 
  private:
   std::string path_, tmp_;
   std::FILE* file_ = nullptr;
   std::vector<int> neurons_;
+  long first_, last_sample_;
+  std::vector<long> want_shots_;
+  std::vector<std::pair<long, robot::Pose>> shots_;
+  Decimated<robot::Pose> path_points_;
   Decimated<SampleRecord> samples_;
+  std::vector<std::array<Correlation, 6>> corr_;
+  std::vector<Approach> approaches_;
+  bool in_approach_ = false;
+  double last_heading_ = 0;
   robot::Pose last_;
   long written_ = 0;
 };

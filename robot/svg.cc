@@ -92,6 +92,34 @@ std::string TrajectorySvg(const World& world, const std::vector<Pose>& path, boo
   return s.str();
 }
 
+std::string SnapshotSvg(const World& world, const std::vector<Pose>& path, const Pose& pose,
+                        const int readings[8], const std::string& title) {
+  std::string s = TrajectorySvg(world, path, false);
+  s.resize(s.rfind("</svg>"));
+  const double h = world.height(), m = 20;
+  auto X = [&](double x) { return Fmt(x + m); };
+  auto Y = [&](double y) { return Fmt(h - y + m); };
+  std::ostringstream o;
+  o << "<circle cx=\"" << X(pose.p.x()) << "\" cy=\"" << Y(pose.p.y()) << "\" r=\""
+    << Fmt(kBodyRadius) << "\" fill=\"#ffe0c0\" fill-opacity=\"0.6\" stroke=\"#ff7f0e\" "
+    << "stroke-width=\"2\"/>\n";
+  const double c = std::cos(pose.heading), sn = std::sin(pose.heading);
+  for (int k = 0; k < kSensorCount; ++k) {
+    const SensorMount& mt = kSensorMounts[static_cast<std::size_t>(k)];
+    const Vec2 at = pose.p + Vec2(c * mt.x - sn * mt.y, sn * mt.x + c * mt.y);
+    const double dir = pose.heading + mt.facing;
+    const Vec2 end = at + 60 * Vec2(std::cos(dir), std::sin(dir));
+    const Vec2 text = at + 75 * Vec2(std::cos(dir), std::sin(dir));
+    o << "<line x1=\"" << X(at.x()) << "\" y1=\"" << Y(at.y()) << "\" x2=\"" << X(end.x())
+      << "\" y2=\"" << Y(end.y()) << "\" stroke=\"#d62728\" stroke-opacity=\"0.7\" stroke-width=\""
+      << Fmt(1 + readings[k] / 200.0) << "\"/><text x=\"" << X(text.x()) << "\" y=\"" << Y(text.y())
+      << "\" font-size=\"12\" text-anchor=\"middle\">" << k << ": " << readings[k] << "</text>\n";
+  }
+  o << "<text x=\"" << Fmt(m + 8) << "\" y=\"" << Fmt(m + 22) << "\" font-size=\"16\">"
+    << Escape(title) << "</text>\n</svg>\n";
+  return s + o.str();
+}
+
 std::string LinePlotSvg(const std::string& title, const std::vector<Series>& series, bool stacked,
                         long steps_per_value) {
   std::size_t steps = 1;

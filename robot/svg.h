@@ -14,6 +14,12 @@ namespace codi::robot {
 // and, when crashed, a cross where the robot stopped.
 std::string TrajectorySvg(const World& world, const std::vector<Pose>& path, bool crashed);
 
+// The world, the path so far, and the robot at pose with its 8 IR sensors' rays (each 60 mm,
+// drawn the thicker the higher its reading) and readings, under a title: one moment of an
+// episode (the seed paper's Fig. 4).
+std::string SnapshotSvg(const World& world, const std::vector<Pose>& path, const Pose& pose,
+                        const int readings[8], const std::string& title);
+
 struct Series {
   std::string name;
   std::vector<double> values;  // one per step

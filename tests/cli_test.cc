@@ -562,4 +562,47 @@ TEST(Cli, AnalyzeDrawsTheNetworkAndLesionsOfDummiesChangeNothing) {
   EXPECT_NE(Slurp(dir + "/plain/network.json").find("\"role\":\"neuron\""), std::string::npos);
 }
 
+TEST(Cli, ReplayWindowSnapshotsAndReport) {
+  const std::string dir = TempDir() + "/replay-window";
+  const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
+  Result r = RunCodi("replay --genome " + genome + " --world " + kWorld +
+                     " --window 200:700 --snapshots 0,250 --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"snapshot-0.svg", "snapshot-250.svg", "report.txt", "activations.svg",
+                        "wheels.svg", "trajectory.svg", "steps.csv"}) {
+    EXPECT_TRUE(Exists(dir + "/" + f)) << f;
+  }
+  const std::string report = Slurp(dir + "/report.txt");
+  EXPECT_NE(report.find("samples 200..700"), std::string::npos) << report;
+  EXPECT_NE(report.find("Wall approaches"), std::string::npos);
+  EXPECT_NE(report.find("(input n"), std::string::npos) << report;
+  EXPECT_NE(report.find("turned "), std::string::npos) << report;
+  EXPECT_NE(report.find("n3 output right"), std::string::npos) << report;
+  EXPECT_NE(report.find("follows"), std::string::npos);
+  const std::string act = Slurp(dir + "/activations.svg");
+  EXPECT_NE(act.find("n21 output left"), std::string::npos);
+  EXPECT_NE(act.find("n5 dummy"), std::string::npos);
+  EXPECT_NE(act.find(">sample</text>"), std::string::npos);  // the x axis label
+  EXPECT_NE(Slurp(dir + "/snapshot-250.svg").find("sample 250"), std::string::npos);
+  // steps.csv holds the whole episode, whatever the window.
+  EXPECT_EQ(Lines(Slurp(dir + "/steps.csv")).size(), 1u + 2515u);
+  // A window or snapshot outside the episode, or a malformed one, is refused.
+  const std::string never = TempDir() + "/replay-never";
+  const std::pair<std::string, std::string> bad[] = {
+      {"--window 3000:3100", "--window 3000:3100: the episode has samples 0..2514"},
+      {"--window 100:3000", "the episode has samples 0..2514"},
+      {"--snapshots 10,4000", "--snapshots 4000: the episode has samples 0..2514"},
+      {"--window 7:3", "--window: expected A <= B"},
+      {"--window 7", "--window: expected A:B"},
+      {"--snapshots 1,,2", "--snapshots: expected an integer"},
+  };
+  for (const auto& [flag, message] : bad) {
+    Result e = RunCodi("replay --genome " + genome + " --world " + kWorld + " " + flag + " --out " +
+                       never);
+    EXPECT_EQ(e.status, 2) << flag << "\n" << e.err;
+    EXPECT_NE(e.err.find(message), std::string::npos) << flag << "\n" << e.err;
+  }
+  EXPECT_FALSE(Exists(never + "/steps.csv"));
+}
+
 }  // namespace

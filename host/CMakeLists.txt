@@ -18,6 +18,7 @@ add_library(codi_cli STATIC
   replay_command.cc
   replay_trace.cc
   random_genome_command.cc
+  render_command.cc
   robot_commands.cc
   run_command.cc)
 target_link_libraries(codi_cli PUBLIC codi_host codi_analysis)

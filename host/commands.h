@@ -16,6 +16,7 @@ int DriveCommand(const std::vector<std::string>& args);
 int EvolveCommand(const std::vector<std::string>& args);
 int ReplayCommand(const std::vector<std::string>& args);
 int AnalyzeCommand(const std::vector<std::string>& args);
+int RenderCommand(const std::vector<std::string>& args);
 
 // Each command's command line checked as the command checks it, without reading a file or
 // running anything: throws UsageError (or InputError) exactly where the command would.
@@ -26,6 +27,7 @@ void CheckDriveCommandLine(const std::vector<std::string>& args);
 void CheckEvolveCommandLine(const std::vector<std::string>& args);
 void CheckReplayCommandLine(const std::vector<std::string>& args);
 void CheckAnalyzeCommandLine(const std::vector<std::string>& args);
+void CheckRenderCommandLine(const std::vector<std::string>& args);
 
 }  // namespace codi
 

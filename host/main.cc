@@ -23,6 +23,7 @@ commands:
   evolve          evolve controllers that drive the Khepera clockwise round a world
   replay          run one controller episode and draw its trajectory and signals
   analyze         read the network a genome grows into: neurons, links, signs, delays
+  render          draw a grown module in 3-D
 
 'codi COMMAND --help' describes a command.
 )";
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (cmd == "evolve") return codi::EvolveCommand(words);
     if (cmd == "replay") return codi::ReplayCommand(words);
     if (cmd == "analyze") return codi::AnalyzeCommand(words);
+    if (cmd == "render") return codi::RenderCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
     return 2;
   } catch (const codi::UsageError& e) {

@@ -605,4 +605,23 @@ TEST(Cli, ReplayWindowSnapshotsAndReport) {
   EXPECT_FALSE(Exists(never + "/steps.csv"));
 }
 
+TEST(Cli, RenderDrawsTheModule) {
+  const std::string out = TempDir() + "/cube.svg";
+  const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
+  Result r = RunCodi("render --genome " + genome + " --robot --signal 300 --world " + kWorld +
+                     " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = Slurp(out);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("22 neurons, after 300 samples"), std::string::npos);
+  EXPECT_NE(svg.find(">22</text>"), std::string::npos);          // the last neuron's number
+  EXPECT_NE(svg.find("stroke=\"#ffb000\""), std::string::npos);  // some cell carries a spike
+  Result slab = RunCodi("render --genome " + genome + " --slab 2:2 --out " + out);
+  ASSERT_EQ(slab.status, 0) << slab.err;
+  EXPECT_NE(Slurp(out).find("z 2..2"), std::string::npos);
+  ExpectOneLineError(RunCodi("render --genome " + genome + " --slab 7:9 --out " + out),
+                     "the module has z layers 0..4");
+  ExpectOneLineError(RunCodi("render --genome " + genome + " --slab 3:1"), "Z0 <= Z1");
+}
+
 }  // namespace

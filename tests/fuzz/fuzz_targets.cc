@@ -119,6 +119,7 @@ void FuzzCli(const std::uint8_t* data, std::size_t size) {
     if (cmd == "evolve") CheckEvolveCommandLine(words);
     if (cmd == "replay") CheckReplayCommandLine(words);
     if (cmd == "analyze") CheckAnalyzeCommandLine(words);
+    if (cmd == "render") CheckRenderCommandLine(words);
   } catch (const UsageError&) {
   } catch (const std::invalid_argument&) {
   }

@@ -211,18 +211,8 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     std::cout << Help();
     return 0;
   }
-  EvolutionParams ep;
-  if (!o.params_file.empty()) ep = ParseParams(ReadTextFile(o.params_file), o.params_file);
-  ApplyParamFlags(args, true, &ep);
-  CheckParams(ep);
-  Genome genome = ReadGenomeFile(o.genome);
-  if (o.robot) {
-    if (genome.size != kControllerSize) {
-      throw InputError(o.genome + ": --robot takes a " + kControllerSize.str() +
-                       " controller, this genome is " + genome.size.str());
-    }
-    genome = ForceIoNeurons(genome);
-  }
+  const EvolutionParams ep = ReplayParams(o.params_file, args);
+  const Genome genome = ReadModule(o.genome, o.robot);
   MachineParams p;
   p.threshold = ep.threshold;
   p.dendrite = ep.dendrite;

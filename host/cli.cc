@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "common/files.h"
 #include "common/input_error.h"
+#include "format/text_format.h"
+#include "host/controller.h"
 
 namespace codi {
 
@@ -97,6 +100,24 @@ Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
   if (!args.has("dendrite")) return fallback;
   return args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or" ? Dendrite::kOr
                                                                                   : Dendrite::kXor;
+}
+
+EvolutionParams ReplayParams(const std::string& params_file, const Args& args) {
+  EvolutionParams p;
+  if (!params_file.empty()) p = ParseParams(ReadTextFile(params_file), params_file);
+  ApplyParamFlags(args, true, &p);
+  CheckParams(p);
+  return p;
+}
+
+Genome ReadModule(const std::string& path, bool controller, bool force_io) {
+  Genome g = ReadGenomeFile(path);
+  if (!controller) return g;
+  if (g.size != kControllerSize) {
+    throw InputError(path + ": the controller is " + kControllerSize.str() + ", this genome is " +
+                     g.size.str());
+  }
+  return force_io ? ForceIoNeurons(g) : g;
 }
 
 std::vector<FlagSpec> ParamFlags(bool replay) {

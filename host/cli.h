@@ -63,6 +63,15 @@ std::string ParamHelp(bool replay);
 // One --help line in that layout.
 std::string HelpLine(const std::string& flag, const std::string& help);
 
+// The episode and machine options of a command that replays a controller: from params_file
+// (an evolve run's params.txt) when not empty, then the flags of the table marked .replay;
+// checked (CheckParams).
+EvolutionParams ReplayParams(const std::string& params_file, const Args& args);
+
+// The genome at path; with controller, it must be a kControllerSize controller (else an
+// InputError naming the file), and force_io forces its I/O neurons (ForceIoNeurons).
+Genome ReadModule(const std::string& path, bool controller, bool force_io = true);
+
 // The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
 Dendrite DendriteFlag(const Args& args, Dendrite fallback);
 

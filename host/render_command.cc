@@ -88,18 +88,8 @@ int RenderCommand(const std::vector<std::string>& words) {
     std::cout << Help();
     return 0;
   }
-  EvolutionParams ep;
-  if (!o.params_file.empty()) ep = ParseParams(ReadTextFile(o.params_file), o.params_file);
-  ApplyParamFlags(args, true, &ep);
-  CheckParams(ep);
-  Genome genome = ReadGenomeFile(o.genome);
-  if (o.robot) {
-    if (genome.size != kControllerSize) {
-      throw InputError(o.genome + ": --robot takes a " + kControllerSize.str() +
-                       " controller, this genome is " + genome.size.str());
-    }
-    genome = ForceIoNeurons(genome);
-  }
+  const EvolutionParams ep = ReplayParams(o.params_file, args);
+  const Genome genome = ReadModule(o.genome, o.robot);
   if (o.z_lo >= genome.size.z) {
     throw UsageError("--slab " + std::to_string(o.z_lo) + ":" + std::to_string(o.z_hi) +
                      ": the module has z layers 0.." + std::to_string(genome.size.z - 1));

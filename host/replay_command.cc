@@ -190,20 +190,12 @@ int ReplayCommand(const std::vector<std::string>& words) {
     std::cout << ReplayHelp();
     return 0;
   }
-  EvolutionParams p;
-  if (!o.params_file.empty()) p = ParseParams(ReadTextFile(o.params_file), o.params_file);
-  ApplyParamFlags(args, true, &p);
-  CheckParams(p);
+  const EvolutionParams p = ReplayParams(o.params_file, args);
   const int trial =
       static_cast<int>(args.integer("trial", args.get("trial", "0"), 0, p.trials - 1));
   const std::string dir = o.dir;
 
-  const std::string genome_path = o.genome;
-  const Genome genome = ReadGenomeFile(genome_path);
-  if (genome.size != kControllerSize) {
-    throw InputError(genome_path + ": the controller is " + kControllerSize.str() +
-                     ", this genome is " + genome.size.str());
-  }
+  const Genome genome = ReadModule(o.genome, true, false);
   const robot::World world = robot::ReadWorldFile(p.world);
   MachineParams m;
   m.size = kControllerSize;

@@ -5,36 +5,20 @@
 #include <cstdio>
 #include <sstream>
 
+#include "robot/svg_text.h"
+
 namespace codi::robot {
 
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
+std::string Num(double v) { return SvgNumber(v); }
+std::string Escape(const std::string& s) { return SvgEscape(s); }
 
+// A tick label: the shortest form of v.
 std::string Label(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", std::fabs(v) < 1e-12 ? 0.0 : v);
   return buf;
-}
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '&') {
-      out += "&amp;";
-    } else {
-      out += c;
-    }
-  }
-  return out;
 }
 
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",

@@ -553,7 +553,7 @@ TEST(Cli, AnalyzeDrawsTheNetworkAndLesionsOfDummiesChangeNothing) {
   const std::string small = TempDir() + "/small3.genome";
   Write(small, "codi-genome 1\nsize 3 1 1\n40 00 00\n");
   ExpectOneLineError(RunCodi("analyze --genome " + small + " --robot --out " + dir + "/x"),
-                     "--robot takes a 5x5x5 controller");
+                     "the controller is 5x5x5, this genome is 3x1x1");
   Result usage = RunCodi("analyze --genome " + genome + " --lesion");
   EXPECT_EQ(usage.status, 2);
   EXPECT_NE(usage.err.find("--lesion needs --robot"), std::string::npos) << usage.err;

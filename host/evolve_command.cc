@@ -14,7 +14,7 @@
 #include "host/commands.h"
 #include "host/evolution.h"
 #include "host/evolve_options.h"
-#include "robot/svg.h"
+#include "robot/plot.h"
 
 namespace codi {
 
@@ -72,15 +72,19 @@ std::string Json(const std::vector<GenerationLog>& log) {
 
 // Best, mean and mean +- spread of the fitness per generation.
 std::string FitnessSvg(const std::vector<GenerationLog>& log) {
-  robot::Series best{"best", {}}, mean{"mean", {}}, hi{"mean + spread", {}},
-      lo{"mean - spread", {}};
+  robot::PlotPanel panel{"fitness", {}, 0, 1, 300};
+  robot::PlotSeries best{"best", {}, {}}, mean{"mean", {}, {}}, hi{"mean + spread", {}, {}},
+      lo{"mean - spread", {}, {}};
   for (const GenerationLog& e : log) {
-    best.values.push_back(e.best);
-    mean.values.push_back(e.mean);
-    hi.values.push_back(std::min(1.0, e.mean + e.spread));
-    lo.values.push_back(std::max(0.0, e.mean - e.spread));
+    const double g = e.generation;
+    for (robot::PlotSeries* se : {&best, &mean, &hi, &lo}) se->x.push_back(g);
+    best.y.push_back(e.best);
+    mean.y.push_back(e.mean);
+    hi.y.push_back(std::min(1.0, e.mean + e.spread));
+    lo.y.push_back(std::max(0.0, e.mean - e.spread));
   }
-  return robot::LinePlotSvg("fitness per generation (0..1)", {best, mean, hi, lo}, false);
+  panel.series = {best, mean, hi, lo};
+  return robot::PanelsSvg("fitness per generation (1.0: a full lap)", "generation", {panel}, {});
 }
 
 std::string Clock(double seconds) {

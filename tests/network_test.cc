@@ -59,6 +59,56 @@ TEST(Network, AHandBuiltLine) {
   }
 }
 
+// A hand-built state (5x3x1): A (2,0) with axon axis x grows axon cells (1,0) and (3,0), and
+// from them (1,1) and (3,1), which touch B (2,1, axis z) on its -x and +x faces and B's
+// dendrite tree on its +y face: root (2,2), children (1,2) and (3,2). So A -> B has a direct
+// path of delay 3 on each x face, and two paths of delay 2 + 1 + 2 = 5 into the shared tree on
+// +y, which XOR cancels and OR merges. E (0,2), axis y, has no neighbour on its axis and its
+// only neighbour, a dendrite, sends to its parent alone: E has no link in or out.
+TEST(Network, ASharedDendriteTreeWithTwoContactsOfEqualDelay) {
+  const Size s{5, 3, 1};
+  std::vector<CellWord> st(static_cast<std::size_t>(s.cells()), PackCell(kBlank, 0, 0, 0));
+  auto at = [&](int x, int y) -> CellWord& {
+    return st[static_cast<std::size_t>(s.index(x, y, 0))];
+  };
+  at(2, 0) = PackCell(kNeuron, 0, 0, 0);    // A, axis x
+  at(1, 0) = PackCell(kAxon, 0, 0, 0);      // parent +x: A
+  at(3, 0) = PackCell(kAxon, 1, 0, 0);      // parent -x: A
+  at(1, 1) = PackCell(kAxon, 3, 0, 0);      // parent -y: (1,0)
+  at(3, 1) = PackCell(kAxon, 3, 0, 0);      // parent -y: (3,0)
+  at(2, 1) = PackCell(kNeuron, 4, 0, 0);    // B, axis z
+  at(2, 2) = PackCell(kDendrite, 3, 0, 0);  // parent -y: B
+  at(1, 2) = PackCell(kDendrite, 0, 0, 0);  // parent +x: (2,2)
+  at(3, 2) = PackCell(kDendrite, 1, 0, 0);  // parent -x: (2,2)
+  at(0, 2) = PackCell(kNeuron, 2, 0, 0);    // E, axis y: it sends nowhere
+  Genome g(s);
+  g.genes[static_cast<std::size_t>(s.index(2, 1, 0))] = (1 << 1) | (1 << 2);  // -x, +y excitatory
+  for (Dendrite mode : {Dendrite::kXor, Dendrite::kOr}) {
+    const Network net = ExtractNetwork(st, g, mode);
+    ASSERT_EQ(net.neurons.size(), 3u);  // A = 1 (cell 2), B = 2 (cell 7), E = 3 (cell 10)
+    EXPECT_EQ(net.neurons[0].axon_cells, (std::vector<int>{1, 3, 6, 8}));
+    EXPECT_EQ(net.neurons[1].dendrite_cells, (std::vector<int>{11, 12, 13}));
+    ASSERT_EQ(net.links.size(), 3u);
+    // (from, to, face): +x (0) inhibitory, -x (1) excitatory, +y (2) excitatory.
+    EXPECT_EQ(net.links[0].face, 0);
+    EXPECT_EQ(net.links[0].sign, -1);
+    EXPECT_EQ(net.links[0].delays, (std::vector<int>{3}));
+    EXPECT_EQ(net.links[1].face, 1);
+    EXPECT_EQ(net.links[1].sign, 1);
+    EXPECT_EQ(net.links[2].face, 2);
+    EXPECT_EQ(net.links[2].delays, (std::vector<int>{5, 5}));
+    const int arrives = mode == Dendrite::kXor ? 0 : 1;
+    EXPECT_EQ(net.links[2].net, (std::vector<std::pair<int, int>>{{5, arrives}}));
+    std::vector<Reception> want{{3, 1, 0}, {3, 1, 1}};
+    if (arrives) want.push_back({5, 1, 2});
+    EXPECT_EQ(PredictedReceptions(net, 1), want);
+    EXPECT_TRUE(PredictedReceptions(net, 3).empty());
+    // On a path from A to B: A and B, not E. Only links that carry count.
+    EXPECT_EQ(OnPaths(net, {1}, {2}), (std::vector<bool>{true, true, false}));
+    EXPECT_EQ(OnPaths(net, {3}, {2}), (std::vector<bool>{false, false, false}));
+  }
+}
+
 // The receptions a spike of neuron k (index) gives in the machine, lane by lane, compared with
 // the prediction, up to the step before any neuron fires again. Returns how many were seen.
 int CheckImpulses(const std::string& engine, const Genome& g, const MachineParams& p,

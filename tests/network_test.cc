@@ -109,6 +109,29 @@ TEST(Network, ASharedDendriteTreeWithTwoContactsOfEqualDelay) {
   }
 }
 
+// A neuron whose own axon touches its own dendrite (3x3x1): N (1,1), axis x, axon cells (2,1)
+// and (2,2); its dendrite (1,2) on its +y face touches the axon cell (2,2): a self-link of delay
+// 2 + 1 + 1 on +y, inhibitory (N's +y sign bit is 0).
+TEST(Network, ASelfLink) {
+  const Size s{3, 3, 1};
+  std::vector<CellWord> st(static_cast<std::size_t>(s.cells()), PackCell(kBlank, 0, 0, 0));
+  auto at = [&](int x, int y) -> CellWord& {
+    return st[static_cast<std::size_t>(s.index(x, y, 0))];
+  };
+  at(1, 1) = PackCell(kNeuron, 0, 0, 0);
+  at(2, 1) = PackCell(kAxon, 1, 0, 0);      // parent -x: N
+  at(2, 2) = PackCell(kAxon, 3, 0, 0);      // parent -y: (2,1)
+  at(1, 2) = PackCell(kDendrite, 3, 0, 0);  // parent -y: N
+  const Network net = ExtractNetwork(st, Genome(s), Dendrite::kXor);
+  ASSERT_EQ(net.links.size(), 1u);
+  EXPECT_EQ(net.links[0].from, 1);
+  EXPECT_EQ(net.links[0].to, 1);
+  EXPECT_EQ(net.links[0].face, 2);
+  EXPECT_EQ(net.links[0].sign, -1);
+  EXPECT_EQ(net.links[0].delays, (std::vector<int>{4}));
+  EXPECT_EQ(net.owner, (std::vector<int>{0, 0, 0, 0, 1, 1, 0, 1, 1}));
+}
+
 // The receptions a spike of neuron k (index) gives in the machine, lane by lane, compared with
 // the prediction, up to the step before any neuron fires again. Returns how many were seen.
 int CheckImpulses(const std::string& engine, const Genome& g, const MachineParams& p,

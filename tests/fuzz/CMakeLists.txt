@@ -27,10 +27,12 @@ if(CODI_FUZZ)
     if(name STREQUAL "world")
       list(APPEND seeds ${PROJECT_SOURCE_DIR}/worlds)
     endif()
+    if(EXISTS ${PROJECT_SOURCE_DIR}/tests/regressions/${name})
+      list(APPEND seeds ${PROJECT_SOURCE_DIR}/tests/regressions/${name})
+    endif()
     add_test(NAME fuzz.${name}
       COMMAND fuzz_${name} -max_total_time=${CODI_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
-              -print_final_stats=1 ${corpus} ${seeds}
-              ${CMAKE_CURRENT_SOURCE_DIR}/../regressions/${name})
+              -print_final_stats=1 ${corpus} ${seeds})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz)
   endforeach()
 endif()

@@ -413,14 +413,15 @@ module codi_machine #(
     grew = 1'b0;
     case (op_q)
       OP_LOAD:
-        // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0.
+        // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0. The cells past the
+        // grid's end in the last word stay BLANK whatever their (never written) genes hold.
         for (v = 0; v < NW; v = v + 1) begin
           vi = v[AW-1:0];
-          t0_d[{1'b0, vi}] = k0_q[{1'b0, vi}] | k1_q[{1'b0, vi}];
+          t0_d[{1'b0, vi}] = (k0_q[{1'b0, vi}] | k1_q[{1'b0, vi}]) & mask_in[{1'b0, vi}];
           t1_d[{1'b0, vi}] = 64'd0;
           g0_d[{1'b0, vi}] = 64'd0;
-          g1_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & ~k0_q[{1'b0, vi}];
-          g2_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & k0_q[{1'b0, vi}];
+          g1_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & ~k0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
+          g2_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & k0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
           sig_d[{1'b0, vi}] = 64'd0;
           a0_d[{1'b0, vi}] = 64'd0;
           a1_d[{1'b0, vi}] = 64'd0;

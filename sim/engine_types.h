@@ -25,6 +25,10 @@ struct EngineOptions {
   int lanes = 1;             // machines in the batch, 1..kMaxLanes
   int threads = 1;           // worker threads (packed engine), 1..kMaxThreads
   std::string isa = "auto";  // packed engine kernel: auto, avx512, avx2 or generic
+  // Verilator engine: 0, the registers power up zero; otherwise the model built with
+  // --x-initial unique (CODI_VERILATOR_XINIT_SIZES), every register powering up random from
+  // this seed before the reset, as real hardware's would.
+  std::uint32_t power_up_seed = 0;
 };
 inline constexpr int kMaxLanes = 65536;
 inline constexpr int kMaxThreads = 64;

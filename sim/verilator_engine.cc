@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "sim/engine_checks.h"
 #include "sim/single_machine_engine.h"
@@ -37,11 +38,15 @@ enum Op : std::uint8_t {
 template <class Model>
 class VerilatorEngine : public SingleMachineEngine {
  public:
-  explicit VerilatorEngine(const MachineParams& params)
+  VerilatorEngine(const MachineParams& params, std::uint32_t power_up_seed)
       : params_(params), context_(std::make_unique<VerilatedContext>()) {
     // The models are single-threaded: a context left at its default would start a pool of
     // (cores - 1) idle worker threads per lane.
     context_->threads(1);
+    if (power_up_seed != 0) {  // every register random at power-up (--x-initial unique)
+      context_->randReset(2);
+      context_->randSeed(static_cast<int>(power_up_seed & 0x7fffffff));
+    }
     context_->traceEverOn(true);
     model_ = std::make_unique<Model>(context_.get(), "codi");
     model_->clk_i = 0;
@@ -170,34 +175,47 @@ class VerilatorEngine : public SingleMachineEngine {
 
 struct ModelEntry {
   Size size;
-  std::unique_ptr<Engine> (*make)(const MachineParams&);
+  std::unique_ptr<Engine> (*make)(const MachineParams&, std::uint32_t);
 };
 
 template <class Model>
-std::unique_ptr<Engine> MakeModel(const MachineParams& p) {
-  return std::make_unique<VerilatorEngine<Model>>(p);
+std::unique_ptr<Engine> MakeModel(const MachineParams& p, std::uint32_t power_up_seed) {
+  return std::make_unique<VerilatorEngine<Model>>(p, power_up_seed);
 }
 
 #define CODI_MODEL(X, Y, Z) {Size{X, Y, Z}, &MakeModel<Vcodi_##X##x##Y##x##Z>},
-const ModelEntry kModels[] = {CODI_MODEL_LIST};
+const std::vector<ModelEntry> kModels = {CODI_MODEL_LIST};
 #undef CODI_MODEL
+#define CODI_XMODEL(X, Y, Z) {Size{X, Y, Z}, &MakeModel<Vcodi_xinit_##X##x##Y##x##Z>},
+const std::vector<ModelEntry> kPowerUpModels = {CODI_XMODEL_LIST};
+#undef CODI_XMODEL
 
-}  // namespace
-
-std::vector<Size> VerilatorSizes() {
+std::vector<Size> SizesOf(const std::vector<ModelEntry>& models) {
   std::vector<Size> out;
-  for (const ModelEntry& m : kModels) out.push_back(m.size);
+  for (const ModelEntry& m : models) out.push_back(m.size);
   return out;
 }
 
-std::unique_ptr<Engine> MakeVerilatorEngine(const MachineParams& params) {
-  for (const ModelEntry& m : kModels) {
-    if (m.size == params.size) return m.make(params);
-  }
-  std::string sizes;
-  for (const ModelEntry& m : kModels) sizes += (sizes.empty() ? "" : ", ") + m.size.str();
-  throw std::invalid_argument("the verilator engine has no model of size " + params.size.str() +
-                              " (built: " + sizes + "; add the size to CODI_VERILATOR_SIZES)");
+}  // namespace
+
+std::vector<Size> VerilatorSizes() { return SizesOf(kModels); }
+std::vector<Size> VerilatorPowerUpSizes() { return SizesOf(kPowerUpModels); }
+
+std::unique_ptr<Engine> MakeVerilatorEngine(const MachineParams& params,
+                                            std::uint32_t power_up_seed) {
+  const auto find = [&](const auto& models) -> std::unique_ptr<Engine> {
+    for (const ModelEntry& m : models) {
+      if (m.size == params.size) return m.make(params, power_up_seed);
+    }
+    std::string sizes;
+    for (const ModelEntry& m : models) sizes += (sizes.empty() ? "" : ", ") + m.size.str();
+    throw std::invalid_argument(
+        std::string("the verilator engine has no ") +
+        (power_up_seed ? "random power-up model" : "model") + " of size " + params.size.str() +
+        " (built: " + sizes + "; add the size to " +
+        (power_up_seed ? "CODI_VERILATOR_XINIT_SIZES)" : "CODI_VERILATOR_SIZES)"));
+  };
+  return power_up_seed ? find(kPowerUpModels) : find(kModels);
 }
 
 }  // namespace codi

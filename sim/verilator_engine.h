@@ -4,6 +4,7 @@
 #ifndef CODI_SIM_VERILATOR_ENGINE_H_
 #define CODI_SIM_VERILATOR_ENGINE_H_
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -11,11 +12,15 @@
 
 namespace codi {
 
-// The sizes for which a model was built.
+// The sizes for which a model was built, and those with a random power-up model too.
 std::vector<Size> VerilatorSizes();
+std::vector<Size> VerilatorPowerUpSizes();
 
-// Throws std::invalid_argument listing the sizes built when params.size is not one of them.
-std::unique_ptr<Engine> MakeVerilatorEngine(const MachineParams& params);
+// power_up_seed 0: the model whose registers power up zero; otherwise the random power-up
+// model, seeded (EngineOptions::power_up_seed). Throws std::invalid_argument listing the sizes
+// built when there is no such model of params.size.
+std::unique_ptr<Engine> MakeVerilatorEngine(const MachineParams& params,
+                                            std::uint32_t power_up_seed = 0);
 
 }  // namespace codi
 

@@ -91,6 +91,71 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(RandomGenomes, LockstepTest, ::testing::ValuesIn(Cases()), CaseName);
 
+// The RTL with every register random at power-up (Verilator --x-initial unique, seeded), after
+// its reset and the host's gene writes, against the reference: nothing may depend on a
+// register the host neither resets nor writes (the genes of the cells past the grid's end in
+// the last word once made phantom neurons that grew into the grid).
+struct PowerUpCase {
+  Size size;
+  Dendrite dendrite;
+  std::uint32_t seed;
+};
+
+class PowerUpTest : public ::testing::TestWithParam<PowerUpCase> {};
+
+TEST_P(PowerUpTest, RandomPowerUpAgreesWithReferenceOnEveryStep) {
+  const PowerUpCase& c = GetParam();
+  MachineParams p;
+  p.size = c.size;
+  p.dendrite = c.dendrite;
+  p.threshold = static_cast<int>(c.seed % 7);
+  EngineOptions o;
+  o.power_up_seed = c.seed;
+  auto ref = MakeEngine("reference", p);
+  auto rtl = MakeEngine("verilator", p, o);
+  SplitMix64 rng(c.seed * 31 + 7);
+  const Genome g = RandomGenome(c.size, c.seed, 0.05 + 0.2 * rng.uniform());
+  ref->Load(g);
+  rtl->Load(g);
+  ASSERT_TRUE(SameLanes(*ref, *rtl, "after load"));
+  ASSERT_TRUE(GrowInLockstep(*ref, *rtl));
+  const int n = c.size.cells();
+  for (int step = 0; step < 40; ++step) {
+    std::vector<int> inject;
+    for (int k = static_cast<int>(rng.below(5)); k > 0; --k) {
+      inject.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
+    }
+    if (step == 20) {
+      const std::vector<int> clamp = {static_cast<int>(rng.below(static_cast<std::uint32_t>(n)))};
+      ref->SetClamp(clamp);
+      rtl->SetClamp(clamp);
+    }
+    ref->Signal(inject);
+    rtl->Signal(inject);
+    ASSERT_TRUE(SameLanes(*ref, *rtl, "after signaling step " + std::to_string(step)));
+  }
+}
+
+std::vector<PowerUpCase> PowerUpCases() {
+  std::vector<PowerUpCase> out;
+  std::uint32_t seed = 1;
+  for (const Size& s : VerilatorPowerUpSizes()) {
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int rep = 0; rep < 4; ++rep) out.push_back({s, d, seed++});
+    }
+  }
+  return out;
+}
+
+std::string PowerUpName(const ::testing::TestParamInfo<PowerUpCase>& param) {
+  const PowerUpCase& c = param.param;
+  return std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
+         std::to_string(c.size.z) + (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "Seed" +
+         std::to_string(c.seed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PowerUpTest, ::testing::ValuesIn(PowerUpCases()), PowerUpName);
+
 TEST(VerilatorEngine, UnbuiltSizeIsRejectedWithTheSizesBuilt) {
   MachineParams p;
   p.size = Size{6, 6, 6};

@@ -27,6 +27,13 @@ codi_add_test(network_test LIBS codi_analysis codi_engine_factory SOURCES networ
 codi_add_test(cli_test LIBS codi_format SOURCES cli_test.cc)
 add_dependencies(cli_test codi)
 
+# The RTL under Icarus Verilog, against the reference engine.
+find_program(CODI_IVERILOG_BIN iverilog REQUIRED)
+find_program(CODI_VVP_BIN vvp REQUIRED)
+codi_add_test(icarus_test LIBS codi_engine_factory SOURCES icarus_test.cc)
+target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BIN}"
+                                               CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
+
 add_subdirectory(fuzz)
 
 add_test(NAME format.clang-format

@@ -1,0 +1,114 @@
+// The RTL under a second simulator: Icarus Verilog runs rtl/sim/codi_tb.v (the machine driven
+// through its host interface only) on random genomes and inject schedules, and its state dump
+// must equal the reference engine's, byte for byte. Verilator-specific behaviour (its X
+// handling, its ordering of always @* blocks) then cannot hide a bug.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/files.h"
+#include "format/random_genome.h"
+#include "format/text_format.h"
+#include "sim/engine.h"
+#include "sim/engine_factory.h"
+
+namespace codi {
+namespace {
+
+const std::string kDir = testing::TempDir() + "codi-icarus-" + std::to_string(::getpid());
+
+// The testbench compiled for a size (once per size).
+std::string Testbench(const Size& s) {
+  static std::map<std::string, std::string> built;
+  const std::string key = s.str();
+  auto it = built.find(key);
+  if (it != built.end()) return it->second;
+  std::filesystem::create_directories(kDir);
+  const std::string out = kDir + "/tb_" + key + ".vvp";
+  const std::string cmd =
+      std::string("'") + CODI_IVERILOG + "' -g2012 -I '" + CODI_RTL_DIR +
+      "' -P codi_tb.X=" + std::to_string(s.x) + " -P codi_tb.Y=" + std::to_string(s.y) +
+      " -P codi_tb.Z=" + std::to_string(s.z) + " -s codi_tb -o '" + out + "' '" + CODI_RTL_DIR +
+      "/sim/codi_tb.v' '" + CODI_RTL_DIR + "/codi_machine.v'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  built[key] = out;
+  return out;
+}
+
+struct Case {
+  Size size;
+  Dendrite dendrite;
+  int threshold;
+  std::uint64_t seed;
+  int steps;
+};
+
+class IcarusTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
+  const Case& c = GetParam();
+  const std::string vvp = Testbench(c.size);
+  SplitMix64 rng(c.seed * 977 + 5);
+  const Genome g = RandomGenome(c.size, c.seed, 0.05 + 0.25 * rng.uniform());
+  const int n = c.size.cells();
+  std::map<int, std::vector<int>> schedule;
+  std::string pairs;
+  for (int step = 0; step < c.steps; ++step) {
+    for (int k = static_cast<int>(rng.below(4)); k > 0; --k) {
+      const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+      schedule[step].push_back(cell);
+      pairs += std::to_string(step) + " " + std::to_string(cell) + "\n";
+    }
+  }
+  MachineParams p;
+  p.size = c.size;
+  p.threshold = c.threshold;
+  p.dendrite = c.dendrite;
+  auto ref = MakeEngine("reference", p);
+  ref->Load(g);
+  while (ref->Grow()) {
+  }
+  for (int step = 0; step < c.steps; ++step) ref->Signal(schedule[step]);
+  const std::string want = FormatStateDump({c.size, ref->Dump()});
+
+  const std::string base = kDir + "/case" + std::to_string(c.seed);
+  WriteFileAtomic(base + ".genome", FormatGenome(g));
+  WriteFileAtomic(base + ".pairs", pairs);
+  const std::string cmd = std::string("'") + CODI_VVP + "' -n '" + vvp + "' +genome=" + base +
+                          ".genome +inject=" + base + ".pairs +signal=" + std::to_string(c.steps) +
+                          " +threshold=" + std::to_string(c.threshold) +
+                          " +dendrite=" + (c.dendrite == Dendrite::kOr ? "1" : "0") +
+                          " +dump=" + base + ".state >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_EQ(ReadTextFile(base + ".state"), want) << cmd;
+}
+
+std::vector<Case> Cases() {
+  std::vector<Case> out;
+  std::uint64_t seed = 1;
+  for (const Size& s : {Size{1, 1, 1}, Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}}) {
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int t : {0, 2, 6}) out.push_back({s, d, t, seed++, s.cells() > 200 ? 24 : 40});
+    }
+  }
+  return out;
+}
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
+  const Case& c = info.param;
+  return std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
+         std::to_string(c.size.z) + (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" +
+         std::to_string(c.threshold);
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomCases, IcarusTest, ::testing::ValuesIn(Cases()), CaseName);
+
+}  // namespace
+}  // namespace codi

@@ -1,6 +1,7 @@
 # Synthesizes a 4x4x4 machine with Yosys and checks that it maps to gates and flip-flops with
-# no latches: about one flip-flop per state bit (19 per cell: type 2, gate 3, sig 1, acc 4,
-# gene 8, inject 1) plus the command registers, less what the optimizer proves constant.
+# no latches: about one flip-flop per state bit (20 per cell: type 2, gate 3, sig 1, acc 4,
+# gene 8, inject 1, clamp 1) plus the command registers, less what the optimizer proves
+# constant.
 execute_process(
   COMMAND ${YOSYS} -q -p "read_verilog -I${RTL_DIR} ${RTL_DIR}/codi_machine.v; chparam -set X 4 -set Y 4 -set Z 4 codi_machine; synth -top codi_machine; check -assert; tee -o ${OUT} stat"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -17,8 +18,8 @@ endforeach()
 if(stat MATCHES "DLATCH")
   message(FATAL_ERROR "synthesis inferred latches:\n${stat}")
 endif()
-# 64 cells x 19 state bits, plus op (3), addr (6), data (64), threshold (3), mode, changed.
-math(EXPR expected "64 * 19 + 3 + 6 + 64 + 3 + 1 + 1")
+# 64 cells x 20 state bits, plus op (3), addr (6), data (64), threshold (3), mode, changed.
+math(EXPR expected "64 * 20 + 3 + 6 + 64 + 3 + 1 + 1")
 if(total LESS 1152 OR total GREATER expected)
   message(FATAL_ERROR "expected about ${expected} flip-flops, found ${total}:\n${stat}")
 endif()

@@ -34,6 +34,25 @@ codi_add_test(icarus_test LIBS codi_engine_factory SOURCES icarus_test.cc)
 target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BIN}"
                                                CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
 
+# The gate-level netlists of a 5x5x5 machine (Yosys synth and synth_ice40), compiled into the
+# testbench, as a fixture; gate_test runs the Icarus cases on them. Larger sizes:
+# scripts/gates.sh.
+set(gates_dir ${CMAKE_CURRENT_BINARY_DIR}/gates)
+file(MAKE_DIRECTORY ${gates_dir})
+foreach(flow synth synth_ice40)
+  add_test(NAME rtl.gates.${flow}.5x5x5
+    COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
+            -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=5 -DY=5 -DZ=5
+            -DOUT=${gates_dir}/${flow}_5x5x5.vvp -P ${CODI_RTL_DIR}/gate_netlist.cmake)
+  set_tests_properties(rtl.gates.${flow}.5x5x5 PROPERTIES FIXTURES_SETUP gates)
+endforeach()
+add_executable(gate_test icarus_test.cc)
+target_link_libraries(gate_test PRIVATE codi_engine_factory GTest::gtest_main)
+target_compile_definitions(gate_test PRIVATE CODI_GATE_LEVEL CODI_GATES_DIR="${gates_dir}"
+                                             CODI_VVP="${CODI_VVP_BIN}")
+codi_set_warnings(gate_test)
+gtest_discover_tests(gate_test DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED gates)
+
 add_subdirectory(fuzz)
 
 add_test(NAME format.clang-format

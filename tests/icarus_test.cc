@@ -1,7 +1,11 @@
 // The RTL under a second simulator: Icarus Verilog runs rtl/sim/codi_tb.v (the machine driven
 // through its host interface only) on random genomes and inject schedules, and its state dump
 // must equal the reference engine's, byte for byte. Verilator-specific behaviour (its X
-// handling, its ordering of always @* blocks) then cannot hide a bug.
+// handling, its ordering of always @* blocks) then cannot hide a bug. Built with
+// CODI_GATE_LEVEL, the same cases run the gate-level netlists of Yosys' generic synth and of
+// synth_ice40 (iCE40 cells, Yosys' own simulation models), compiled by the ctest fixture
+// rtl.gates.* into CODI_GATES_DIR: synthesis changes nothing, the simulation-only array padding
+// included.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -24,6 +28,7 @@ namespace {
 
 const std::string kDir = testing::TempDir() + "codi-icarus-" + std::to_string(::getpid());
 
+#ifndef CODI_GATE_LEVEL
 // The testbench compiled for a size (once per size).
 std::string Testbench(const Size& s) {
   static std::map<std::string, std::string> built;
@@ -41,8 +46,10 @@ std::string Testbench(const Size& s) {
   built[key] = out;
   return out;
 }
+#endif
 
 struct Case {
+  std::string flow;  // "rtl", or the netlist's: "synth", "synth_ice40"
   Size size;
   Dendrite dendrite;
   int threshold;
@@ -54,7 +61,11 @@ class IcarusTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
   const Case& c = GetParam();
+#ifdef CODI_GATE_LEVEL
+  const std::string vvp = std::string(CODI_GATES_DIR) + "/" + c.flow + "_" + c.size.str() + ".vvp";
+#else
   const std::string vvp = Testbench(c.size);
+#endif
   SplitMix64 rng(c.seed * 977 + 5);
   const Genome g = RandomGenome(c.size, c.seed, 0.05 + 0.25 * rng.uniform());
   const int n = c.size.cells();
@@ -78,6 +89,7 @@ TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
   for (int step = 0; step < c.steps; ++step) ref->Signal(schedule[step]);
   const std::string want = FormatStateDump({c.size, ref->Dump()});
 
+  std::filesystem::create_directories(kDir);
   const std::string base = kDir + "/case" + std::to_string(c.seed);
   WriteFileAtomic(base + ".genome", FormatGenome(g));
   WriteFileAtomic(base + ".pairs", pairs);
@@ -93,17 +105,35 @@ TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
 std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
-  for (const Size& s : {Size{1, 1, 1}, Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}}) {
+#ifdef CODI_GATE_LEVEL
+  // The size of the netlists: 5x5x5 (the ctest fixture), or CODI_GATE_SIZE (scripts/gates.sh).
+  Size size{5, 5, 5};
+  if (const char* env = std::getenv("CODI_GATE_SIZE")) {
+    std::istringstream in(env);
+    char x1 = 0, x2 = 0;
+    in >> size.x >> x1 >> size.y >> x2 >> size.z;
+  }
+  for (const char* flow : {"synth", "synth_ice40"}) {
     for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      for (int t : {0, 2, 6}) out.push_back({s, d, t, seed++, s.cells() > 200 ? 24 : 40});
+      for (int t : {0, 2, 6}) out.push_back({flow, size, d, t, seed++, 24});
     }
   }
+#else
+  for (const Size& s : {Size{1, 1, 1}, Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}}) {
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int t : {0, 2, 6}) out.push_back({"rtl", s, d, t, seed++, s.cells() > 200 ? 24 : 40});
+    }
+  }
+#endif
   return out;
 }
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  return std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
+  return (c.flow == "rtl"     ? std::string()
+          : c.flow == "synth" ? std::string("Gates")
+                              : std::string("Ice40")) +
+         std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
          std::to_string(c.size.z) + (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" +
          std::to_string(c.threshold);
 }

@@ -5,7 +5,8 @@
 // Plusargs: +genome=FILE (a genome as codi writes it: "codi-genome 1", "size X Y Z", then the
 // genes in hex, without comments), +inject=FILE (lines "step cell", one inject bit each; may
 // be empty), +signal=N (signaling steps after growth), +threshold=T, +dendrite=0|1 (XOR|OR),
-// +dump=FILE. Parameters X, Y, Z: the grid, as the genome's size.
+// +dump=FILE. Parameters X, Y, Z: the grid, as the genome's size. With CODI_NETLIST defined,
+// the machine is a gate-level netlist of that size (Yosys write_verilog).
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none
@@ -28,7 +29,12 @@ module codi_tb #(
   wire changed;
   wire [9:0] word;
 
+  // CODI_NETLIST: the machine is a synthesized netlist of this size, without parameters.
+`ifdef CODI_NETLIST
+  codi_machine dut (
+`else
   codi_machine #(.X(X), .Y(Y), .Z(Z)) dut (
+`endif
     .clk_i(clk), .rst_i(rst), .op_i(op), .addr_i(addr), .data_i(data),
     .changed_o(changed), .rd_addr_i(rd), .rd_word_o(word)
   );

@@ -213,16 +213,8 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
   }
   const EvolutionParams ep = ReplayParams(o.params_file, args);
   const Genome genome = ReadModule(o.genome, o.robot);
-  MachineParams p;
-  p.threshold = ep.threshold;
-  p.dendrite = ep.dendrite;
-  p.size = genome.size;
-  auto engine = MakeEngine(ep.engine, p);
-  engine->Load(genome);
-  for (int step = 0; engine->Grow(); ++step) {
-    if (step > genome.size.cells()) throw std::logic_error("growth did not complete");
-  }
-  const Network net = ExtractNetwork(engine->Dump(), genome, p.dendrite);
+  const Network net =
+      ExtractNetwork(GrownEngine(ep.engine, ep, genome)->Dump(), genome, ep.dendrite);
   std::vector<Role> roles(net.neurons.size());
   if (o.robot) roles = ControllerRoles(net);
   std::vector<std::string> extra;

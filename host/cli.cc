@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "format/text_format.h"
 #include "host/controller.h"
+#include "sim/engine_factory.h"
 
 namespace codi {
 
@@ -118,6 +119,20 @@ Genome ReadModule(const std::string& path, bool controller, bool force_io) {
                      g.size.str());
   }
   return force_io ? ForceIoNeurons(g) : g;
+}
+
+std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,
+                                    const Genome& genome) {
+  MachineParams m;
+  m.size = genome.size;
+  m.threshold = p.threshold;
+  m.dendrite = p.dendrite;
+  auto e = MakeEngine(engine, m);
+  e->Load(genome);
+  for (int step = 0; e->Grow(); ++step) {
+    if (step > genome.size.cells()) throw std::logic_error("growth did not complete");
+  }
+  return e;
 }
 
 std::vector<FlagSpec> ParamFlags(bool replay) {

@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "host/evolve_options.h"
+#include "sim/engine.h"
 #include "sim/engine_types.h"
 
 namespace codi {
@@ -71,6 +73,11 @@ EvolutionParams ReplayParams(const std::string& params_file, const Args& args);
 // The genome at path; with controller, it must be a kControllerSize controller (else an
 // InputError naming the file), and force_io forces its I/O neurons (ForceIoNeurons).
 Genome ReadModule(const std::string& path, bool controller, bool force_io = true);
+
+// The named engine (one lane) with the machine parameters of p and the genome's size, the
+// genome loaded and grown to completion.
+std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,
+                                    const Genome& genome);
 
 // The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
 Dendrite DendriteFlag(const Args& args, Dendrite fallback);

@@ -94,15 +94,8 @@ int RenderCommand(const std::vector<std::string>& words) {
     throw UsageError("--slab " + std::to_string(o.z_lo) + ":" + std::to_string(o.z_hi) +
                      ": the module has z layers 0.." + std::to_string(genome.size.z - 1));
   }
-  MachineParams m;
-  m.size = genome.size;
-  m.threshold = ep.threshold;
-  m.dendrite = ep.dendrite;
-  auto engine = MakeEngine(ep.engine, m);
-  engine->Load(genome);
-  while (engine->Grow()) {
-  }
-  const Network net = ExtractNetwork(engine->Dump(), genome, m.dendrite);
+  auto engine = GrownEngine(ep.engine, ep, genome);
+  const Network net = ExtractNetwork(engine->Dump(), genome, ep.dendrite);
   std::string what = "grown";
   if (o.signal > 0 && o.robot) {
     const robot::World world = robot::ReadWorldFile(ep.world);

@@ -238,12 +238,9 @@ int ReplayCommand(const std::vector<std::string>& words) {
   const long last = std::min(o.last, trace.count() - 1);
 
   // The network, for the neurons' numbers and roles (codi analyze --robot).
-  auto grower = MakeEngine("reference", m);
   const Genome forced = ForceIoNeurons(genome);
-  grower->Load(forced);
-  while (grower->Grow()) {
-  }
-  const Network net = ExtractNetwork(grower->Dump(), forced, p.dendrite);
+  const Network net =
+      ExtractNetwork(GrownEngine("reference", p, forced)->Dump(), forced, p.dendrite);
   const std::vector<Role> roles = ControllerRoles(net);
 
   WriteFileAtomic(dir + "/trajectory.svg",

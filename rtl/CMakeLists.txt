@@ -1,4 +1,5 @@
-# The RTL: lint at several sizes and a Yosys synthesis, both as tests.
+# The RTL: lint at several sizes as tests (the Yosys syntheses are tests/CMakeLists.txt's
+# gate-level fixtures and the FPGA flow check).
 set(CODI_RTL_SOURCES ${CODI_RTL_DIR}/codi_machine.v PARENT_SCOPE)
 
 if(CODI_BUILD_TESTS)
@@ -18,8 +19,4 @@ if(CODI_BUILD_TESTS)
     COMMAND ${VERILATOR_BIN} --lint-only -F ${CODI_RTL_DIR}/codi.vc -GX=65
             ${CODI_RTL_DIR}/codi_machine.v)
   set_tests_properties(rtl.lint.rejects-bad-size PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME rtl.synth.4x4x4
-    COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DRTL_DIR=${CODI_RTL_DIR}
-            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth_4x4x4.txt
-            -P ${CODI_RTL_DIR}/synth_check.cmake)
 endif()

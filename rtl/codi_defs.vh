@@ -3,8 +3,9 @@
 // Host commands on op_i. Each is sampled at a rising clock edge and executed at the next one,
 // so the host may issue one command per clock.
 //   OP_NOP     nothing
-//   OP_GENE    write gene byte data[7:0] of the cell at addr = {row, x}
-//   OP_INJECT  set the inject bits of row addr.row to data[X-1:0] (used by the next OP_SIGNAL)
+//   OP_GENE    write gene byte data[7:0] of cell addr
+//   OP_INJECT  set the inject bits of cells 64*addr .. 64*addr+63 to data[63:0] (used and
+//              cleared by the next OP_SIGNAL)
 //   OP_CONFIG  threshold = data[2:0], dendrite combine = data[3] (0 XOR, 1 OR)
 //   OP_LOAD    step 0: every cell's state from its gene; clears the inject and clamp bits
 //   OP_GROW    one growth step of the whole array; changed_o tells whether a cell grew

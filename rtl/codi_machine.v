@@ -29,8 +29,19 @@
 //     clamped NEURON ends every OP_SIGNAL with sig 0 and acc 0, inject or not, until the bits
 //     are written again; OP_LOAD clears them (spec section 7, for lesion studies).
 //   - config: OP_CONFIG sets the threshold (data[2:0]) and the dendrite mode (data[3]).
-//   - readout: rd_word_o is the canonical 10-bit word (spec section 3) of cell rd_addr_i, read
-//     combinationally from the state registers (an asynchronous read port); 0 beyond the array.
+//   - readout: rd_word_o is the canonical 10-bit word (spec section 3) of cell rd_addr_i; 0
+//     beyond the array. It is a pipeline of three registered stages, each a multiplexer of at
+//     most 64 inputs (the bit within a word, the word within a group of 64 words, the group),
+//     so the word of the address presented before rising edge k is on rd_word_o after edge
+//     k + 2, and a new address may follow every clock. It reads the state as it was at edge k.
+//
+// Reset policy. rst_i (synchronous, active high) resets the command pipeline (to OP_NOP), the
+// threshold and dendrite mode (to the parameters) and changed_o. The cell registers (state,
+// genes, inject and clamp bits) and the readout pipeline have no reset: OP_LOAD sets every
+// cell's state from its gene and clears its inject and clamp bits, so the host's sequence after
+// power-up is reset, genes, OP_LOAD; until then the cells hold whatever they powered up with.
+// Resetting 20 flip-flops per cell would add a reset net to every one of them and buy nothing
+// that OP_LOAD does not already do.
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none
@@ -48,13 +59,13 @@ module codi_machine #(
   parameter integer AddrW = (X * Y * Z > 1) ? $clog2(X * Y * Z) : 1
 ) (
   input  wire             clk_i,
-  input  wire             rst_i,      // synchronous, active high; clears all but the gene memory
+  input  wire             rst_i,      // synchronous, active high; the command and config registers
   input  wire [2:0]       op_i,
   input  wire [AddrW-1:0] addr_i,
   input  wire [63:0]      data_i,
   output wire             changed_o,
   input  wire [AddrW-1:0] rd_addr_i,
-  output reg  [9:0]       rd_word_o
+  output wire [9:0]       rd_word_o   // the word of rd_addr_i three rising edges earlier
 );
 `include "codi_defs.vh"
 
@@ -191,6 +202,7 @@ module codi_machine #(
   reg [63:0] t0_q [0:NSA-1], t1_q [0:NSA-1], g0_q [0:NSA-1], g1_q [0:NSA-1], g2_q [0:NSA-1], sig_q [0:NSA-1], a0_q [0:NSA-1], a1_q [0:NSA-1], a2_q [0:NSA-1], a3_q [0:NSA-1];
   reg [63:0] m0_q [0:NSA-1], m1_q [0:NSA-1], m2_q [0:NSA-1], m3_q [0:NSA-1], m4_q [0:NSA-1], m5_q [0:NSA-1], k0_q [0:NSA-1], k1_q [0:NSA-1], inj_q [0:NSA-1], clamp_q [0:NSA-1];
   reg [63:0] t0_d [0:NSA-1], t1_d [0:NSA-1], g0_d [0:NSA-1], g1_d [0:NSA-1], g2_d [0:NSA-1], sig_d [0:NSA-1], a0_d [0:NSA-1], a1_d [0:NSA-1], a2_d [0:NSA-1], a3_d [0:NSA-1];
+  reg [63:0] inj_d [0:NSA-1], clamp_d [0:NSA-1];
   wire [63:0] mask_px [0:NSA-1];
   wire [63:0] mask_mx [0:NSA-1];
   wire [63:0] mask_py [0:NSA-1];
@@ -214,6 +226,67 @@ module codi_machine #(
     end
   end
 
+
+  ////////////////////////////////////////////
+  // The cell rule's decodes, written once  //
+  ////////////////////////////////////////////
+  // Each works on the 64 cells of a word at once: bit j of the result is cell j's answer.
+  // Type t1:t0: 0 BLANK, 1 NEURON, 2 AXON, 3 DENDRITE.
+  function [63:0] neuron_of(input [63:0] t1, input [63:0] t0);
+    neuron_of = ~t1 & t0;
+  endfunction
+  function [63:0] axon_of(input [63:0] t1, input [63:0] t0);
+    axon_of = t1 & ~t0;
+  endfunction
+  function [63:0] dend_of(input [63:0] t1, input [63:0] t0);
+    dend_of = t1 & t0;
+  endfunction
+  function [63:0] blank_of(input [63:0] t1, input [63:0] t0);
+    blank_of = ~t1 & ~t0;
+  endfunction
+  // The axis of a gate g2:g1:g0 (gate d points toward direction d: x 0/1, y 2/3, z 4/5), and
+  // gate d itself (one-hot).
+  function [63:0] axis_x(input [63:0] g2, input [63:0] g1);
+    axis_x = ~g2 & ~g1;
+  endfunction
+  function [63:0] gate_is(input [63:0] g2, input [63:0] g1, input [63:0] g0, input integer d);
+    gate_is = ((d & 4) != 0 ? g2 : ~g2) & ((d & 2) != 0 ? g1 : ~g1) & ((d & 1) != 0 ? g0 : ~g0);
+  endfunction
+  // What a word's cells receive from one direction: the sent plane's words lo and hi (the
+  // words holding the neighbours of the word's cells) shifted by the offset's bit part r.
+  function [63:0] receive(input [63:0] lo, input [63:0] hi, input integer r);
+    receive = (lo >> r) | (hi << (64 - r));
+  endfunction
+  // Bit-sliced adder parts: sum and carry of three planes.
+  function [63:0] xor3(input [63:0] p, input [63:0] q, input [63:0] r);
+    xor3 = p ^ q ^ r;
+  endfunction
+  function [63:0] maj3(input [63:0] p, input [63:0] q, input [63:0] r);
+    maj3 = (p & q) | (r & (p ^ q));
+  endfunction
+  // Bit-sliced population count of six planes of which at most four are set, as
+  // {ones, twos, fours}: two full adders, a half adder joining their sums and a full adder
+  // joining their carries.
+  function [191:0] count6(input [63:0] p0, input [63:0] p1, input [63:0] p2,
+                          input [63:0] p3, input [63:0] p4, input [63:0] p5);
+    reg [63:0] sa, ca, sb, cb, h;
+    begin
+      sa = xor3(p0, p1, p2);
+      ca = maj3(p0, p1, p2);
+      sb = xor3(p3, p4, p5);
+      cb = maj3(p3, p4, p5);
+      h = sa & sb;
+      count6 = {sa ^ sb, xor3(ca, cb, h), maj3(ca, cb, h)};
+    end
+  endfunction
+
+  // The readout's first stage (below) takes bit rd_bit of every word, one flat vector per
+  // field (bit w: word w), padded with zeros to whole groups of 64 words.
+  localparam integer NG = (NW + 63) / 64;  // groups of 64 words, 1..64
+  wire [5:0] rd_bit = rd_addr[5:0];
+  reg [64*NG-1:0] rd1_t0_q, rd1_t1_q, rd1_g0_q, rd1_g1_q, rd1_g2_q;
+  reg [64*NG-1:0] rd1_sig_q, rd1_a0_q, rd1_a1_q, rd1_a2_q, rd1_a3_q;
+
   // One register block per word, generated in blocks of 64 words to keep each loop short.
   genvar gb, gi;
   generate
@@ -230,41 +303,67 @@ module codi_machine #(
           assign mask_py[W] = MaskPy;
           assign mask_my[W] = MaskMy;
           assign mask_in[W] = MaskIn;
-          // the state planes, from the next-state logic
+          // the cell registers (no reset: see the reset policy above) and the readout's
+          // first stage
           always @(posedge clk_i) begin
-            if (rst_i) begin
-              t0_q[W] <= 64'd0;
-              t1_q[W] <= 64'd0;
-              g0_q[W] <= 64'd0;
-              g1_q[W] <= 64'd0;
-              g2_q[W] <= 64'd0;
-              sig_q[W] <= 64'd0;
-              a0_q[W] <= 64'd0;
-              a1_q[W] <= 64'd0;
-              a2_q[W] <= 64'd0;
-              a3_q[W] <= 64'd0;
-            end else begin
-              t0_q[W] <= t0_d[W];
-              t1_q[W] <= t1_d[W];
-              g0_q[W] <= g0_d[W];
-              g1_q[W] <= g1_d[W];
-              g2_q[W] <= g2_d[W];
-              sig_q[W] <= sig_d[W];
-              a0_q[W] <= a0_d[W];
-              a1_q[W] <= a1_d[W];
-              a2_q[W] <= a2_d[W];
-              a3_q[W] <= a3_d[W];
+            t0_q[W] <= t0_d[W];
+            t1_q[W] <= t1_d[W];
+            g0_q[W] <= g0_d[W];
+            g1_q[W] <= g1_d[W];
+            g2_q[W] <= g2_d[W];
+            sig_q[W] <= sig_d[W];
+            a0_q[W] <= a0_d[W];
+            a1_q[W] <= a1_d[W];
+            a2_q[W] <= a2_d[W];
+            a3_q[W] <= a3_d[W];
+            inj_q[W] <= inj_d[W];
+            clamp_q[W] <= clamp_d[W];
+          end
+          // the readout's first stage samples on clocks where no command executes
+          always @(posedge clk_i) begin
+            if (op_q == OP_NOP) begin
+              rd1_t0_q[W] <= t0_q[W][rd_bit];
+              rd1_t1_q[W] <= t1_q[W][rd_bit];
+              rd1_g0_q[W] <= g0_q[W][rd_bit];
+              rd1_g1_q[W] <= g1_q[W][rd_bit];
+              rd1_g2_q[W] <= g2_q[W][rd_bit];
+              rd1_sig_q[W] <= sig_q[W][rd_bit];
+              rd1_a0_q[W] <= a0_q[W][rd_bit];
+              rd1_a1_q[W] <= a1_q[W][rd_bit];
+              rd1_a2_q[W] <= a2_q[W][rd_bit];
+              rd1_a3_q[W] <= a3_q[W][rd_bit];
             end
           end
-          // the inject bits: written per word, used and cleared by OP_SIGNAL
-          always @(posedge clk_i) begin
-            if (rst_i || op_q == OP_LOAD || op_q == OP_SIGNAL) inj_q[W] <= 64'd0;
-            else if (op_q == OP_INJECT && op_addr == W) inj_q[W] <= data_q;
+          // the inject bits: written per word, used and cleared by OP_SIGNAL; the clamp bits:
+          // written per word, kept until written again; OP_LOAD clears both
+          always @* begin
+            inj_d[W] = inj_q[W];
+            clamp_d[W] = clamp_q[W];
+            case (op_q)
+              OP_LOAD: begin
+                inj_d[W] = 64'd0;
+                clamp_d[W] = 64'd0;
+              end
+              OP_SIGNAL: inj_d[W] = 64'd0;
+              OP_INJECT: if (op_addr == W) inj_d[W] = data_q;
+              OP_CLAMP: if (op_addr == W) clamp_d[W] = data_q;
+              default: ;
+            endcase
           end
-          // the clamp bits: written per word, kept until written again or OP_LOAD
+        end else begin : g_pad
+          // past the last word, the readout's first stage holds zeros
+          localparam integer W = gb * 64 + gi;
           always @(posedge clk_i) begin
-            if (rst_i || op_q == OP_LOAD) clamp_q[W] <= 64'd0;
-            else if (op_q == OP_CLAMP && op_addr == W) clamp_q[W] <= data_q;
+            rd1_t0_q[W] <= 1'b0;
+            rd1_t1_q[W] <= 1'b0;
+            rd1_g0_q[W] <= 1'b0;
+            rd1_g1_q[W] <= 1'b0;
+            rd1_g2_q[W] <= 1'b0;
+            rd1_sig_q[W] <= 1'b0;
+            rd1_a0_q[W] <= 1'b0;
+            rd1_a1_q[W] <= 1'b0;
+            rd1_a2_q[W] <= 1'b0;
+            rd1_a3_q[W] <= 1'b0;
           end
         end
       end
@@ -318,10 +417,11 @@ module codi_machine #(
       OP_GROW:
         for (w = 0; w < NW; w = w + 1) begin
           wi = w[AW-1:0];
-          is_neuron = ~t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
-          is_axon = t1_q[{1'b0, wi}] & ~t0_q[{1'b0, wi}];
-          is_dend = t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
-          ax_x = is_neuron & ~g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
+          is_neuron = neuron_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
+          is_axon = axon_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
+          is_dend = dend_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
+          // a neuron's axon axis is its gate's
+          ax_x = is_neuron & axis_x(g2_q[{1'b0, wi}], g1_q[{1'b0, wi}]);
           ax_y = is_neuron & g1_q[{1'b0, wi}];
           ax_z = is_neuron & g2_q[{1'b0, wi}];
           // an axon grows where its mask allows, a neuron along its axon axis; a dendrite
@@ -344,15 +444,15 @@ module codi_machine #(
           wi = w[AW-1:0];
           // an axon sends to all its neighbours, a dendrite to its parent (gate), a neuron
           // along its axon axis
-          is_neuron = ~t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
-          is_axon = t1_q[{1'b0, wi}] & ~t0_q[{1'b0, wi}];
-          is_dend = t1_q[{1'b0, wi}] & t0_q[{1'b0, wi}];
+          is_neuron = neuron_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
+          is_axon = axon_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
+          is_dend = dend_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
           sig_x = sig_q[{1'b0, wi}] &
-                  (is_axon | (is_neuron & ~g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}]));
+                  (is_axon | (is_neuron & axis_x(g2_q[{1'b0, wi}], g1_q[{1'b0, wi}])));
           sig_y = sig_q[{1'b0, wi}] & (is_axon | (is_neuron & g1_q[{1'b0, wi}]));
           sig_z = sig_q[{1'b0, wi}] & (is_axon | (is_neuron & g2_q[{1'b0, wi}]));
           // a dendrite sending to its parent, by the axis of its gate
-          gz_x = sig_q[{1'b0, wi}] & is_dend & ~g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
+          gz_x = sig_q[{1'b0, wi}] & is_dend & axis_x(g2_q[{1'b0, wi}], g1_q[{1'b0, wi}]);
           gz_y = sig_q[{1'b0, wi}] & is_dend & ~g2_q[{1'b0, wi}] & g1_q[{1'b0, wi}];
           gz_z = sig_q[{1'b0, wi}] & is_dend & g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
           txa0[{1'b0, wi + OPAD}] = sig_x | (gz_x & ~g0_q[{1'b0, wi}]);
@@ -387,28 +487,52 @@ module codi_machine #(
     endcase
   end
 
-  /////////////////////
-  // Next state      //
-  /////////////////////
-  // Loop scratch values, left out of waveforms as above.
+  //////////////////////////////////////
+  // What each cell receives          //
+  //////////////////////////////////////
+  // rxa<d> / rxd<d>: what each cell receives from direction d on channel a / d, the one place
+  // where the neighbour offsets appear. Growth uses both channels, signaling channel a.
+  reg [63:0] rxa0 [0:NSA-1], rxa1 [0:NSA-1], rxa2 [0:NSA-1], rxa3 [0:NSA-1], rxa4 [0:NSA-1], rxa5 [0:NSA-1];
+  reg [63:0] rxd0 [0:NSA-1], rxd1 [0:NSA-1], rxd2 [0:NSA-1], rxd3 [0:NSA-1], rxd4 [0:NSA-1], rxd5 [0:NSA-1];
   /* verilator tracing_off */
-  reg [63:0] blank, neuron, axon, dend, gi0, gi1, gi2, gi3, gi4, gi5, lat_x, lat_y, lat_z;
-  reg [63:0] ra0, ra1, ra2, ra3, ra4, ra5, rd0, rd1, rd2, rd3, rd4, rd5;
-  reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d, from_gate, dend_sig, spike;
-  reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
-  reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
+  reg [AW-1:0] ri;
+  integer r;
+  /* verilator tracing_on */
+  always @* begin
+    for (r = 0; r < NW; r = r + 1) begin
+      ri = r[AW-1:0];
+      rxa0[{1'b0, ri}] = receive(txa1[{1'b0, ri + OX}], txa1[{1'b0, ri + OX1}], RX) &
+                         mask_px[{1'b0, ri}];
+      rxa1[{1'b0, ri}] = receive(txa0[{1'b0, ri + OMX}], txa0[{1'b0, ri + OMX1}], RMX) &
+                         mask_mx[{1'b0, ri}];
+      rxa2[{1'b0, ri}] = receive(txa3[{1'b0, ri + OY}], txa3[{1'b0, ri + OY1}], RY) &
+                         mask_py[{1'b0, ri}];
+      rxa3[{1'b0, ri}] = receive(txa2[{1'b0, ri + OMY}], txa2[{1'b0, ri + OMY1}], RMY) &
+                         mask_my[{1'b0, ri}];
+      rxa4[{1'b0, ri}] = receive(txa5[{1'b0, ri + OZ}], txa5[{1'b0, ri + OZ1}], RZ);
+      rxa5[{1'b0, ri}] = receive(txa4[{1'b0, ri + OMZ}], txa4[{1'b0, ri + OMZ1}], RMZ);
+      rxd0[{1'b0, ri}] = receive(txd1[{1'b0, ri + OX}], txd1[{1'b0, ri + OX1}], RX) &
+                         mask_px[{1'b0, ri}];
+      rxd1[{1'b0, ri}] = receive(txd0[{1'b0, ri + OMX}], txd0[{1'b0, ri + OMX1}], RMX) &
+                         mask_mx[{1'b0, ri}];
+      rxd2[{1'b0, ri}] = receive(txd3[{1'b0, ri + OY}], txd3[{1'b0, ri + OY1}], RY) &
+                         mask_py[{1'b0, ri}];
+      rxd3[{1'b0, ri}] = receive(txd2[{1'b0, ri + OMY}], txd2[{1'b0, ri + OMY1}], RMY) &
+                         mask_my[{1'b0, ri}];
+      rxd4[{1'b0, ri}] = receive(txd5[{1'b0, ri + OZ}], txd5[{1'b0, ri + OZ1}], RZ);
+      rxd5[{1'b0, ri}] = receive(txd4[{1'b0, ri + OMZ}], txd4[{1'b0, ri + OMZ1}], RMZ);
+    end
+  end
+
+  ///////////////////////////////////////////////
+  // Next state: type and gate (load, growth)  //
+  ///////////////////////////////////////////////
+  /* verilator tracing_off */
+  reg [63:0] blank, ga0, ga1, ga2, ga3, ga4, ga5, gd0, gd1, gd2, gd3, gd4, gd5;
+  reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d;
   reg [AW-1:0] vi;
   integer v;
   /* verilator tracing_on */
-
-  // Bit-sliced adder parts: sum and carry of three planes.
-  function [63:0] xor3(input [63:0] p, input [63:0] q, input [63:0] r);
-    xor3 = p ^ q ^ r;
-  endfunction
-  function [63:0] maj3(input [63:0] p, input [63:0] q, input [63:0] r);
-    maj3 = (p & q) | (r & (p ^ q));
-  endfunction
-
   always @* begin
     grew = 1'b0;
     case (op_q)
@@ -422,123 +546,128 @@ module codi_machine #(
           g0_d[{1'b0, vi}] = 64'd0;
           g1_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & ~k0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
           g2_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & k0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
-          sig_d[{1'b0, vi}] = 64'd0;
-          a0_d[{1'b0, vi}] = 64'd0;
-          a1_d[{1'b0, vi}] = 64'd0;
-          a2_d[{1'b0, vi}] = 64'd0;
-          a3_d[{1'b0, vi}] = 64'd0;
         end
       OP_GROW:
         for (v = 0; v < NW; v = v + 1) begin
           vi = v[AW-1:0];
           // cells past the grid's end never grow
-          blank = ~t1_q[{1'b0, vi}] & ~t0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
-          // received from each direction: the neighbour's plane toward us, shifted into place
-          ra0 = ((txa1[{1'b0, vi + OX}] >> RX) | (txa1[{1'b0, vi + OX1}] << (64 - RX))) &
-                mask_px[{1'b0, vi}];
-          ra1 = ((txa0[{1'b0, vi + OMX}] >> RMX) | (txa0[{1'b0, vi + OMX1}] << (64 - RMX))) &
-                mask_mx[{1'b0, vi}];
-          ra2 = ((txa3[{1'b0, vi + OY}] >> RY) | (txa3[{1'b0, vi + OY1}] << (64 - RY))) &
-                mask_py[{1'b0, vi}];
-          ra3 = ((txa2[{1'b0, vi + OMY}] >> RMY) | (txa2[{1'b0, vi + OMY1}] << (64 - RMY))) &
-                mask_my[{1'b0, vi}];
-          ra4 = (txa5[{1'b0, vi + OZ}] >> RZ) | (txa5[{1'b0, vi + OZ1}] << (64 - RZ));
-          ra5 = (txa4[{1'b0, vi + OMZ}] >> RMZ) | (txa4[{1'b0, vi + OMZ1}] << (64 - RMZ));
-          rd0 = ((txd1[{1'b0, vi + OX}] >> RX) | (txd1[{1'b0, vi + OX1}] << (64 - RX))) &
-                mask_px[{1'b0, vi}];
-          rd1 = ((txd0[{1'b0, vi + OMX}] >> RMX) | (txd0[{1'b0, vi + OMX1}] << (64 - RMX))) &
-                mask_mx[{1'b0, vi}];
-          rd2 = ((txd3[{1'b0, vi + OY}] >> RY) | (txd3[{1'b0, vi + OY1}] << (64 - RY))) &
-                mask_py[{1'b0, vi}];
-          rd3 = ((txd2[{1'b0, vi + OMY}] >> RMY) | (txd2[{1'b0, vi + OMY1}] << (64 - RMY))) &
-                mask_my[{1'b0, vi}];
-          rd4 = (txd5[{1'b0, vi + OZ}] >> RZ) | (txd5[{1'b0, vi + OZ1}] << (64 - RZ));
-          rd5 = (txd4[{1'b0, vi + OMZ}] >> RMZ) | (txd4[{1'b0, vi + OMZ1}] << (64 - RMZ));
+          blank = blank_of(t1_q[{1'b0, vi}], t0_q[{1'b0, vi}]) & mask_in[{1'b0, vi}];
+          ga0 = rxa0[{1'b0, vi}];
+          ga1 = rxa1[{1'b0, vi}];
+          ga2 = rxa2[{1'b0, vi}];
+          ga3 = rxa3[{1'b0, vi}];
+          ga4 = rxa4[{1'b0, vi}];
+          ga5 = rxa5[{1'b0, vi}];
+          gd0 = rxd0[{1'b0, vi}];
+          gd1 = rxd1[{1'b0, vi}];
+          gd2 = rxd2[{1'b0, vi}];
+          gd3 = rxd3[{1'b0, vi}];
+          gd4 = rxd4[{1'b0, vi}];
+          gd5 = rxd5[{1'b0, vi}];
           // A BLANK cell with exactly one axon signal becomes AXON; with no axon signal and
           // exactly one dendrite signal, DENDRITE. Its gate is the signal's direction.
-          any_a = ra0 | ra1 | ra2 | ra3 | ra4 | ra5;
-          two_a = (ra0 & ra1) | ((ra0 | ra1) & ra2) | ((ra0 | ra1 | ra2) & ra3) |
-                  ((ra0 | ra1 | ra2 | ra3) & ra4) | ((ra0 | ra1 | ra2 | ra3 | ra4) & ra5);
-          any_d = rd0 | rd1 | rd2 | rd3 | rd4 | rd5;
-          two_d = (rd0 & rd1) | ((rd0 | rd1) & rd2) | ((rd0 | rd1 | rd2) & rd3) |
-                  ((rd0 | rd1 | rd2 | rd3) & rd4) | ((rd0 | rd1 | rd2 | rd3 | rd4) & rd5);
+          any_a = ga0 | ga1 | ga2 | ga3 | ga4 | ga5;
+          two_a = (ga0 & ga1) | ((ga0 | ga1) & ga2) | ((ga0 | ga1 | ga2) & ga3) |
+                  ((ga0 | ga1 | ga2 | ga3) & ga4) | ((ga0 | ga1 | ga2 | ga3 | ga4) & ga5);
+          any_d = gd0 | gd1 | gd2 | gd3 | gd4 | gd5;
+          two_d = (gd0 & gd1) | ((gd0 | gd1) & gd2) | ((gd0 | gd1 | gd2) & gd3) |
+                  ((gd0 | gd1 | gd2 | gd3) & gd4) | ((gd0 | gd1 | gd2 | gd3 | gd4) & gd5);
           new_a = blank & any_a & ~two_a;
           new_d = blank & ~any_a & any_d & ~two_d;
           t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}] | new_a | new_d;
           t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}] | new_d;
-          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}] | (new_a & (ra1 | ra3 | ra5)) |
-                             (new_d & (rd1 | rd3 | rd5));
-          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}] | (new_a & (ra2 | ra3)) | (new_d & (rd2 | rd3));
-          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}] | (new_a & (ra4 | ra5)) | (new_d & (rd4 | rd5));
-          sig_d[{1'b0, vi}] = sig_q[{1'b0, vi}];
-          a0_d[{1'b0, vi}] = a0_q[{1'b0, vi}];
-          a1_d[{1'b0, vi}] = a1_q[{1'b0, vi}];
-          a2_d[{1'b0, vi}] = a2_q[{1'b0, vi}];
-          a3_d[{1'b0, vi}] = a3_q[{1'b0, vi}];
+          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}] | (new_a & (ga1 | ga3 | ga5)) |
+                             (new_d & (gd1 | gd3 | gd5));
+          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}] | (new_a & (ga2 | ga3)) | (new_d & (gd2 | gd3));
+          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}] | (new_a & (ga4 | ga5)) | (new_d & (gd4 | gd5));
           grew = grew | (|(new_a | new_d));
         end
-      OP_SIGNAL:
-        // The receive logic repeats the growth loop's: one loop for both commands, with the
-        // command decoded inside, runs at half the speed in Verilator.
+      default:
         for (v = 0; v < NW; v = v + 1) begin
           vi = v[AW-1:0];
-          neuron = ~t1_q[{1'b0, vi}] & t0_q[{1'b0, vi}];
-          axon = t1_q[{1'b0, vi}] & ~t0_q[{1'b0, vi}];
-          dend = t1_q[{1'b0, vi}] & t0_q[{1'b0, vi}];
-          ra0 = ((txa1[{1'b0, vi + OX}] >> RX) | (txa1[{1'b0, vi + OX1}] << (64 - RX))) &
-                mask_px[{1'b0, vi}];
-          ra1 = ((txa0[{1'b0, vi + OMX}] >> RMX) | (txa0[{1'b0, vi + OMX1}] << (64 - RMX))) &
-                mask_mx[{1'b0, vi}];
-          ra2 = ((txa3[{1'b0, vi + OY}] >> RY) | (txa3[{1'b0, vi + OY1}] << (64 - RY))) &
-                mask_py[{1'b0, vi}];
-          ra3 = ((txa2[{1'b0, vi + OMY}] >> RMY) | (txa2[{1'b0, vi + OMY1}] << (64 - RMY))) &
-                mask_my[{1'b0, vi}];
-          ra4 = (txa5[{1'b0, vi + OZ}] >> RZ) | (txa5[{1'b0, vi + OZ1}] << (64 - RZ));
-          ra5 = (txa4[{1'b0, vi + OMZ}] >> RMZ) | (txa4[{1'b0, vi + OMZ1}] << (64 - RMZ));
-          gi0 = ~g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & ~g0_q[{1'b0, vi}];
-          gi1 = ~g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & g0_q[{1'b0, vi}];
-          gi2 = ~g2_q[{1'b0, vi}] & g1_q[{1'b0, vi}] & ~g0_q[{1'b0, vi}];
-          gi3 = ~g2_q[{1'b0, vi}] & g1_q[{1'b0, vi}] & g0_q[{1'b0, vi}];
-          gi4 = g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & ~g0_q[{1'b0, vi}];
-          gi5 = g2_q[{1'b0, vi}] & ~g1_q[{1'b0, vi}] & g0_q[{1'b0, vi}];
+          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
+          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
+          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];
+          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}];
+          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}];
+        end
+    endcase
+  end
+
+  //////////////////////////////////////////////////////
+  // Next state: signal and counter (load, signaling) //
+  //////////////////////////////////////////////////////
+  /* verilator tracing_off */
+  reg [63:0] neuron, axon, dend, sa0, sa1, sa2, sa3, sa4, sa5, lat_x, lat_y, lat_z;
+  reg [63:0] from_gate, dend_sig, spike;
+  reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
+  reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
+  reg [AW-1:0] si;
+  integer s;
+  /* verilator tracing_on */
+  always @* begin
+    case (op_q)
+      OP_LOAD:
+        for (s = 0; s < NW; s = s + 1) begin
+          si = s[AW-1:0];
+          sig_d[{1'b0, si}] = 64'd0;
+          a0_d[{1'b0, si}] = 64'd0;
+          a1_d[{1'b0, si}] = 64'd0;
+          a2_d[{1'b0, si}] = 64'd0;
+          a3_d[{1'b0, si}] = 64'd0;
+        end
+      OP_SIGNAL:
+        for (s = 0; s < NW; s = s + 1) begin
+          si = s[AW-1:0];
+          neuron = neuron_of(t1_q[{1'b0, si}], t0_q[{1'b0, si}]);
+          axon = axon_of(t1_q[{1'b0, si}], t0_q[{1'b0, si}]);
+          dend = dend_of(t1_q[{1'b0, si}], t0_q[{1'b0, si}]);
+          sa0 = rxa0[{1'b0, si}];
+          sa1 = rxa1[{1'b0, si}];
+          sa2 = rxa2[{1'b0, si}];
+          sa3 = rxa3[{1'b0, si}];
+          sa4 = rxa4[{1'b0, si}];
+          sa5 = rxa5[{1'b0, si}];
           // AXON: its parent's signal. DENDRITE: XOR (or OR) of all inputs but the parent's.
-          from_gate = (gi0 & ra0) | (gi1 & ra1) | (gi2 & ra2) | (gi3 & ra3) | (gi4 & ra4) |
-                      (gi5 & ra5);
-          if (dendrite_or_q)
-            dend_sig = (~gi0 & ra0) | (~gi1 & ra1) | (~gi2 & ra2) | (~gi3 & ra3) |
-                       (~gi4 & ra4) | (~gi5 & ra5);
-          else dend_sig = ra0 ^ ra1 ^ ra2 ^ ra3 ^ ra4 ^ ra5 ^ from_gate;
+          from_gate = (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 0) & sa0) |
+                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 1) & sa1) |
+                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 2) & sa2) |
+                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 3) & sa3) |
+                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 4) & sa4) |
+                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 5) & sa5);
+          if (dendrite_or_q) dend_sig = (sa0 | sa1 | sa2 | sa3 | sa4 | sa5) & ~from_gate;
+          else dend_sig = sa0 ^ sa1 ^ sa2 ^ sa3 ^ sa4 ^ sa5 ^ from_gate;
           // NEURON: s = acc + (excitatory inputs) - (inhibitory inputs) over the four faces
           // off its axon axis; it fires when s > T and saturates at -8 when s < -8. An inject
           // bit fires it; a clamp bit silences and resets it, inject or not.
-          lat_x = neuron & (g2_q[{1'b0, vi}] | g1_q[{1'b0, vi}]);
-          lat_y = neuron & ~g1_q[{1'b0, vi}];
-          lat_z = neuron & ~g2_q[{1'b0, vi}];
-          e0 = ra0 & lat_x & m0_q[{1'b0, vi}];
-          e1 = ra1 & lat_x & m1_q[{1'b0, vi}];
-          e2 = ra2 & lat_y & m2_q[{1'b0, vi}];
-          e3 = ra3 & lat_y & m3_q[{1'b0, vi}];
-          e4 = ra4 & lat_z & m4_q[{1'b0, vi}];
-          e5 = ra5 & lat_z & m5_q[{1'b0, vi}];
-          i0 = ra0 & lat_x & ~m0_q[{1'b0, vi}];
-          i1 = ra1 & lat_x & ~m1_q[{1'b0, vi}];
-          i2 = ra2 & lat_y & ~m2_q[{1'b0, vi}];
-          i3 = ra3 & lat_y & ~m3_q[{1'b0, vi}];
-          i4 = ra4 & lat_z & ~m4_q[{1'b0, vi}];
-          i5 = ra5 & lat_z & ~m5_q[{1'b0, vi}];
+          lat_x = neuron & (g2_q[{1'b0, si}] | g1_q[{1'b0, si}]);
+          lat_y = neuron & ~g1_q[{1'b0, si}];
+          lat_z = neuron & ~g2_q[{1'b0, si}];
+          e0 = sa0 & lat_x & m0_q[{1'b0, si}];
+          e1 = sa1 & lat_x & m1_q[{1'b0, si}];
+          e2 = sa2 & lat_y & m2_q[{1'b0, si}];
+          e3 = sa3 & lat_y & m3_q[{1'b0, si}];
+          e4 = sa4 & lat_z & m4_q[{1'b0, si}];
+          e5 = sa5 & lat_z & m5_q[{1'b0, si}];
+          i0 = sa0 & lat_x & ~m0_q[{1'b0, si}];
+          i1 = sa1 & lat_x & ~m1_q[{1'b0, si}];
+          i2 = sa2 & lat_y & ~m2_q[{1'b0, si}];
+          i3 = sa3 & lat_y & ~m3_q[{1'b0, si}];
+          i4 = sa4 & lat_z & ~m4_q[{1'b0, si}];
+          i5 = sa5 & lat_z & ~m5_q[{1'b0, si}];
           // population counts (at most four are set): pe = #excitatory, pn = #inhibitory
           {pe0, pe1, pe2} = count6(e0, e1, e2, e3, e4, e5);
           {pn0, pn1, pn2} = count6(i0, i1, i2, i3, i4, i5);
           // u = acc (sign-extended to five bits) + pe
-          u0 = a0_q[{1'b0, vi}] ^ pe0;
-          c = a0_q[{1'b0, vi}] & pe0;
-          u1 = xor3(a1_q[{1'b0, vi}], pe1, c);
-          c = maj3(a1_q[{1'b0, vi}], pe1, c);
-          u2 = xor3(a2_q[{1'b0, vi}], pe2, c);
-          c = maj3(a2_q[{1'b0, vi}], pe2, c);
-          u3 = a3_q[{1'b0, vi}] ^ c;
-          c = a3_q[{1'b0, vi}] & c;
-          u4 = a3_q[{1'b0, vi}] ^ c;
+          u0 = a0_q[{1'b0, si}] ^ pe0;
+          c = a0_q[{1'b0, si}] & pe0;
+          u1 = xor3(a1_q[{1'b0, si}], pe1, c);
+          c = maj3(a1_q[{1'b0, si}], pe1, c);
+          u2 = xor3(a2_q[{1'b0, si}], pe2, c);
+          c = maj3(a2_q[{1'b0, si}], pe2, c);
+          u3 = a3_q[{1'b0, si}] ^ c;
+          c = a3_q[{1'b0, si}] & c;
+          u4 = a3_q[{1'b0, si}] ^ c;
           // s = u - pn = u + ~pn + 1, five bits
           s0 = u0 ^ pn0;
           c = u0 | ~pn0;
@@ -556,66 +685,75 @@ module codi_machine #(
           gt = s3 | gt;
           fire = ~s4 & gt;
           sat = s4 & ~s3;
-          spike = neuron & ~clamp_q[{1'b0, vi}] & (inj_q[{1'b0, vi}] | fire);
-          keep = neuron & ~clamp_q[{1'b0, vi}] & ~spike;
-          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
-          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
-          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];
-          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}];
-          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}];
-          sig_d[{1'b0, vi}] = (axon & from_gate) | (dend & dend_sig) | spike;
-          a0_d[{1'b0, vi}] = keep & ~sat & s0;
-          a1_d[{1'b0, vi}] = keep & ~sat & s1;
-          a2_d[{1'b0, vi}] = keep & ~sat & s2;
-          a3_d[{1'b0, vi}] = keep & (sat | s3);
+          spike = neuron & ~clamp_q[{1'b0, si}] & (inj_q[{1'b0, si}] | fire);
+          keep = neuron & ~clamp_q[{1'b0, si}] & ~spike;
+          sig_d[{1'b0, si}] = (axon & from_gate) | (dend & dend_sig) | spike;
+          a0_d[{1'b0, si}] = keep & ~sat & s0;
+          a1_d[{1'b0, si}] = keep & ~sat & s1;
+          a2_d[{1'b0, si}] = keep & ~sat & s2;
+          a3_d[{1'b0, si}] = keep & (sat | s3);
         end
       default:
-        for (v = 0; v < NW; v = v + 1) begin
-          vi = v[AW-1:0];
-          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
-          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
-          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];
-          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}];
-          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}];
-          sig_d[{1'b0, vi}] = sig_q[{1'b0, vi}];
-          a0_d[{1'b0, vi}] = a0_q[{1'b0, vi}];
-          a1_d[{1'b0, vi}] = a1_q[{1'b0, vi}];
-          a2_d[{1'b0, vi}] = a2_q[{1'b0, vi}];
-          a3_d[{1'b0, vi}] = a3_q[{1'b0, vi}];
+        for (s = 0; s < NW; s = s + 1) begin
+          si = s[AW-1:0];
+          sig_d[{1'b0, si}] = sig_q[{1'b0, si}];
+          a0_d[{1'b0, si}] = a0_q[{1'b0, si}];
+          a1_d[{1'b0, si}] = a1_q[{1'b0, si}];
+          a2_d[{1'b0, si}] = a2_q[{1'b0, si}];
+          a3_d[{1'b0, si}] = a3_q[{1'b0, si}];
         end
     endcase
   end
 
-  // Bit-sliced population count of six planes of which at most four are set, as
-  // {ones, twos, fours}: two full adders, a half adder joining their sums and a full adder
-  // joining their carries.
-  function [191:0] count6(input [63:0] p0, input [63:0] p1, input [63:0] p2,
-                          input [63:0] p3, input [63:0] p4, input [63:0] p5);
-    reg [63:0] sa, ca, sb, cb, h;
-    begin
-      sa = xor3(p0, p1, p2);
-      ca = maj3(p0, p1, p2);
-      sb = xor3(p3, p4, p5);
-      cb = maj3(p3, p4, p5);
-      h = sa & sb;
-      count6 = {sa ^ sb, xor3(ca, cb, h), maj3(ca, cb, h)};
-    end
-  endfunction
-
   //////////////
   // Readout  //
   //////////////
-  wire [AW:0] rd_w = rd_addr[AW+6:6];
+  // Stage 1 (in the word blocks above): bit rd_addr[5:0] of every word. Stage 2: in every
+  // group of 64 words, word rd_addr[11:6]. Stage 3: group rd_addr[17:12], or 0 beyond the
+  // array. The address parts and the in-array flag travel down the pipeline beside the data.
+  reg  [11:0] rd1_sel_q;
+  reg  [5:0]  rd2_sel_q;
+  reg         rd1_in_q, rd2_in_q;
+  reg  [9:0]  rd2_q [0:NG-1];
+  reg  [9:0]  rd3_q;
+  reg  [9:0]  rd2_d [0:NG-1];
+  reg  [9:0]  rd3_d;
+  /* verilator tracing_off */
+  reg  [63:0] col;
+  integer     q, f;
+  /* verilator tracing_on */
+  // Bit i of a 64-bit vector: a 64:1 multiplexer.
+  function pick(input [63:0] vec, input [5:0] i);
+    pick = vec[i];
+  endfunction
   always @* begin
-    rd_word_o = 10'd0;
-    if (rd_addr < N) begin
-      rd_word_o = {a3_q[rd_w][rd_addr[5:0]], a2_q[rd_w][rd_addr[5:0]],
-                   a1_q[rd_w][rd_addr[5:0]], a0_q[rd_w][rd_addr[5:0]],
-                   sig_q[rd_w][rd_addr[5:0]], g2_q[rd_w][rd_addr[5:0]],
-                   g1_q[rd_w][rd_addr[5:0]], g0_q[rd_w][rd_addr[5:0]],
-                   t1_q[rd_w][rd_addr[5:0]], t0_q[rd_w][rd_addr[5:0]]};
+    for (q = 0; q < NG; q = q + 1) begin
+      rd2_d[q] = {pick(rd1_a3_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_a2_q[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_a1_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_a0_q[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_sig_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_g2_q[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_g1_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_g0_q[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_t1_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_t0_q[64*q+:64], rd1_sel_q[5:0])};
+    end
+    for (f = 0; f < 10; f = f + 1) begin
+      col = 64'd0;
+      for (q = 0; q < NG; q = q + 1) col[q] = rd2_q[q][f];
+      rd3_d[f] = rd2_in_q & pick(col, rd2_sel_q);
     end
   end
+  genvar gg;
+  generate
+    for (gg = 0; gg < NG; gg = gg + 1) begin : g_group
+      always @(posedge clk_i) rd2_q[gg] <= rd2_d[gg];
+    end
+  endgenerate
+  always @(posedge clk_i) begin
+    rd1_sel_q <= rd_addr[17:6];
+    rd1_in_q <= rd_addr < N;
+    rd2_sel_q <= rd1_sel_q[11:6];
+    rd2_in_q <= rd1_in_q;
+    rd3_q <= rd3_d;
+  end
+  assign rd_word_o = rd3_q;
 
 endmodule
 

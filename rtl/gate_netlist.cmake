@@ -5,12 +5,44 @@
 # X, Y, Z, OUT (the .vvp to write; the netlist goes beside it).
 set(netlist ${OUT}.v)
 execute_process(
-  COMMAND ${YOSYS} -q -p "read_verilog -I${RTL_DIR} ${RTL_DIR}/codi_machine.v; chparam -set X ${X} -set Y ${Y} -set Z ${Z} codi_machine; ${FLOW} -top codi_machine; write_verilog -noattr ${netlist}.tmp"
+  COMMAND ${YOSYS} -q -p "read_verilog -I${RTL_DIR} ${RTL_DIR}/codi_machine.v; chparam -set X ${X} -set Y ${Y} -set Z ${Z} codi_machine; ${FLOW} -top codi_machine; check -assert; tee -q -o ${OUT}.stat stat; write_verilog -noattr ${netlist}.tmp"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "yosys ${FLOW} failed (${rc}):\n${out}\n${err}")
 endif()
 file(RENAME ${netlist}.tmp ${netlist})
+# No latches, and about one flip-flop per state bit: 20 per cell (type 2, gate 3, sig 1, acc 4,
+# gene 8, inject 1, clamp 1; at most, for every cell of every word, since the genes and inject
+# bits of the cells past the grid's end in the last word are registers too), the readout pipeline (10 per word, 10 per group of 64 words, 10
+# out, 12 + 6 address bits, 2 flags) and the command registers (op 3, addr, data 64,
+# threshold 3, mode, changed), less what the optimizer proves constant.
+file(READ ${OUT}.stat stat)
+if(stat MATCHES "DLATCH|SB_LATCH|\\$_DLATCH")
+  message(FATAL_ERROR "synthesis inferred latches:\n${stat}")
+endif()
+if(FLOW STREQUAL "synth")
+  string(REGEX MATCHALL "\\$_S?DFFC?E?_[A-Z0-9_]+ +[0-9]+" ffs "${stat}")
+  set(total 0)
+  foreach(line ${ffs})
+    string(REGEX MATCH "[0-9]+$" n "${line}")
+    math(EXPR total "${total} + ${n}")
+  endforeach()
+  math(EXPR n "${X} * ${Y} * ${Z}")
+  math(EXPR words "(${n} + 63) / 64")
+  math(EXPR groups "(${words} + 63) / 64")
+  set(addr_w 1)
+  math(EXPR reach "1 << ${addr_w}")
+  while(reach LESS n)
+    math(EXPR addr_w "${addr_w} + 1")
+    math(EXPR reach "1 << ${addr_w}")
+  endwhile()
+  math(EXPR expected "${words} * 64 * 20 + 10 * ${words} + 10 * ${groups} + 10 + 12 + 6 + 2 + 3 + ${addr_w} + 64 + 3 + 1 + 1")
+  math(EXPR least "${n} * 18")
+  if(total LESS least OR total GREATER expected)
+    message(FATAL_ERROR "expected at most ${expected} flip-flops (at least ${least}), found ${total}:\n${stat}")
+  endif()
+  message(STATUS "${X}x${Y}x${Z}: ${total} flip-flops (at most ${expected})")
+endif()
 set(cells "")
 if(FLOW STREQUAL "synth_ice40")
   execute_process(COMMAND ${YOSYS}-config --datdir OUTPUT_VARIABLE datdir

@@ -61,7 +61,7 @@ class Engine {
   // The word of one cell in every lane: out->at(lane).
   virtual void CellInLanes(int index, std::vector<CellWord>* out) const;
   // Every cell's word of a lane, in index order.
-  std::vector<CellWord> Dump(int lane = 0) const;
+  virtual std::vector<CellWord> Dump(int lane = 0) const;
 
   // Writes a VCD waveform of everything the engine does from now on to path. Engines without
   // signals to trace throw std::invalid_argument.

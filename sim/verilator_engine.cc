@@ -24,6 +24,9 @@ void SetPort(Port& port, V v) {
 }
 
 // Host command codes (rtl/codi_defs.vh).
+// Rising edges from an address on rd_addr_i to its word on rd_word_o.
+constexpr int kReadLatency = 3;
+
 enum Op : std::uint8_t {
   kOpNop = 0,
   kOpGene = 1,
@@ -125,9 +128,26 @@ class VerilatorEngine : public SingleMachineEngine {
     if (index < 0 || index >= params_.size.cells()) {
       throw std::out_of_range("cell " + std::to_string(index) + " is outside the grid");
     }
+    model_->op_i = kOpNop;
     SetPort(model_->rd_addr_i, index);
-    model_->eval();
+    for (int i = 0; i < kReadLatency; ++i) Tick();
     return static_cast<CellWord>(model_->rd_word_o);
+  }
+
+  // Addresses back to back, one per clock, as the readout pipeline allows.
+  std::vector<CellWord> Dump(int lane) const override {
+    CheckLane(lane, 1);
+    const int n = params_.size.cells();
+    std::vector<CellWord> out(static_cast<std::size_t>(n));
+    model_->op_i = kOpNop;
+    for (int i = 0; i < n + kReadLatency - 1; ++i) {
+      if (i < n) SetPort(model_->rd_addr_i, i);
+      Tick();
+      const int ready = i - (kReadLatency - 1);
+      if (ready >= 0)
+        out[static_cast<std::size_t>(ready)] = static_cast<CellWord>(model_->rd_word_o);
+    }
+    return out;
   }
 
   void StartTrace(const std::string& path) override {
@@ -143,8 +163,9 @@ class VerilatorEngine : public SingleMachineEngine {
   }
 
  private:
-  // One clock: falling edge, then rising edge.
-  void Tick() {
+  // One clock: falling edge, then rising edge. Const: the model sits behind pointers, and a
+  // readout clocks only the readout pipeline (every command register holds OP_NOP then).
+  void Tick() const {
     model_->clk_i = 0;
     model_->eval();
     context_->timeInc(1);

@@ -1,6 +1,6 @@
 // The RTL under a second simulator: Icarus Verilog runs rtl/sim/codi_tb.v (the machine driven
-// through its host interface only) on random genomes and inject schedules, and its state dump
-// must equal the reference engine's, byte for byte. Verilator-specific behaviour (its X
+// through its host interface only) on random genomes, inject and clamp schedules, and its state
+// dump must equal the reference engine's, byte for byte. Verilator-specific behaviour (its X
 // handling, its ordering of always @* blocks) then cannot hide a bug. Built with
 // CODI_GATE_LEVEL, the same cases run the gate-level netlists of Yosys' generic synth and of
 // synth_ice40 (iCE40 cells, Yosys' own simulation models), compiled by the ctest fixture
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/files.h"
+#include "format/cell.h"
 #include "format/random_genome.h"
 #include "format/text_format.h"
 #include "sim/engine.h"
@@ -86,15 +87,37 @@ TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
   ref->Load(g);
   while (ref->Grow()) {
   }
-  for (int step = 0; step < c.steps; ++step) ref->Signal(schedule[step]);
+  // Clamps: at a few steps the clamp set becomes some of the grown neurons (or none).
+  std::vector<int> neurons;
+  for (int i = 0; i < n; ++i) {
+    if (CellTypeOf(ref->Cell(i)) == kNeuron) neurons.push_back(i);
+  }
+  std::map<int, std::vector<int>> clamps;
+  std::string clamp_lines;
+  for (int step = 0; step < c.steps && !neurons.empty(); ++step) {
+    if (rng.below(6) != 0) continue;
+    std::vector<int>& set = clamps[step];
+    for (int k = static_cast<int>(rng.below(4)); k > 0; --k) {
+      set.push_back(neurons[rng.below(static_cast<std::uint32_t>(neurons.size()))]);
+      clamp_lines += std::to_string(step) + " " + std::to_string(set.back()) + "\n";
+    }
+    if (set.empty()) clamp_lines += std::to_string(step) + " -1\n";
+  }
+  for (int step = 0; step < c.steps; ++step) {
+    auto it = clamps.find(step);
+    if (it != clamps.end()) ref->SetClamp(it->second);
+    ref->Signal(schedule[step]);
+  }
   const std::string want = FormatStateDump({c.size, ref->Dump()});
 
   std::filesystem::create_directories(kDir);
   const std::string base = kDir + "/case" + std::to_string(c.seed);
   WriteFileAtomic(base + ".genome", FormatGenome(g));
   WriteFileAtomic(base + ".pairs", pairs);
+  WriteFileAtomic(base + ".clamps", clamp_lines);
   const std::string cmd = std::string("'") + CODI_VVP + "' -n '" + vvp + "' +genome=" + base +
-                          ".genome +inject=" + base + ".pairs +signal=" + std::to_string(c.steps) +
+                          ".genome +inject=" + base + ".pairs +clamp=" + base +
+                          ".clamps +signal=" + std::to_string(c.steps) +
                           " +threshold=" + std::to_string(c.threshold) +
                           " +dendrite=" + (c.dendrite == Dendrite::kOr ? "1" : "0") +
                           " +dump=" + base + ".state >/dev/null";

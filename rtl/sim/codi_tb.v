@@ -4,7 +4,9 @@
 //
 // Plusargs: +genome=FILE (a genome as codi writes it: "codi-genome 1", "size X Y Z", then the
 // genes in hex, without comments), +inject=FILE (lines "step cell", one inject bit each; may
-// be empty), +signal=N (signaling steps after growth), +threshold=T, +dendrite=0|1 (XOR|OR),
+// be empty), +clamp=FILE (lines "step cell": before signaling step `step` the clamp bits become
+// exactly the cells listed for that step, a cell of -1 listing none; may be empty),
+// +signal=N (signaling steps after growth), +threshold=T, +dendrite=0|1 (XOR|OR),
 // +dump=FILE. Parameters X, Y, Z: the grid, as the genome's size. With CODI_NETLIST defined,
 // the machine is a gate-level netlist of that size (Yosys write_verilog).
 `resetall
@@ -20,6 +22,7 @@ module codi_tb #(
   localparam integer NW = (N + 63) / 64;
   localparam integer AddrW = (N > 1) ? $clog2(N) : 1;
   localparam integer MaxPairs = 65536;
+  localparam integer ReadLatency = 3;  // rising edges from rd_addr_i to rd_word_o
 `include "codi_defs.vh"
 
   reg clk = 1'b0, rst = 1'b1;
@@ -67,7 +70,11 @@ module codi_tb #(
   integer fd, i, k, n_pairs, steps, threshold, dendrite, grown, got, step_no, cell_no;
   integer pair_step [0:MaxPairs-1];
   integer pair_cell [0:MaxPairs-1];
+  integer n_clamps, clamp_now;
+  integer clamp_step [0:MaxPairs-1];
+  integer clamp_cell [0:MaxPairs-1];
   reg [63:0] inj [0:NW-1];
+  reg [63:0] clamp [0:NW-1];
   reg [8*256-1:0] path;
   reg [8*32-1:0] magic;
   integer version, sx, sy, sz;
@@ -105,6 +112,18 @@ module codi_tb #(
       end
       $fclose(fd);
     end
+    // The clamp schedule.
+    n_clamps = 0;
+    if ($value$plusargs("clamp=%s", path)) begin
+      fd = $fopen(path, "r");
+      if (fd == 0) $fatal(1, "codi_tb: cannot open the clamp schedule");
+      while ($fscanf(fd, "%d %d\n", step_no, cell_no) == 2 && n_clamps < MaxPairs) begin
+        clamp_step[n_clamps] = step_no;
+        clamp_cell[n_clamps] = cell_no;
+        n_clamps = n_clamps + 1;
+      end
+      $fclose(fd);
+    end
     issue(OP_LOAD, 0, 64'd0);
     // Growth until a step changes nothing.
     grown = 0;
@@ -115,6 +134,17 @@ module codi_tb #(
     end
     // Signaling, with the inject bits of each step.
     for (i = 0; i < steps; i = i + 1) begin
+      clamp_now = 0;
+      for (k = 0; k < NW; k = k + 1) clamp[k] = 64'd0;
+      for (k = 0; k < n_clamps; k = k + 1) begin
+        if (clamp_step[k] == i) begin
+          clamp_now = 1;
+          if (clamp_cell[k] >= 0) clamp[clamp_cell[k] / 64][clamp_cell[k] % 64] = 1'b1;
+        end
+      end
+      if (clamp_now) begin
+        for (k = 0; k < NW; k = k + 1) issue(OP_CLAMP, k, clamp[k]);
+      end
       for (k = 0; k < NW; k = k + 1) inj[k] = 64'd0;
       for (k = 0; k < n_pairs; k = k + 1) begin
         if (pair_step[k] == i) inj[pair_cell[k] / 64][pair_cell[k] % 64] = 1'b1;
@@ -125,14 +155,16 @@ module codi_tb #(
       issue(OP_SIGNAL, 0, 64'd0);
     end
     flush;
-    // The state dump, one x-row per line.
+    // The state dump, one x-row per line: one address per clock into the readout pipeline,
+    // each word ReadLatency rising edges after its address.
     if (!$value$plusargs("dump=%s", path)) $fatal(1, "codi_tb: +dump=FILE missing");
     fd = $fopen(path, "w");
     $fwrite(fd, "codi-state 1\nsize %0d %0d %0d\n", X, Y, Z);
-    for (i = 0; i < N; i = i + 1) begin
-      rd = i[AddrW-1:0];
-      #1;
-      $fwrite(fd, "%03h%s", word, ((i + 1) % X == 0) ? "\n" : " ");
+    for (i = 0; i < N + ReadLatency - 1; i = i + 1) begin
+      if (i < N) rd = i[AddrW-1:0];
+      tick;
+      k = i - (ReadLatency - 1);
+      if (k >= 0) $fwrite(fd, "%03h%s", word, ((k + 1) % X == 0) ? "\n" : " ");
     end
     $fclose(fd);
     $finish;

@@ -19,4 +19,9 @@ if(CODI_BUILD_TESTS)
     COMMAND ${VERILATOR_BIN} --lint-only -F ${CODI_RTL_DIR}/codi.vc -GX=65
             ${CODI_RTL_DIR}/codi_machine.v)
   set_tests_properties(rtl.lint.rejects-bad-size PROPERTIES WILL_FAIL TRUE)
+  # The FPGA flow at a small size (synth_ice40, nextpnr-ice40 for an HX8K, icepack), so that it
+  # cannot rot; scripts/fpga.sh runs the whole study.
+  add_test(NAME rtl.fpga.2x2x2
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fpga.sh --check 2x2x2
+            --out ${CMAKE_CURRENT_BINARY_DIR}/fpga-check)
 endif()

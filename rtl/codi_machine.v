@@ -85,6 +85,19 @@ module codi_machine #(
 `else
   localparam integer NSA = (1 << AW) + 8, NTA = NSA;
 `endif
+  // The index of word i (plus offset o) of an array, in the word loops below. A simulator
+  // gets an (AW+1)-bit index, which cannot leave the padded arrays (no range check); a
+  // synthesis tool gets the loop variable itself, which it unrolls to a constant index. (An
+  // index held in a loop variable of its own, assigned inside the loop, reaches Yosys as a
+  // variable address: every array access became a decoder over all the words, and the
+  // synthesis time grew with the square of the words: over 10 minutes at 6x6x6, 52 s without.)
+`ifdef SYNTHESIS
+`define CODI_W(i) (i)
+`define CODI_WO(i, o) ((i) + (o))
+`else
+`define CODI_W(i) {1'b0, i[AW-1:0]}
+`define CODI_WO(i, o) {1'b0, i[AW-1:0] + o}
+`endif
   // Offset k = 64*q + r (0 <= r < 64) of each neighbour, as word and bit parts.
   localparam integer QX = 0, RX = 1;
   localparam integer QMX = -1, RMX = 63;
@@ -382,107 +395,102 @@ module codi_machine #(
   /* verilator tracing_off */
   reg [63:0] is_neuron, is_axon, is_dend, ax_x, ax_y, ax_z, sig_x, sig_y, sig_z;
   reg [63:0] gz_x, gz_y, gz_z;
-  reg [AW-1:0] wi;
   integer w;
   /* verilator tracing_on */
   always @* begin
     for (w = 0; w < PAD; w = w + 1) begin
-      wi = w[AW-1:0];
-      txa0[{1'b0, wi}] = 64'd0;
-      txa1[{1'b0, wi}] = 64'd0;
-      txa2[{1'b0, wi}] = 64'd0;
-      txa3[{1'b0, wi}] = 64'd0;
-      txa4[{1'b0, wi}] = 64'd0;
-      txa5[{1'b0, wi}] = 64'd0;
-      txd0[{1'b0, wi}] = 64'd0;
-      txd1[{1'b0, wi}] = 64'd0;
-      txd2[{1'b0, wi}] = 64'd0;
-      txd3[{1'b0, wi}] = 64'd0;
-      txd4[{1'b0, wi}] = 64'd0;
-      txd5[{1'b0, wi}] = 64'd0;
-      txa0[{1'b0, wi + OEND}] = 64'd0;
-      txa1[{1'b0, wi + OEND}] = 64'd0;
-      txa2[{1'b0, wi + OEND}] = 64'd0;
-      txa3[{1'b0, wi + OEND}] = 64'd0;
-      txa4[{1'b0, wi + OEND}] = 64'd0;
-      txa5[{1'b0, wi + OEND}] = 64'd0;
-      txd0[{1'b0, wi + OEND}] = 64'd0;
-      txd1[{1'b0, wi + OEND}] = 64'd0;
-      txd2[{1'b0, wi + OEND}] = 64'd0;
-      txd3[{1'b0, wi + OEND}] = 64'd0;
-      txd4[{1'b0, wi + OEND}] = 64'd0;
-      txd5[{1'b0, wi + OEND}] = 64'd0;
+      txa0[`CODI_W(w)] = 64'd0;
+      txa1[`CODI_W(w)] = 64'd0;
+      txa2[`CODI_W(w)] = 64'd0;
+      txa3[`CODI_W(w)] = 64'd0;
+      txa4[`CODI_W(w)] = 64'd0;
+      txa5[`CODI_W(w)] = 64'd0;
+      txd0[`CODI_W(w)] = 64'd0;
+      txd1[`CODI_W(w)] = 64'd0;
+      txd2[`CODI_W(w)] = 64'd0;
+      txd3[`CODI_W(w)] = 64'd0;
+      txd4[`CODI_W(w)] = 64'd0;
+      txd5[`CODI_W(w)] = 64'd0;
+      txa0[`CODI_WO(w, OEND)] = 64'd0;
+      txa1[`CODI_WO(w, OEND)] = 64'd0;
+      txa2[`CODI_WO(w, OEND)] = 64'd0;
+      txa3[`CODI_WO(w, OEND)] = 64'd0;
+      txa4[`CODI_WO(w, OEND)] = 64'd0;
+      txa5[`CODI_WO(w, OEND)] = 64'd0;
+      txd0[`CODI_WO(w, OEND)] = 64'd0;
+      txd1[`CODI_WO(w, OEND)] = 64'd0;
+      txd2[`CODI_WO(w, OEND)] = 64'd0;
+      txd3[`CODI_WO(w, OEND)] = 64'd0;
+      txd4[`CODI_WO(w, OEND)] = 64'd0;
+      txd5[`CODI_WO(w, OEND)] = 64'd0;
     end
     case (op_q)
       OP_GROW:
         for (w = 0; w < NW; w = w + 1) begin
-          wi = w[AW-1:0];
-          is_neuron = neuron_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
-          is_axon = axon_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
-          is_dend = dend_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
+          is_neuron = neuron_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
+          is_axon = axon_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
+          is_dend = dend_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
           // a neuron's axon axis is its gate's
-          ax_x = is_neuron & axis_x(g2_q[{1'b0, wi}], g1_q[{1'b0, wi}]);
-          ax_y = is_neuron & g1_q[{1'b0, wi}];
-          ax_z = is_neuron & g2_q[{1'b0, wi}];
+          ax_x = is_neuron & axis_x(g2_q[`CODI_W(w)], g1_q[`CODI_W(w)]);
+          ax_y = is_neuron & g1_q[`CODI_W(w)];
+          ax_z = is_neuron & g2_q[`CODI_W(w)];
           // an axon grows where its mask allows, a neuron along its axon axis; a dendrite
           // grows where its mask allows, a neuron on its four other faces
-          txa0[{1'b0, wi + OPAD}] = (is_axon & m0_q[{1'b0, wi}]) | ax_x;
-          txa1[{1'b0, wi + OPAD}] = (is_axon & m1_q[{1'b0, wi}]) | ax_x;
-          txa2[{1'b0, wi + OPAD}] = (is_axon & m2_q[{1'b0, wi}]) | ax_y;
-          txa3[{1'b0, wi + OPAD}] = (is_axon & m3_q[{1'b0, wi}]) | ax_y;
-          txa4[{1'b0, wi + OPAD}] = (is_axon & m4_q[{1'b0, wi}]) | ax_z;
-          txa5[{1'b0, wi + OPAD}] = (is_axon & m5_q[{1'b0, wi}]) | ax_z;
-          txd0[{1'b0, wi + OPAD}] = (is_dend & m0_q[{1'b0, wi}]) | (is_neuron & ~ax_x);
-          txd1[{1'b0, wi + OPAD}] = (is_dend & m1_q[{1'b0, wi}]) | (is_neuron & ~ax_x);
-          txd2[{1'b0, wi + OPAD}] = (is_dend & m2_q[{1'b0, wi}]) | (is_neuron & ~ax_y);
-          txd3[{1'b0, wi + OPAD}] = (is_dend & m3_q[{1'b0, wi}]) | (is_neuron & ~ax_y);
-          txd4[{1'b0, wi + OPAD}] = (is_dend & m4_q[{1'b0, wi}]) | (is_neuron & ~ax_z);
-          txd5[{1'b0, wi + OPAD}] = (is_dend & m5_q[{1'b0, wi}]) | (is_neuron & ~ax_z);
+          txa0[`CODI_WO(w, OPAD)] = (is_axon & m0_q[`CODI_W(w)]) | ax_x;
+          txa1[`CODI_WO(w, OPAD)] = (is_axon & m1_q[`CODI_W(w)]) | ax_x;
+          txa2[`CODI_WO(w, OPAD)] = (is_axon & m2_q[`CODI_W(w)]) | ax_y;
+          txa3[`CODI_WO(w, OPAD)] = (is_axon & m3_q[`CODI_W(w)]) | ax_y;
+          txa4[`CODI_WO(w, OPAD)] = (is_axon & m4_q[`CODI_W(w)]) | ax_z;
+          txa5[`CODI_WO(w, OPAD)] = (is_axon & m5_q[`CODI_W(w)]) | ax_z;
+          txd0[`CODI_WO(w, OPAD)] = (is_dend & m0_q[`CODI_W(w)]) | (is_neuron & ~ax_x);
+          txd1[`CODI_WO(w, OPAD)] = (is_dend & m1_q[`CODI_W(w)]) | (is_neuron & ~ax_x);
+          txd2[`CODI_WO(w, OPAD)] = (is_dend & m2_q[`CODI_W(w)]) | (is_neuron & ~ax_y);
+          txd3[`CODI_WO(w, OPAD)] = (is_dend & m3_q[`CODI_W(w)]) | (is_neuron & ~ax_y);
+          txd4[`CODI_WO(w, OPAD)] = (is_dend & m4_q[`CODI_W(w)]) | (is_neuron & ~ax_z);
+          txd5[`CODI_WO(w, OPAD)] = (is_dend & m5_q[`CODI_W(w)]) | (is_neuron & ~ax_z);
         end
       OP_SIGNAL:
         for (w = 0; w < NW; w = w + 1) begin
-          wi = w[AW-1:0];
           // an axon sends to all its neighbours, a dendrite to its parent (gate), a neuron
           // along its axon axis
-          is_neuron = neuron_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
-          is_axon = axon_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
-          is_dend = dend_of(t1_q[{1'b0, wi}], t0_q[{1'b0, wi}]);
-          sig_x = sig_q[{1'b0, wi}] &
-                  (is_axon | (is_neuron & axis_x(g2_q[{1'b0, wi}], g1_q[{1'b0, wi}])));
-          sig_y = sig_q[{1'b0, wi}] & (is_axon | (is_neuron & g1_q[{1'b0, wi}]));
-          sig_z = sig_q[{1'b0, wi}] & (is_axon | (is_neuron & g2_q[{1'b0, wi}]));
+          is_neuron = neuron_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
+          is_axon = axon_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
+          is_dend = dend_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
+          sig_x = sig_q[`CODI_W(w)] &
+                  (is_axon | (is_neuron & axis_x(g2_q[`CODI_W(w)], g1_q[`CODI_W(w)])));
+          sig_y = sig_q[`CODI_W(w)] & (is_axon | (is_neuron & g1_q[`CODI_W(w)]));
+          sig_z = sig_q[`CODI_W(w)] & (is_axon | (is_neuron & g2_q[`CODI_W(w)]));
           // a dendrite sending to its parent, by the axis of its gate
-          gz_x = sig_q[{1'b0, wi}] & is_dend & axis_x(g2_q[{1'b0, wi}], g1_q[{1'b0, wi}]);
-          gz_y = sig_q[{1'b0, wi}] & is_dend & ~g2_q[{1'b0, wi}] & g1_q[{1'b0, wi}];
-          gz_z = sig_q[{1'b0, wi}] & is_dend & g2_q[{1'b0, wi}] & ~g1_q[{1'b0, wi}];
-          txa0[{1'b0, wi + OPAD}] = sig_x | (gz_x & ~g0_q[{1'b0, wi}]);
-          txa1[{1'b0, wi + OPAD}] = sig_x | (gz_x & g0_q[{1'b0, wi}]);
-          txa2[{1'b0, wi + OPAD}] = sig_y | (gz_y & ~g0_q[{1'b0, wi}]);
-          txa3[{1'b0, wi + OPAD}] = sig_y | (gz_y & g0_q[{1'b0, wi}]);
-          txa4[{1'b0, wi + OPAD}] = sig_z | (gz_z & ~g0_q[{1'b0, wi}]);
-          txa5[{1'b0, wi + OPAD}] = sig_z | (gz_z & g0_q[{1'b0, wi}]);
-          txd0[{1'b0, wi + OPAD}] = 64'd0;
-          txd1[{1'b0, wi + OPAD}] = 64'd0;
-          txd2[{1'b0, wi + OPAD}] = 64'd0;
-          txd3[{1'b0, wi + OPAD}] = 64'd0;
-          txd4[{1'b0, wi + OPAD}] = 64'd0;
-          txd5[{1'b0, wi + OPAD}] = 64'd0;
+          gz_x = sig_q[`CODI_W(w)] & is_dend & axis_x(g2_q[`CODI_W(w)], g1_q[`CODI_W(w)]);
+          gz_y = sig_q[`CODI_W(w)] & is_dend & ~g2_q[`CODI_W(w)] & g1_q[`CODI_W(w)];
+          gz_z = sig_q[`CODI_W(w)] & is_dend & g2_q[`CODI_W(w)] & ~g1_q[`CODI_W(w)];
+          txa0[`CODI_WO(w, OPAD)] = sig_x | (gz_x & ~g0_q[`CODI_W(w)]);
+          txa1[`CODI_WO(w, OPAD)] = sig_x | (gz_x & g0_q[`CODI_W(w)]);
+          txa2[`CODI_WO(w, OPAD)] = sig_y | (gz_y & ~g0_q[`CODI_W(w)]);
+          txa3[`CODI_WO(w, OPAD)] = sig_y | (gz_y & g0_q[`CODI_W(w)]);
+          txa4[`CODI_WO(w, OPAD)] = sig_z | (gz_z & ~g0_q[`CODI_W(w)]);
+          txa5[`CODI_WO(w, OPAD)] = sig_z | (gz_z & g0_q[`CODI_W(w)]);
+          txd0[`CODI_WO(w, OPAD)] = 64'd0;
+          txd1[`CODI_WO(w, OPAD)] = 64'd0;
+          txd2[`CODI_WO(w, OPAD)] = 64'd0;
+          txd3[`CODI_WO(w, OPAD)] = 64'd0;
+          txd4[`CODI_WO(w, OPAD)] = 64'd0;
+          txd5[`CODI_WO(w, OPAD)] = 64'd0;
         end
       default:
         for (w = 0; w < NW; w = w + 1) begin
-          wi = w[AW-1:0];
-          txa0[{1'b0, wi + OPAD}] = 64'd0;
-          txa1[{1'b0, wi + OPAD}] = 64'd0;
-          txa2[{1'b0, wi + OPAD}] = 64'd0;
-          txa3[{1'b0, wi + OPAD}] = 64'd0;
-          txa4[{1'b0, wi + OPAD}] = 64'd0;
-          txa5[{1'b0, wi + OPAD}] = 64'd0;
-          txd0[{1'b0, wi + OPAD}] = 64'd0;
-          txd1[{1'b0, wi + OPAD}] = 64'd0;
-          txd2[{1'b0, wi + OPAD}] = 64'd0;
-          txd3[{1'b0, wi + OPAD}] = 64'd0;
-          txd4[{1'b0, wi + OPAD}] = 64'd0;
-          txd5[{1'b0, wi + OPAD}] = 64'd0;
+          txa0[`CODI_WO(w, OPAD)] = 64'd0;
+          txa1[`CODI_WO(w, OPAD)] = 64'd0;
+          txa2[`CODI_WO(w, OPAD)] = 64'd0;
+          txa3[`CODI_WO(w, OPAD)] = 64'd0;
+          txa4[`CODI_WO(w, OPAD)] = 64'd0;
+          txa5[`CODI_WO(w, OPAD)] = 64'd0;
+          txd0[`CODI_WO(w, OPAD)] = 64'd0;
+          txd1[`CODI_WO(w, OPAD)] = 64'd0;
+          txd2[`CODI_WO(w, OPAD)] = 64'd0;
+          txd3[`CODI_WO(w, OPAD)] = 64'd0;
+          txd4[`CODI_WO(w, OPAD)] = 64'd0;
+          txd5[`CODI_WO(w, OPAD)] = 64'd0;
         end
     endcase
   end
@@ -495,32 +503,30 @@ module codi_machine #(
   reg [63:0] rxa0 [0:NSA-1], rxa1 [0:NSA-1], rxa2 [0:NSA-1], rxa3 [0:NSA-1], rxa4 [0:NSA-1], rxa5 [0:NSA-1];
   reg [63:0] rxd0 [0:NSA-1], rxd1 [0:NSA-1], rxd2 [0:NSA-1], rxd3 [0:NSA-1], rxd4 [0:NSA-1], rxd5 [0:NSA-1];
   /* verilator tracing_off */
-  reg [AW-1:0] ri;
   integer r;
   /* verilator tracing_on */
   always @* begin
     for (r = 0; r < NW; r = r + 1) begin
-      ri = r[AW-1:0];
-      rxa0[{1'b0, ri}] = receive(txa1[{1'b0, ri + OX}], txa1[{1'b0, ri + OX1}], RX) &
-                         mask_px[{1'b0, ri}];
-      rxa1[{1'b0, ri}] = receive(txa0[{1'b0, ri + OMX}], txa0[{1'b0, ri + OMX1}], RMX) &
-                         mask_mx[{1'b0, ri}];
-      rxa2[{1'b0, ri}] = receive(txa3[{1'b0, ri + OY}], txa3[{1'b0, ri + OY1}], RY) &
-                         mask_py[{1'b0, ri}];
-      rxa3[{1'b0, ri}] = receive(txa2[{1'b0, ri + OMY}], txa2[{1'b0, ri + OMY1}], RMY) &
-                         mask_my[{1'b0, ri}];
-      rxa4[{1'b0, ri}] = receive(txa5[{1'b0, ri + OZ}], txa5[{1'b0, ri + OZ1}], RZ);
-      rxa5[{1'b0, ri}] = receive(txa4[{1'b0, ri + OMZ}], txa4[{1'b0, ri + OMZ1}], RMZ);
-      rxd0[{1'b0, ri}] = receive(txd1[{1'b0, ri + OX}], txd1[{1'b0, ri + OX1}], RX) &
-                         mask_px[{1'b0, ri}];
-      rxd1[{1'b0, ri}] = receive(txd0[{1'b0, ri + OMX}], txd0[{1'b0, ri + OMX1}], RMX) &
-                         mask_mx[{1'b0, ri}];
-      rxd2[{1'b0, ri}] = receive(txd3[{1'b0, ri + OY}], txd3[{1'b0, ri + OY1}], RY) &
-                         mask_py[{1'b0, ri}];
-      rxd3[{1'b0, ri}] = receive(txd2[{1'b0, ri + OMY}], txd2[{1'b0, ri + OMY1}], RMY) &
-                         mask_my[{1'b0, ri}];
-      rxd4[{1'b0, ri}] = receive(txd5[{1'b0, ri + OZ}], txd5[{1'b0, ri + OZ1}], RZ);
-      rxd5[{1'b0, ri}] = receive(txd4[{1'b0, ri + OMZ}], txd4[{1'b0, ri + OMZ1}], RMZ);
+      rxa0[`CODI_W(r)] = receive(txa1[`CODI_WO(r, OX)], txa1[`CODI_WO(r, OX1)], RX) &
+                         mask_px[`CODI_W(r)];
+      rxa1[`CODI_W(r)] = receive(txa0[`CODI_WO(r, OMX)], txa0[`CODI_WO(r, OMX1)], RMX) &
+                         mask_mx[`CODI_W(r)];
+      rxa2[`CODI_W(r)] = receive(txa3[`CODI_WO(r, OY)], txa3[`CODI_WO(r, OY1)], RY) &
+                         mask_py[`CODI_W(r)];
+      rxa3[`CODI_W(r)] = receive(txa2[`CODI_WO(r, OMY)], txa2[`CODI_WO(r, OMY1)], RMY) &
+                         mask_my[`CODI_W(r)];
+      rxa4[`CODI_W(r)] = receive(txa5[`CODI_WO(r, OZ)], txa5[`CODI_WO(r, OZ1)], RZ);
+      rxa5[`CODI_W(r)] = receive(txa4[`CODI_WO(r, OMZ)], txa4[`CODI_WO(r, OMZ1)], RMZ);
+      rxd0[`CODI_W(r)] = receive(txd1[`CODI_WO(r, OX)], txd1[`CODI_WO(r, OX1)], RX) &
+                         mask_px[`CODI_W(r)];
+      rxd1[`CODI_W(r)] = receive(txd0[`CODI_WO(r, OMX)], txd0[`CODI_WO(r, OMX1)], RMX) &
+                         mask_mx[`CODI_W(r)];
+      rxd2[`CODI_W(r)] = receive(txd3[`CODI_WO(r, OY)], txd3[`CODI_WO(r, OY1)], RY) &
+                         mask_py[`CODI_W(r)];
+      rxd3[`CODI_W(r)] = receive(txd2[`CODI_WO(r, OMY)], txd2[`CODI_WO(r, OMY1)], RMY) &
+                         mask_my[`CODI_W(r)];
+      rxd4[`CODI_W(r)] = receive(txd5[`CODI_WO(r, OZ)], txd5[`CODI_WO(r, OZ1)], RZ);
+      rxd5[`CODI_W(r)] = receive(txd4[`CODI_WO(r, OMZ)], txd4[`CODI_WO(r, OMZ1)], RMZ);
     end
   end
 
@@ -530,7 +536,6 @@ module codi_machine #(
   /* verilator tracing_off */
   reg [63:0] blank, ga0, ga1, ga2, ga3, ga4, ga5, gd0, gd1, gd2, gd3, gd4, gd5;
   reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d;
-  reg [AW-1:0] vi;
   integer v;
   /* verilator tracing_on */
   always @* begin
@@ -540,30 +545,28 @@ module codi_machine #(
         // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0. The cells past the
         // grid's end in the last word stay BLANK whatever their (never written) genes hold.
         for (v = 0; v < NW; v = v + 1) begin
-          vi = v[AW-1:0];
-          t0_d[{1'b0, vi}] = (k0_q[{1'b0, vi}] | k1_q[{1'b0, vi}]) & mask_in[{1'b0, vi}];
-          t1_d[{1'b0, vi}] = 64'd0;
-          g0_d[{1'b0, vi}] = 64'd0;
-          g1_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & ~k0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
-          g2_d[{1'b0, vi}] = k1_q[{1'b0, vi}] & k0_q[{1'b0, vi}] & mask_in[{1'b0, vi}];
+          t0_d[`CODI_W(v)] = (k0_q[`CODI_W(v)] | k1_q[`CODI_W(v)]) & mask_in[`CODI_W(v)];
+          t1_d[`CODI_W(v)] = 64'd0;
+          g0_d[`CODI_W(v)] = 64'd0;
+          g1_d[`CODI_W(v)] = k1_q[`CODI_W(v)] & ~k0_q[`CODI_W(v)] & mask_in[`CODI_W(v)];
+          g2_d[`CODI_W(v)] = k1_q[`CODI_W(v)] & k0_q[`CODI_W(v)] & mask_in[`CODI_W(v)];
         end
       OP_GROW:
         for (v = 0; v < NW; v = v + 1) begin
-          vi = v[AW-1:0];
           // cells past the grid's end never grow
-          blank = blank_of(t1_q[{1'b0, vi}], t0_q[{1'b0, vi}]) & mask_in[{1'b0, vi}];
-          ga0 = rxa0[{1'b0, vi}];
-          ga1 = rxa1[{1'b0, vi}];
-          ga2 = rxa2[{1'b0, vi}];
-          ga3 = rxa3[{1'b0, vi}];
-          ga4 = rxa4[{1'b0, vi}];
-          ga5 = rxa5[{1'b0, vi}];
-          gd0 = rxd0[{1'b0, vi}];
-          gd1 = rxd1[{1'b0, vi}];
-          gd2 = rxd2[{1'b0, vi}];
-          gd3 = rxd3[{1'b0, vi}];
-          gd4 = rxd4[{1'b0, vi}];
-          gd5 = rxd5[{1'b0, vi}];
+          blank = blank_of(t1_q[`CODI_W(v)], t0_q[`CODI_W(v)]) & mask_in[`CODI_W(v)];
+          ga0 = rxa0[`CODI_W(v)];
+          ga1 = rxa1[`CODI_W(v)];
+          ga2 = rxa2[`CODI_W(v)];
+          ga3 = rxa3[`CODI_W(v)];
+          ga4 = rxa4[`CODI_W(v)];
+          ga5 = rxa5[`CODI_W(v)];
+          gd0 = rxd0[`CODI_W(v)];
+          gd1 = rxd1[`CODI_W(v)];
+          gd2 = rxd2[`CODI_W(v)];
+          gd3 = rxd3[`CODI_W(v)];
+          gd4 = rxd4[`CODI_W(v)];
+          gd5 = rxd5[`CODI_W(v)];
           // A BLANK cell with exactly one axon signal becomes AXON; with no axon signal and
           // exactly one dendrite signal, DENDRITE. Its gate is the signal's direction.
           any_a = ga0 | ga1 | ga2 | ga3 | ga4 | ga5;
@@ -574,22 +577,21 @@ module codi_machine #(
                   ((gd0 | gd1 | gd2 | gd3) & gd4) | ((gd0 | gd1 | gd2 | gd3 | gd4) & gd5);
           new_a = blank & any_a & ~two_a;
           new_d = blank & ~any_a & any_d & ~two_d;
-          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}] | new_a | new_d;
-          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}] | new_d;
-          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}] | (new_a & (ga1 | ga3 | ga5)) |
+          t1_d[`CODI_W(v)] = t1_q[`CODI_W(v)] | new_a | new_d;
+          t0_d[`CODI_W(v)] = t0_q[`CODI_W(v)] | new_d;
+          g0_d[`CODI_W(v)] = g0_q[`CODI_W(v)] | (new_a & (ga1 | ga3 | ga5)) |
                              (new_d & (gd1 | gd3 | gd5));
-          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}] | (new_a & (ga2 | ga3)) | (new_d & (gd2 | gd3));
-          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}] | (new_a & (ga4 | ga5)) | (new_d & (gd4 | gd5));
+          g1_d[`CODI_W(v)] = g1_q[`CODI_W(v)] | (new_a & (ga2 | ga3)) | (new_d & (gd2 | gd3));
+          g2_d[`CODI_W(v)] = g2_q[`CODI_W(v)] | (new_a & (ga4 | ga5)) | (new_d & (gd4 | gd5));
           grew = grew | (|(new_a | new_d));
         end
       default:
         for (v = 0; v < NW; v = v + 1) begin
-          vi = v[AW-1:0];
-          t0_d[{1'b0, vi}] = t0_q[{1'b0, vi}];
-          t1_d[{1'b0, vi}] = t1_q[{1'b0, vi}];
-          g0_d[{1'b0, vi}] = g0_q[{1'b0, vi}];
-          g1_d[{1'b0, vi}] = g1_q[{1'b0, vi}];
-          g2_d[{1'b0, vi}] = g2_q[{1'b0, vi}];
+          t0_d[`CODI_W(v)] = t0_q[`CODI_W(v)];
+          t1_d[`CODI_W(v)] = t1_q[`CODI_W(v)];
+          g0_d[`CODI_W(v)] = g0_q[`CODI_W(v)];
+          g1_d[`CODI_W(v)] = g1_q[`CODI_W(v)];
+          g2_d[`CODI_W(v)] = g2_q[`CODI_W(v)];
         end
     endcase
   end
@@ -602,72 +604,69 @@ module codi_machine #(
   reg [63:0] from_gate, dend_sig, spike;
   reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
   reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
-  reg [AW-1:0] si;
   integer s;
   /* verilator tracing_on */
   always @* begin
     case (op_q)
       OP_LOAD:
         for (s = 0; s < NW; s = s + 1) begin
-          si = s[AW-1:0];
-          sig_d[{1'b0, si}] = 64'd0;
-          a0_d[{1'b0, si}] = 64'd0;
-          a1_d[{1'b0, si}] = 64'd0;
-          a2_d[{1'b0, si}] = 64'd0;
-          a3_d[{1'b0, si}] = 64'd0;
+          sig_d[`CODI_W(s)] = 64'd0;
+          a0_d[`CODI_W(s)] = 64'd0;
+          a1_d[`CODI_W(s)] = 64'd0;
+          a2_d[`CODI_W(s)] = 64'd0;
+          a3_d[`CODI_W(s)] = 64'd0;
         end
       OP_SIGNAL:
         for (s = 0; s < NW; s = s + 1) begin
-          si = s[AW-1:0];
-          neuron = neuron_of(t1_q[{1'b0, si}], t0_q[{1'b0, si}]);
-          axon = axon_of(t1_q[{1'b0, si}], t0_q[{1'b0, si}]);
-          dend = dend_of(t1_q[{1'b0, si}], t0_q[{1'b0, si}]);
-          sa0 = rxa0[{1'b0, si}];
-          sa1 = rxa1[{1'b0, si}];
-          sa2 = rxa2[{1'b0, si}];
-          sa3 = rxa3[{1'b0, si}];
-          sa4 = rxa4[{1'b0, si}];
-          sa5 = rxa5[{1'b0, si}];
+          neuron = neuron_of(t1_q[`CODI_W(s)], t0_q[`CODI_W(s)]);
+          axon = axon_of(t1_q[`CODI_W(s)], t0_q[`CODI_W(s)]);
+          dend = dend_of(t1_q[`CODI_W(s)], t0_q[`CODI_W(s)]);
+          sa0 = rxa0[`CODI_W(s)];
+          sa1 = rxa1[`CODI_W(s)];
+          sa2 = rxa2[`CODI_W(s)];
+          sa3 = rxa3[`CODI_W(s)];
+          sa4 = rxa4[`CODI_W(s)];
+          sa5 = rxa5[`CODI_W(s)];
           // AXON: its parent's signal. DENDRITE: XOR (or OR) of all inputs but the parent's.
-          from_gate = (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 0) & sa0) |
-                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 1) & sa1) |
-                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 2) & sa2) |
-                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 3) & sa3) |
-                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 4) & sa4) |
-                      (gate_is(g2_q[{1'b0, si}], g1_q[{1'b0, si}], g0_q[{1'b0, si}], 5) & sa5);
+          from_gate = (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 0) & sa0) |
+                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 1) & sa1) |
+                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 2) & sa2) |
+                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 3) & sa3) |
+                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 4) & sa4) |
+                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 5) & sa5);
           if (dendrite_or_q) dend_sig = (sa0 | sa1 | sa2 | sa3 | sa4 | sa5) & ~from_gate;
           else dend_sig = sa0 ^ sa1 ^ sa2 ^ sa3 ^ sa4 ^ sa5 ^ from_gate;
           // NEURON: s = acc + (excitatory inputs) - (inhibitory inputs) over the four faces
           // off its axon axis; it fires when s > T and saturates at -8 when s < -8. An inject
           // bit fires it; a clamp bit silences and resets it, inject or not.
-          lat_x = neuron & (g2_q[{1'b0, si}] | g1_q[{1'b0, si}]);
-          lat_y = neuron & ~g1_q[{1'b0, si}];
-          lat_z = neuron & ~g2_q[{1'b0, si}];
-          e0 = sa0 & lat_x & m0_q[{1'b0, si}];
-          e1 = sa1 & lat_x & m1_q[{1'b0, si}];
-          e2 = sa2 & lat_y & m2_q[{1'b0, si}];
-          e3 = sa3 & lat_y & m3_q[{1'b0, si}];
-          e4 = sa4 & lat_z & m4_q[{1'b0, si}];
-          e5 = sa5 & lat_z & m5_q[{1'b0, si}];
-          i0 = sa0 & lat_x & ~m0_q[{1'b0, si}];
-          i1 = sa1 & lat_x & ~m1_q[{1'b0, si}];
-          i2 = sa2 & lat_y & ~m2_q[{1'b0, si}];
-          i3 = sa3 & lat_y & ~m3_q[{1'b0, si}];
-          i4 = sa4 & lat_z & ~m4_q[{1'b0, si}];
-          i5 = sa5 & lat_z & ~m5_q[{1'b0, si}];
+          lat_x = neuron & (g2_q[`CODI_W(s)] | g1_q[`CODI_W(s)]);
+          lat_y = neuron & ~g1_q[`CODI_W(s)];
+          lat_z = neuron & ~g2_q[`CODI_W(s)];
+          e0 = sa0 & lat_x & m0_q[`CODI_W(s)];
+          e1 = sa1 & lat_x & m1_q[`CODI_W(s)];
+          e2 = sa2 & lat_y & m2_q[`CODI_W(s)];
+          e3 = sa3 & lat_y & m3_q[`CODI_W(s)];
+          e4 = sa4 & lat_z & m4_q[`CODI_W(s)];
+          e5 = sa5 & lat_z & m5_q[`CODI_W(s)];
+          i0 = sa0 & lat_x & ~m0_q[`CODI_W(s)];
+          i1 = sa1 & lat_x & ~m1_q[`CODI_W(s)];
+          i2 = sa2 & lat_y & ~m2_q[`CODI_W(s)];
+          i3 = sa3 & lat_y & ~m3_q[`CODI_W(s)];
+          i4 = sa4 & lat_z & ~m4_q[`CODI_W(s)];
+          i5 = sa5 & lat_z & ~m5_q[`CODI_W(s)];
           // population counts (at most four are set): pe = #excitatory, pn = #inhibitory
           {pe0, pe1, pe2} = count6(e0, e1, e2, e3, e4, e5);
           {pn0, pn1, pn2} = count6(i0, i1, i2, i3, i4, i5);
           // u = acc (sign-extended to five bits) + pe
-          u0 = a0_q[{1'b0, si}] ^ pe0;
-          c = a0_q[{1'b0, si}] & pe0;
-          u1 = xor3(a1_q[{1'b0, si}], pe1, c);
-          c = maj3(a1_q[{1'b0, si}], pe1, c);
-          u2 = xor3(a2_q[{1'b0, si}], pe2, c);
-          c = maj3(a2_q[{1'b0, si}], pe2, c);
-          u3 = a3_q[{1'b0, si}] ^ c;
-          c = a3_q[{1'b0, si}] & c;
-          u4 = a3_q[{1'b0, si}] ^ c;
+          u0 = a0_q[`CODI_W(s)] ^ pe0;
+          c = a0_q[`CODI_W(s)] & pe0;
+          u1 = xor3(a1_q[`CODI_W(s)], pe1, c);
+          c = maj3(a1_q[`CODI_W(s)], pe1, c);
+          u2 = xor3(a2_q[`CODI_W(s)], pe2, c);
+          c = maj3(a2_q[`CODI_W(s)], pe2, c);
+          u3 = a3_q[`CODI_W(s)] ^ c;
+          c = a3_q[`CODI_W(s)] & c;
+          u4 = a3_q[`CODI_W(s)] ^ c;
           // s = u - pn = u + ~pn + 1, five bits
           s0 = u0 ^ pn0;
           c = u0 | ~pn0;
@@ -685,22 +684,21 @@ module codi_machine #(
           gt = s3 | gt;
           fire = ~s4 & gt;
           sat = s4 & ~s3;
-          spike = neuron & ~clamp_q[{1'b0, si}] & (inj_q[{1'b0, si}] | fire);
-          keep = neuron & ~clamp_q[{1'b0, si}] & ~spike;
-          sig_d[{1'b0, si}] = (axon & from_gate) | (dend & dend_sig) | spike;
-          a0_d[{1'b0, si}] = keep & ~sat & s0;
-          a1_d[{1'b0, si}] = keep & ~sat & s1;
-          a2_d[{1'b0, si}] = keep & ~sat & s2;
-          a3_d[{1'b0, si}] = keep & (sat | s3);
+          spike = neuron & ~clamp_q[`CODI_W(s)] & (inj_q[`CODI_W(s)] | fire);
+          keep = neuron & ~clamp_q[`CODI_W(s)] & ~spike;
+          sig_d[`CODI_W(s)] = (axon & from_gate) | (dend & dend_sig) | spike;
+          a0_d[`CODI_W(s)] = keep & ~sat & s0;
+          a1_d[`CODI_W(s)] = keep & ~sat & s1;
+          a2_d[`CODI_W(s)] = keep & ~sat & s2;
+          a3_d[`CODI_W(s)] = keep & (sat | s3);
         end
       default:
         for (s = 0; s < NW; s = s + 1) begin
-          si = s[AW-1:0];
-          sig_d[{1'b0, si}] = sig_q[{1'b0, si}];
-          a0_d[{1'b0, si}] = a0_q[{1'b0, si}];
-          a1_d[{1'b0, si}] = a1_q[{1'b0, si}];
-          a2_d[{1'b0, si}] = a2_q[{1'b0, si}];
-          a3_d[{1'b0, si}] = a3_q[{1'b0, si}];
+          sig_d[`CODI_W(s)] = sig_q[`CODI_W(s)];
+          a0_d[`CODI_W(s)] = a0_q[`CODI_W(s)];
+          a1_d[`CODI_W(s)] = a1_q[`CODI_W(s)];
+          a2_d[`CODI_W(s)] = a2_q[`CODI_W(s)];
+          a3_d[`CODI_W(s)] = a3_q[`CODI_W(s)];
         end
     endcase
   end
@@ -757,4 +755,6 @@ module codi_machine #(
 
 endmodule
 
+`undef CODI_W
+`undef CODI_WO
 `resetall

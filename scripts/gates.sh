@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Gate-level lock-step at larger sizes: synthesizes the machine with Yosys (generic synth and
 # synth_ice40), writes each netlist, compiles it into rtl/sim/codi_tb.v with Icarus Verilog,
-# and runs gate_test's cases (random genomes and injects, both dendrite modes, thresholds 0, 2
-# and 6) against the reference engine at each SIZE (default 8x8x8). The test command does the
-# same at 5x5x5 (about 50 s and 150 s of synthesis); the generic synthesis of 8x8x8 did not
-# finish within 13 minutes on a 2-core machine of this project's kind.
+# and runs gate_test's cases (random genomes, injects and clamps, both dendrite modes,
+# thresholds 0, 2 and 6) against the reference engine at each SIZE (default 8x8x8). The test
+# command does the same at 5x5x5 (about 45 s and 80 s of synthesis on a 2-core machine of this
+# project's kind); at 8x8x8 the generic synthesis takes about 3.5 minutes.
 # Usage: scripts/gates.sh [SIZE ...]   (after scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."

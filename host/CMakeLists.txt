@@ -16,6 +16,7 @@ add_library(codi_cli STATIC
   cli.cc
   evolve_command.cc
   replay_command.cc
+  evaluate_command.cc
   replay_trace.cc
   random_genome_command.cc
   render_command.cc

@@ -14,7 +14,11 @@ namespace codi {
 
 Args::Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& specs) {
   std::map<std::string, int> arity{{"help", 0}};
-  for (const FlagSpec& s : specs) arity[s.name] = s.values;
+  std::map<std::string, bool> repeatable;
+  for (const FlagSpec& s : specs) {
+    arity[s.name] = s.values;
+    repeatable[s.name] = s.repeatable;
+  }
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& w = words[i];
     if (w.size() < 3 || w.compare(0, 2, "--") != 0) {
@@ -23,7 +27,9 @@ Args::Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& s
     std::string name = w.substr(2);
     auto it = arity.find(name);
     if (it == arity.end()) throw UsageError("unknown option '" + w + "' (see --help)");
-    if (values_.count(name)) throw UsageError("option '" + w + "' given twice");
+    if (values_.count(name) && !repeatable[name]) {
+      throw UsageError("option '" + w + "' given twice");
+    }
     std::vector<std::string>& vals = values_[name];
     for (int k = 0; k < it->second; ++k) {
       if (i + 1 >= words.size() || (words[i + 1].compare(0, 2, "--") == 0 &&

@@ -23,15 +23,16 @@ class UsageError : public std::runtime_error {
 };
 
 struct FlagSpec {
-  std::string name;  // without the leading "--"
-  int values;        // how many values follow the flag
+  std::string name;         // without the leading "--"
+  int values;               // how many values follow the flag
+  bool repeatable = false;  // may be given more than once (Args::all holds every value)
 };
 
 class Args {
  public:
   // Parses argv-style words against the flags a subcommand accepts. "--help" is always
-  // accepted. Throws UsageError for an unknown flag, a missing value, a repeated flag or a
-  // stray word.
+  // accepted. Throws UsageError for an unknown flag, a missing value, a repeated flag (unless
+  // repeatable) or a stray word.
   Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& specs);
 
   bool has(const std::string& name) const { return values_.count(name) != 0; }

@@ -15,6 +15,7 @@ int SenseCommand(const std::vector<std::string>& args);
 int DriveCommand(const std::vector<std::string>& args);
 int EvolveCommand(const std::vector<std::string>& args);
 int ReplayCommand(const std::vector<std::string>& args);
+int EvaluateCommand(const std::vector<std::string>& args);
 int AnalyzeCommand(const std::vector<std::string>& args);
 int RenderCommand(const std::vector<std::string>& args);
 
@@ -26,6 +27,7 @@ void CheckSenseCommandLine(const std::vector<std::string>& args);
 void CheckDriveCommandLine(const std::vector<std::string>& args);
 void CheckEvolveCommandLine(const std::vector<std::string>& args);
 void CheckReplayCommandLine(const std::vector<std::string>& args);
+void CheckEvaluateCommandLine(const std::vector<std::string>& args);
 void CheckAnalyzeCommandLine(const std::vector<std::string>& args);
 void CheckRenderCommandLine(const std::vector<std::string>& args);
 

@@ -22,6 +22,7 @@ commands:
   drive           drive the Khepera with fixed motor values, one line per step
   evolve          evolve controllers that drive the Khepera clockwise round a world
   replay          run one controller episode and draw its trajectory and signals
+  evaluate        a controller's fitness and laps on several worlds, several starts each
   analyze         read the network a genome grows into: neurons, links, signs, delays
   render          draw a grown module in 3-D
 
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (cmd == "drive") return codi::DriveCommand(words);
     if (cmd == "evolve") return codi::EvolveCommand(words);
     if (cmd == "replay") return codi::ReplayCommand(words);
+    if (cmd == "evaluate") return codi::EvaluateCommand(words);
     if (cmd == "analyze") return codi::AnalyzeCommand(words);
     if (cmd == "render") return codi::RenderCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";

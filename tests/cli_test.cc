@@ -60,8 +60,9 @@ void ExpectOneLineError(const Result& r, const std::string& words) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "run --help", "random-genome --help", "sense --help",
-                          "drive --help", "evolve --help", "replay --help", "analyze --help"}) {
+  for (const char* cmd :
+       {"--help", "run --help", "random-genome --help", "sense --help", "drive --help",
+        "evolve --help", "replay --help", "evaluate --help", "analyze --help"}) {
     Result r = RunCodi(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("usage: codi"), std::string::npos) << cmd;
@@ -560,6 +561,85 @@ TEST(Cli, AnalyzeDrawsTheNetworkAndLesionsOfDummiesChangeNothing) {
   Result plain = RunCodi("analyze --genome " + small + " --out " + dir + "/plain");
   ASSERT_EQ(plain.status, 0) << plain.err;
   EXPECT_NE(Slurp(dir + "/plain/network.json").find("\"role\":\"neuron\""), std::string::npos);
+}
+
+// codi evaluate: one line per world, then the summary; trial 0 without noise is the episode
+// codi replay runs; worlds are evaluated independently of each other and of their order.
+TEST(Cli, EvaluateReportsEveryWorldAndMatchesReplay) {
+  const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
+  const std::string octagon = std::string(CODI_SOURCE_DIR) + "/worlds/octagon.world";
+  const std::string opts = " --max-samples 3000 --noise on --seed 5 --trials 3";
+  Result both =
+      RunCodi("evaluate --genome " + genome + " --world " + kWorld + " --world " + octagon + opts);
+  ASSERT_EQ(both.status, 0) << both.err;
+  const std::vector<std::string> lines = Lines(both.out);
+  ASSERT_EQ(lines.size(), 3u) << both.out;
+  double means[2], mins[2];
+  int laps[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string& world = k == 0 ? kWorld : octagon;
+    ASSERT_EQ(lines[static_cast<std::size_t>(k)].rfind(world + " mean ", 0), 0u) << both.out;
+    int trials = 0;
+    ASSERT_EQ(std::sscanf(lines[static_cast<std::size_t>(k)].c_str() + world.size(),
+                          " mean %lf min %lf laps %d/%d", &means[k], &mins[k], &laps[k], &trials),
+              4)
+        << lines[static_cast<std::size_t>(k)];
+    EXPECT_EQ(trials, 3);
+    EXPECT_LE(mins[k], means[k]);
+    EXPECT_GE(mins[k], 0.0);
+    EXPECT_LE(means[k], 1.0);
+  }
+  EXPECT_EQ(lines[2].rfind("all 2 worlds mean ", 0), 0u) << lines[2];
+  EXPECT_NE(lines[2].find(" laps " + std::to_string(laps[0] + laps[1]) + "/6"), std::string::npos)
+      << lines[2];
+  // The bundled controller laps the world it was evolved on from its start.
+  EXPECT_GE(laps[0], 1) << both.out;
+  // Each world alone, in the other order: the same lines.
+  Result rev =
+      RunCodi("evaluate --genome " + genome + " --world " + octagon + " --world " + kWorld + opts);
+  ASSERT_EQ(rev.status, 0) << rev.err;
+  EXPECT_EQ(Lines(rev.out)[0], lines[1]);
+  EXPECT_EQ(Lines(rev.out)[1], lines[0]);
+  // One quiet trial: codi replay's episode.
+  Result one = RunCodi("evaluate --genome " + genome + " --world " + kWorld +
+                       " --trials 1 --noise off --max-samples 3000");
+  ASSERT_EQ(one.status, 0) << one.err;
+  Result rep = RunCodi("replay --genome " + genome + " --world " + kWorld +
+                       " --noise off --max-samples 3000 --out " + TempDir() + "/eval-replay");
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  double fit = -1;
+  ASSERT_EQ(std::sscanf(rep.out.c_str(), "trial 0: fitness %lf", &fit), 1) << rep.out;
+  double mean = -1;
+  ASSERT_EQ(std::sscanf(one.out.c_str() + kWorld.size(), " mean %lf", &mean), 1) << one.out;
+  EXPECT_NEAR(mean, fit, 5e-5) << one.out << rep.out;
+}
+
+TEST(Cli, EvaluateRejectsBadWorldSets) {
+  const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
+  const std::string empty = TempDir() + "/no-worlds";
+  std::filesystem::create_directories(empty);
+  const std::string broken = TempDir() + "/broken.world";
+  Write(broken, "codi-world 1\nsize 1000 1000\nwall 0 0 zero 5\n");
+  const struct {
+    std::string args;
+    int status;
+    std::string words;
+  } cases[] = {
+      {"evaluate --genome " + genome, 2, "--world"},
+      {"evaluate --genome " + genome + " --world " + kWorld + " --world " + kWorld, 2,
+       "given twice"},
+      {"evaluate --genome " + genome + " --world " + kWorld + " --worlds " + empty, 2, "--worlds"},
+      {"evaluate --genome " + genome + " --worlds " + empty, 2, "no *.world file"},
+      {"evaluate --genome " + genome + " --world /nonexistent.world", 1, "nonexistent.world"},
+      {"evaluate --genome " + genome + " --world " + kWorld + " --world " + broken, 1,
+       "broken.world:3"},
+      {"evaluate --genome " + genome + " --world " + kWorld + " --trials 0", 2, "--trials"},
+  };
+  for (const auto& c : cases) {
+    Result r = RunCodi(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
+    ExpectOneLineError(r, c.words);
+  }
 }
 
 TEST(Cli, ReplayWindowSnapshotsAndReport) {

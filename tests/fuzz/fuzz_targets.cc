@@ -118,6 +118,7 @@ void FuzzCli(const std::uint8_t* data, std::size_t size) {
     if (cmd == "drive") CheckDriveCommandLine(words);
     if (cmd == "evolve") CheckEvolveCommandLine(words);
     if (cmd == "replay") CheckReplayCommandLine(words);
+    if (cmd == "evaluate") CheckEvaluateCommandLine(words);
     if (cmd == "analyze") CheckAnalyzeCommandLine(words);
     if (cmd == "render") CheckRenderCommandLine(words);
   } catch (const UsageError&) {

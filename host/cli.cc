@@ -127,6 +127,16 @@ Genome ReadModule(const std::string& path, bool controller, bool force_io) {
   return force_io ? ForceIoNeurons(g) : g;
 }
 
+std::unique_ptr<Engine> ControllerEngine(const EvolutionParams& p) {
+  MachineParams m;
+  m.size = kControllerSize;
+  m.threshold = p.threshold;
+  m.dendrite = p.dendrite;
+  EngineOptions lanes_of_trials;
+  lanes_of_trials.lanes = p.trials;
+  return MakeEngine(p.engine, m, lanes_of_trials);
+}
+
 std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,
                                     const Genome& genome) {
   MachineParams m;

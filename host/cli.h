@@ -75,6 +75,10 @@ EvolutionParams ReplayParams(const std::string& params_file, const Args& args);
 // InputError naming the file), and force_io forces its I/O neurons (ForceIoNeurons).
 Genome ReadModule(const std::string& path, bool controller, bool force_io = true);
 
+// An engine of p.engine for controllers (kControllerSize, p's threshold and dendrite mode) with
+// one lane per trial (p.trials).
+std::unique_ptr<Engine> ControllerEngine(const EvolutionParams& p);
+
 // The named engine (one lane) with the machine parameters of p and the genome's size, the
 // genome loaded and grown to completion.
 std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,

@@ -12,7 +12,6 @@
 #include "host/commands.h"
 #include "host/evolution.h"
 #include "host/evolve_options.h"
-#include "sim/engine_factory.h"
 
 namespace codi {
 
@@ -119,13 +118,7 @@ int EvaluateCommand(const std::vector<std::string>& words) {
   std::vector<robot::World> worlds;
   for (const std::string& w : o.worlds) worlds.push_back(robot::ReadWorldFile(w));
 
-  MachineParams m;
-  m.size = kControllerSize;
-  m.threshold = p.threshold;
-  m.dendrite = p.dendrite;
-  EngineOptions lanes;
-  lanes.lanes = p.trials;
-  auto engine = MakeEngine(p.engine, m, lanes);
+  auto engine = ControllerEngine(p);
   const std::vector<Genome> genomes(static_cast<std::size_t>(p.trials), genome);
 
   double all_sum = 0, all_min = 1e300;

@@ -18,7 +18,6 @@
 #include "host/replay_trace.h"
 #include "robot/plot.h"
 #include "robot/svg.h"
-#include "sim/engine_factory.h"
 
 namespace codi {
 
@@ -197,13 +196,7 @@ int ReplayCommand(const std::vector<std::string>& words) {
 
   const Genome genome = ReadModule(o.genome, true, false);
   const robot::World world = robot::ReadWorldFile(p.world);
-  MachineParams m;
-  m.size = kControllerSize;
-  m.threshold = p.threshold;
-  m.dendrite = p.dendrite;
-  EngineOptions lanes_of_trials;
-  lanes_of_trials.lanes = p.trials;
-  auto engine = MakeEngine(p.engine, m, lanes_of_trials);
+  auto engine = ControllerEngine(p);
   // Lane 0 runs the trial drawn; the others follow in trial order.
   const std::vector<LaneStart> trial_starts = TrialStarts(world, p.seed, p.trials);
   std::vector<int> order{trial};

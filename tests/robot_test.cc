@@ -212,9 +212,9 @@ TEST(Fitness, ClockwiseLapAcrossTheWrapAndCounterClockwiseScoresZero) {
 }
 
 TEST(Worlds, BundledWorldsLoadAndStartClear) {
-  for (const char* name : {"default", "narrow", "wide", "rect", "octagon", "held-out/long",
-                           "held-out/lshape", "held-out/diamond", "held-out/wide-rect",
-                           "held-out/narrow-long"}) {
+  for (const char* name :
+       {"default", "narrow", "wide", "rect", "octagon", "held-out/long", "held-out/lshape",
+        "held-out/diamond", "held-out/wide-rect", "held-out/narrow-long"}) {
     const World w = ReadWorldFile(std::string(CODI_SOURCE_DIR) + "/worlds/" + name + ".world");
     EXPECT_GT(w.Clearance(w.start().p), kBodyRadius + 50) << name;
     // Clockwise round the centre: the heading's direction turns the bearing from O down.

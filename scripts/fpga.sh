@@ -49,6 +49,8 @@ hx8k_lcs=7680
 
 dims() { echo "${1//x/ }"; }
 cells_of() { local x y z; read -r x y z <<<"$(dims "$1")"; echo $((x * y * z)); }
+# a / b with the given decimals.
+ratio() { awk -v a="$1" -v b="$2" -v d="$3" 'BEGIN { printf "%.*f", d, a / b }'; }
 # Sum of the counts of the cell types matching a pattern in a Yosys stat file.
 count() { awk -v pat="$2" '$1 ~ pat && $2 ~ /^[0-9]+$/ { n += $2 } END { print n + 0 }' "$1"; }
 
@@ -92,7 +94,7 @@ fi
 
 cpu=$(awk -F: '/model name/ { sub(/^ */, "", $2); print $2; exit }' /proc/cpuinfo)
 yosys_version=$(yosys -V | awk '{print $2}')
-nextpnr_version=$(nextpnr-ice40 --version 2>&1 | head -1 | sed 's/^"//; s/"$//')
+nextpnr_version="nextpnr-ice40 $(nextpnr-ice40 --version 2>&1 | head -1 | sed -n 's/.*(Version \(.*\)).*/\1/p')"
 
 # iCE40: smallest first, until a size does not fit.
 ice40_rows=""
@@ -112,19 +114,20 @@ for size in $ice40_sizes; do
   carries=$(count "$stat" '^SB_CARRY$')
   if [ "$luts" -gt "$hx8k_lcs" ] || [ "$ffs" -gt "$hx8k_lcs" ]; then
     too_big=$size
-    ice40_rows+="| $size | $n | $luts | $ffs | $(awk -v l="$luts" -v n="$n" 'BEGIN{printf "%.1f", l/n}') | does not fit ($luts LUTs > $hx8k_lcs) | - | - |"$'\n'
+    ice40_rows+="| $size | $n | $luts | $ffs | $(ratio "$luts" "$n" 1) | does not fit ($luts LUTs > $hx8k_lcs) | - | - |"$'\n'
     continue
   fi
   echo "fpga.sh: iCE40 HX8K $size: place and route" >&2
   fmax=$(place_and_route "$size")
   if [ "$fmax" = "-" ]; then
     too_big=$size
-    ice40_rows+="| $size | $n | $luts | $ffs | $(awk -v l="$luts" -v n="$n" 'BEGIN{printf "%.1f", l/n}') | did not place and route | - | - |"$'\n'
+    used=$(grep -o 'ICESTORM_LC: *[0-9]*/ *[0-9]* *[0-9]*%' "$out/synth_ice40_$size.pnr.log" | tail -1 | sed 's/ICESTORM_LC: *//; s/ *\/ */ of /; s/ *\([0-9]*%\)/ (\1)/')
+    ice40_rows+="| $size | $n | $luts | $ffs | $(ratio "$luts" "$n" 1) | does not fit: needs ${used:-more than all} logic cells | - | - |"$'\n'
     continue
   fi
   lcs=$(grep -o '"ICESTORM_LC": {[^}]*}' "$out/synth_ice40_$size.report.json" | grep -o '"used": [0-9]*' | awk '{print $2}')
   largest=$size
-  ice40_rows+="| $size | $n | $luts | $ffs | $(awk -v l="$luts" -v n="$n" 'BEGIN{printf "%.1f", l/n}') | ${lcs:-?} of $hx8k_lcs logic cells, $carries carries | $fmax | $(awk -v f="$fmax" -v n="$n" 'BEGIN{printf "%.2f", f*1e6*n/1e9}') |"$'\n'
+  ice40_rows+="| $size | $n | $luts | $ffs | $(ratio "$luts" "$n" 1) | ${lcs:-?} of $hx8k_lcs logic cells, $carries carries | $fmax | $(ratio "$(awk -v f="$fmax" -v n="$n" 'BEGIN { print f * n }')" 1000 2) |"$'\n'
 done
 
 # Xilinx 7-series (synthesis only): LUTs and flip-flops against cells, fitted by least squares.
@@ -140,7 +143,7 @@ for size in $xilinx_sizes; do
   muxes=$(count "$stat" '^MUXF[78]$')
   secs=$(cat "$out/synth_xilinx_$size.seconds")
   fit_points+="$n $luts $ffs"$'\n'
-  xilinx_rows+="| $size | $n | $luts | $ffs | $muxes | $(awk -v l="$luts" -v n="$n" 'BEGIN{printf "%.1f", l/n}') | $(awk -v f="$ffs" -v n="$n" 'BEGIN{printf "%.1f", f/n}') | $secs s |"$'\n'
+  xilinx_rows+="| $size | $n | $luts | $ffs | $muxes | $(ratio "$luts" "$n" 1) | $(ratio "$ffs" "$n" 1) | $secs s |"$'\n'
 done
 fit=$(printf '%s' "$fit_points" | awk '
   { n[NR] = $1; l[NR] = $2; f[NR] = $3; sn += $1; sl += $2; sf += $3; snn += $1 * $1; snl += $1 * $2; snf += $1 * $3 }
@@ -151,6 +154,11 @@ fit=$(printf '%s' "$fit_points" | awk '
     bf = (k * snf - sn * sf) / d; af = (sf - bf * sn) / k
     printf "LUTs = %.1f x cells %+.0f; flip-flops = %.2f x cells %+.0f", bl, al, bf, af
   }')
+
+# Where the logic goes, by part of the RTL (generic gates before LUT mapping).
+share_size=${xilinx_sizes%% *}
+echo "fpga.sh: logic by part of the RTL at $share_size" >&2
+share=$(scripts/logic-share.sh "$share_size" "$out")
 
 tmp="$doc.tmp.$$"
 {
@@ -189,6 +197,12 @@ tmp="$doc.tmp.$$"
   echo
   echo "Least-squares fit over these sizes: $fit."
   echo
+  echo "Where the logic goes: the gates of Yosys' generic synthesis before LUT mapping (every"
+  echo "AND, OR, XOR, NOT and 2:1 multiplexer), by the RTL line each came from"
+  echo "(\`scripts/logic-share.sh\`; LUT mapping then merges gates across these parts):"
+  echo
+  printf '%s\n' "$share"
+  echo
   echo "Where the flip-flops go, per cell (from the RTL; synthesis keeps them all but the phantom"
   echo "cells' state): growth state 5 (type 2, gate 3), signaling state 5 (sig 1, counter 4), host"
   echo "interface 10 (gene 8, inject 1, clamp 1), plus the readout pipeline (10 per 64-cell word,"
@@ -198,13 +212,14 @@ tmp="$doc.tmp.$$"
   echo
   echo "| machine | cells | cell updates/s | per chip |"
   echo "|---|---|---|---|"
-  echo "| CBM (ATR and Genobyte, 1999): 72 Xilinx XC6264 | 72 modules' worth, time-shared | 130 G | about 1.8 G |"
+  echo "| CBM (ATR and Genobyte, 1999): 72 Xilinx XC6264 | modules of 13,824 held in RAM | 130 G | about 1.8 G |"
   echo "| CBM design of 1997: 2 modules of 4,096 cells at 12.8 MHz | 8,192 | 105 G | - |"
   echo "| XC6216 prototype: 64 CoDi cells placed and routed | 64 | not published | - |"
   if [ -n "$largest" ]; then
     n=$(cells_of "$largest")
     f=$(grep -F "| $largest |" <<<"$ice40_rows" | awk -F'|' '{gsub(/ /, "", $8); print $8}')
-    echo "| this RTL on one iCE40 HX8K, $largest | $n | $(awk -v f="$f" -v n="$n" 'BEGIN{printf "%.2f G", f*1e6*n/1e9}') | the same |"
+    g=$(ratio "$(awk -v f="$f" -v n="$n" 'BEGIN { print f * n }')" 1000 2)
+    echo "| this RTL on one iCE40 HX8K, $largest | $n | $g G | $g G |"
   fi
   echo
   echo "The CBM's figures are the published ones (de Garis and colleagues, 1997-2000): it held"

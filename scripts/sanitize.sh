@@ -7,7 +7,8 @@
 #               harness for CODI_FUZZ_SECONDS (default 5) seconds.
 #   build-tsan: ThreadSanitizer; runs the packed engine's tests, whose worker pool and
 #               row-sharing barrier are the project's only threads.
-# Both build the Verilator models of 5x5x5 and 8x8x8 only (one word and several words).
+# Both build the Verilator models of 5x5x5 and 8x8x8 only (one word and several words), and
+# the random power-up model of 5x5x5 (the plain build tests it at 8x8x8 too).
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (after scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +16,8 @@ which="${1:-all}"
 jobs="$(nproc)"
 sizes="5x5x5;8x8x8"
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-        -DCODI_WERROR=ON -DCODI_BUILD_BENCH=OFF "-DCODI_VERILATOR_SIZES=$sizes")
+        -DCODI_WERROR=ON -DCODI_BUILD_BENCH=OFF "-DCODI_VERILATOR_SIZES=$sizes"
+        -DCODI_VERILATOR_XINIT_SIZES=5x5x5)
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"

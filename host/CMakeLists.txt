@@ -21,6 +21,7 @@ add_library(codi_cli STATIC
   random_genome_command.cc
   render_command.cc
   robot_commands.cc
+  world_command.cc
   run_command.cc)
 target_link_libraries(codi_cli PUBLIC codi_host codi_analysis)
 codi_set_warnings(codi_cli)

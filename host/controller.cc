@@ -135,11 +135,13 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   const std::size_t n = static_cast<std::size_t>(lanes);
   const std::size_t words = (n + 63) / 64;
   std::vector<robot::Pose> pose(n);
+  std::vector<const robot::World*> lane_world(n);
   std::vector<robot::LapFitness> fitness;
   std::vector<SplitMix64> noise;
   for (std::size_t l = 0; l < n; ++l) {
     pose[l] = starts[l].pose;
-    fitness.emplace_back(world.centre(), pose[l].p);
+    lane_world[l] = starts[l].world ? starts[l].world : &world;
+    fitness.emplace_back(lane_world[l]->centre(), pose[l].p);
     noise.emplace_back(starts[l].noise_seed);
   }
   std::vector<EpisodeResult> result(n);
@@ -163,7 +165,7 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
     for (std::size_t l = 0; l < n; ++l) {
       if (!active[l]) continue;
       int v[4];
-      robot::ReadSensors(world, pose[l], kInputSensors.data(), 4, v,
+      robot::ReadSensors(*lane_world[l], pose[l], kInputSensors.data(), 4, v,
                          params.noise ? &noise[l] : nullptr);
       for (int slot = 0; slot < 4; ++slot) {
         const int s = ScaleSensor(v[slot]);
@@ -194,8 +196,8 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       if (extras.tracks) {
         (*extras.tracks)[l].push_back({pose[l], {MotorSpeed(left[l]), MotorSpeed(right[l])}});
       }
-      const bool crashed = robot::Move(world, &pose[l], MotorSpeed(left[l]), MotorSpeed(right[l]),
-                                       params.noise ? &noise[l] : nullptr);
+      const bool crashed = robot::Move(*lane_world[l], &pose[l], MotorSpeed(left[l]),
+                                       MotorSpeed(right[l]), params.noise ? &noise[l] : nullptr);
       bool done = false;
       if (crashed) {
         r.end = EpisodeEnd::kCrash;

@@ -56,6 +56,9 @@ struct EpisodeParams {
 struct LaneStart {
   robot::Pose pose;
   std::uint64_t noise_seed = 0;
+  // The lane's world; null: the world RunEpisodes is given. Lanes of one batch may drive in
+  // different worlds.
+  const robot::World* world = nullptr;
 };
 
 struct EpisodeResult {
@@ -113,7 +116,8 @@ struct EpisodeExtras {
 };
 
 // Loads genomes[lane] (with the I/O neurons forced) into the engine's lanes, grows them to
-// completion and runs one episode per lane from starts[lane] in world. Lanes whose episode has
+// completion and runs one episode per lane from starts[lane] in its world (starts[lane].world,
+// or world). Lanes whose episode has
 // ended get no more input and are ignored. observer, when not null, watches lane 0.
 std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
                                        const robot::World& world,

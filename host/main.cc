@@ -20,6 +20,7 @@ commands:
   random-genome   write a seeded random genome
   sense           the Khepera's 8 IR readings at a pose in a world
   drive           drive the Khepera with fixed motor values, one line per step
+  world           write a random arena (a closed corridor loop), or check a world's loop
   evolve          evolve controllers that drive the Khepera clockwise round a world
   replay          run one controller episode and draw its trajectory and signals
   evaluate        a controller's fitness and laps on several worlds, several starts each
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     if (cmd == "evaluate") return codi::EvaluateCommand(words);
     if (cmd == "analyze") return codi::AnalyzeCommand(words);
     if (cmd == "render") return codi::RenderCommand(words);
+    if (cmd == "world") return codi::WorldCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
     return 2;
   } catch (const codi::UsageError& e) {

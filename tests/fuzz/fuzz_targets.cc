@@ -121,6 +121,7 @@ void FuzzCli(const std::uint8_t* data, std::size_t size) {
     if (cmd == "evaluate") CheckEvaluateCommandLine(words);
     if (cmd == "analyze") CheckAnalyzeCommandLine(words);
     if (cmd == "render") CheckRenderCommandLine(words);
+    if (cmd == "world") CheckWorldCommandLine(words);
   } catch (const UsageError&) {
   } catch (const std::invalid_argument&) {
   }

@@ -156,7 +156,7 @@ struct Lesion {
 
 // The episode intact (lane 0) and with each neuron clamped (lane k: neuron k), one batch.
 std::vector<Lesion> Lesions(const Network& net, const Genome& genome, const EvolutionParams& p) {
-  const robot::World world = robot::ReadWorldFile(p.world);
+  const robot::World world = robot::ReadWorldFile(p.worlds.front());
   const int lanes = 1 + static_cast<int>(net.neurons.size());
   MachineParams m;
   m.size = kControllerSize;
@@ -260,8 +260,9 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     return a.wheels > b.wheels;
   });
   std::string csv = "neuron,role,fitness,end,samples,mean_distance_mm,wheels_differ\n";
-  std::printf("lesions (world %s): intact fitness %.4f, %s after %d samples\n", ep.world.c_str(),
-              intact.result.fitness, EpisodeEndName(intact.result.end), intact.result.samples);
+  std::printf("lesions (world %s): intact fitness %.4f, %s after %d samples\n",
+              ep.worlds.front().c_str(), intact.result.fitness, EpisodeEndName(intact.result.end),
+              intact.result.samples);
   std::printf("%6s %-7s %8s %-12s %8s %9s %7s\n", "neuron", "role", "fitness", "end", "samples",
               "dist_mm", "wheels");
   for (const Lesion& l : ranked) {

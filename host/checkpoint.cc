@@ -47,13 +47,17 @@ std::string FormatCheckpoint(const RunState& s) {
   for (const GenerationLog& e : s.log) {
     out += "log " + std::to_string(e.generation) + " " + FormatReal(e.best) + " " +
            FormatReal(e.mean) + " " + FormatReal(e.spread) + " " + FormatReal(e.best_so_far) + " " +
-           FormatReal(e.elapsed) + " " + FormatReal(e.evaluations_per_second) + "\n";
+           FormatReal(e.elapsed) + " " + FormatReal(e.evaluations_per_second);
+    for (double w : e.worlds) out += " " + FormatReal(w);
+    out += "\n";
   }
   for (const Genome& g : s.population) out += "genome " + Hex(g) + "\n";
   return out;
 }
 
-RunState ParseCheckpoint(const std::string& text, const std::string& name, int population) {
+RunState ParseCheckpoint(const std::string& text, const std::string& name, int population,
+                         int worlds) {
+  const std::size_t per_world = worlds > 1 ? static_cast<std::size_t>(worlds) : 0;
   const Tokenizer tz(text, name);
   const std::vector<Line>& lines = tz.lines();
   if (lines.empty() || lines[0].tokens.size() != 2 ||
@@ -83,7 +87,7 @@ RunState ParseCheckpoint(const std::string& text, const std::string& name, int p
   const Line& best = entry(3, kHead[2], 1);
   std::size_t k = 4;
   for (int g = 0; g < s.generation; ++g, ++k) {
-    const Line& l = entry(k, "log", 7);
+    const Line& l = entry(k, "log", 7 + per_world);
     GenerationLog e;
     e.generation = static_cast<int>(tz.Integer(l.tokens[1], g, g, "the log entry's generation"));
     e.best = tz.Real(l.tokens[2], 0, 1, "a fitness");
@@ -96,6 +100,9 @@ RunState ParseCheckpoint(const std::string& text, const std::string& name, int p
                         "an elapsed time, not less than the one before");
     e.evaluations_per_second =
         tz.Real(l.tokens[7], 0, kMaxEvaluationsPerSecond, "evaluations per second");
+    for (std::size_t w = 0; w < per_world; ++w) {
+      e.worlds.push_back(tz.Real(l.tokens[8 + w], 0, 1, "a fitness on one world"));
+    }
     s.log.push_back(e);
   }
   const double expected = s.log.empty() ? -1 : s.log.back().best_so_far;

@@ -16,6 +16,8 @@ struct GenerationLog {
   double best_so_far = 0;
   double elapsed = 0;  // seconds since the run started, summed over resumed sessions
   double evaluations_per_second = 0;
+  // With several worlds: the generation's best genome's fitness on each (the run's world order).
+  std::vector<double> worlds;
 };
 
 // The bounds a checkpoint's timing values must keep (a run of 30 years at most, and no more
@@ -38,8 +40,10 @@ std::string FormatCheckpoint(const RunState& state);
 // (log and genome lines in order), the log numbered 0.., its fitness values in 0..1, best_so_far
 // the running maximum of best, elapsed times finite and non-decreasing, best-fitness equal to
 // the last best_so_far, a best genome exactly when a generation has run, and `population`
-// genomes of the controller's size.
-RunState ParseCheckpoint(const std::string& text, const std::string& name, int population);
+// genomes of the controller's size. A log line carries a fitness per world after its 7 values
+// when the run has worlds > 1 (none for one world).
+RunState ParseCheckpoint(const std::string& text, const std::string& name, int population,
+                         int worlds = 1);
 
 }  // namespace codi
 

@@ -1,8 +1,11 @@
 #include "host/cli.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <set>
 
 #include "common/files.h"
 #include "common/input_error.h"
@@ -103,6 +106,34 @@ std::string Args::choice(const std::string& flag, const std::string& text,
   throw UsageError("--" + flag + ": expected " + list + ", found '" + text + "'");
 }
 
+std::vector<std::string> WorldFlags(const Args& args, bool list_folder) {
+  if (args.has("world") && args.has("worlds")) {
+    throw UsageError("--world and --worlds cannot be combined (see --help)");
+  }
+  std::vector<std::string> worlds = args.all("world");
+  if (args.has("worlds") && list_folder) {
+    const std::string dir = args.get("worlds", "");
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+      throw UsageError("--worlds: '" + dir + "' is not a folder");
+    }
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      if (entry.path().extension() == ".world") worlds.push_back(entry.path().string());
+    }
+    if (ec) throw UsageError("--worlds: cannot list '" + dir + "': " + ec.message());
+    std::sort(worlds.begin(), worlds.end());
+    if (worlds.empty()) throw UsageError("--worlds: no *.world file in '" + dir + "'");
+  }
+  std::set<std::string> seen;
+  for (const std::string& w : worlds) {
+    std::error_code ec;
+    const std::filesystem::path canon = std::filesystem::weakly_canonical(w, ec);
+    const std::string key = ec ? w : canon.string();
+    if (!seen.insert(key).second) throw UsageError("--world: '" + w + "' is given twice");
+  }
+  return worlds;
+}
+
 Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
   if (!args.has("dendrite")) return fallback;
   return args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or" ? Dendrite::kOr
@@ -154,7 +185,9 @@ std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionPa
 std::vector<FlagSpec> ParamFlags(bool replay) {
   std::vector<FlagSpec> out;
   for (const ParamOption& o : ParamOptions()) {
-    if (!replay || o.replay) out.push_back({o.name, o.value.empty() ? 0 : 1});
+    // A replay runs in one world: its world flag is not repeatable.
+    if (!replay || o.replay)
+      out.push_back({o.name, o.value.empty() ? 0 : 1, o.repeatable && !replay});
   }
   return out;
 }
@@ -163,7 +196,12 @@ void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p) {
   for (const ParamOption& o : ParamOptions()) {
     if ((replay && !o.replay) || !args.has(o.name)) continue;
     try {
-      o.parse(*p, o.value.empty() ? "on" : args.get(o.name, ""));
+      if (o.repeatable) {
+        o.clear(*p);
+        for (const std::string& v : args.all(o.name)) o.parse(*p, v);
+      } else {
+        o.parse(*p, o.value.empty() ? "on" : args.get(o.name, ""));
+      }
     } catch (const InputError& e) {
       throw UsageError("--" + o.name + ": " + e.what());
     }
@@ -182,7 +220,12 @@ std::string ParamHelp(bool replay) {
   for (const ParamOption& o : ParamOptions()) {
     if (replay && !o.replay) continue;
     std::string help = o.help;
-    if (o.name != "world" && !o.value.empty()) help += " (default " + o.format(defaults) + ")";
+    if (o.repeatable && replay) {
+      help =
+          "world file (default: the first world of --params, else the bundled "
+          "worlds/default.world)";
+    }
+    if (!o.repeatable && !o.value.empty()) help += " (default " + o.format(defaults) + ")";
     out += HelpLine("--" + o.name + (o.value.empty() ? "" : " " + o.value), help);
   }
   return out;

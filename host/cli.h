@@ -84,6 +84,11 @@ std::unique_ptr<Engine> ControllerEngine(const EvolutionParams& p);
 std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,
                                     const Genome& genome);
 
+// The worlds of --world W (repeatable) or --worlds DIR (every *.world file in DIR, in name
+// order; the folder is listed only when list_folder), never both, none twice (after resolving
+// the path): a UsageError otherwise. Empty when neither flag is given.
+std::vector<std::string> WorldFlags(const Args& args, bool list_folder);
+
 // The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
 Dendrite DendriteFlag(const Args& args, Dendrite fallback);
 

@@ -73,27 +73,7 @@ EvaluateOptions ParseEvaluate(const std::vector<std::string>& words, Args* args_
   o.genome = args.get("genome", "");
   o.params_file = args.get("params", "");
   o.trials = static_cast<int>(args.integer("trials", args.get("trials", "5"), 1, 64));
-  o.worlds = args.all("world");
-  if (args.has("worlds") && list_folder) {
-    const std::string dir = args.get("worlds", "");
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) {
-      throw UsageError("--worlds: '" + dir + "' is not a folder");
-    }
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-      if (entry.path().extension() == ".world") o.worlds.push_back(entry.path().string());
-    }
-    if (ec) throw UsageError("--worlds: cannot list '" + dir + "': " + ec.message());
-    std::sort(o.worlds.begin(), o.worlds.end());
-    if (o.worlds.empty()) throw UsageError("--worlds: no *.world file in '" + dir + "'");
-  }
-  std::set<std::string> seen;
-  for (const std::string& w : o.worlds) {
-    std::error_code ec;
-    const std::filesystem::path canon = std::filesystem::weakly_canonical(w, ec);
-    const std::string key = ec ? w : canon.string();
-    if (!seen.insert(key).second) throw UsageError("--world: '" + w + "' is given twice");
-  }
+  o.worlds = WorldFlags(args, list_folder);
   if (args_out) *args_out = args;
   return o;
 }
@@ -116,7 +96,7 @@ int EvaluateCommand(const std::vector<std::string>& words) {
   const Genome genome = ReadModule(o.genome, true, false);
   // Every world read before any runs, so a bad file stops the command before it prints.
   std::vector<robot::World> worlds;
-  for (const std::string& w : o.worlds) worlds.push_back(robot::ReadWorldFile(w));
+  for (const std::string& w : o.worlds) worlds.push_back(ReadRunWorld(w));
 
   auto engine = ControllerEngine(p);
   const std::vector<Genome> genomes(static_cast<std::size_t>(p.trials), genome);

@@ -5,12 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include "format/random_genome.h"
+#include "robot/random_world.h"
 #include "sim/engine_checks.h"
 #include "sim/engine_factory.h"
 
@@ -19,7 +21,14 @@ namespace codi {
 namespace {
 
 // Stream tags, so that no two uses of (seed, generation, ...) share a stream.
-enum Stream : std::uint64_t { kInit = 1, kSelect = 2, kChild = 3, kNoise = 4, kTrial = 5 };
+enum Stream : std::uint64_t {
+  kInit = 1,
+  kSelect = 2,
+  kChild = 3,
+  kNoise = 4,
+  kTrial = 5,
+  kWorld = 6
+};
 
 std::uint64_t StreamSeed(std::uint64_t seed, Stream s, std::uint64_t a, std::uint64_t b = 0,
                          std::uint64_t c = 0) {
@@ -35,8 +44,28 @@ std::uint64_t TrialNoiseSeed(std::uint64_t seed, int trial) {
 std::vector<LaneStart> TrialStarts(const robot::World& world, std::uint64_t seed, int trials) {
   std::vector<LaneStart> out;
   for (int t = 0; t < trials; ++t)
-    out.push_back({TrialStart(world, seed, t), TrialNoiseSeed(seed, t)});
+    out.push_back({TrialStart(world, seed, t), TrialNoiseSeed(seed, t), &world});
   return out;
+}
+
+std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k) {
+  return StreamSeed(seed, kWorld, static_cast<std::uint64_t>(set), static_cast<std::uint64_t>(k));
+}
+
+robot::World ReadRunWorld(const std::string& path) {
+  robot::World world = robot::ReadWorldFile(path);
+  if (!robot::HasLoop(world)) {
+    throw InputError(path +
+                     ": no loop round the centre from the start (a Khepera could not lap it)");
+  }
+  return world;
+}
+
+double AggregateFitness(const std::vector<double>& per_world, Aggregate aggregate) {
+  if (aggregate == Aggregate::kMin) return *std::min_element(per_world.begin(), per_world.end());
+  double sum = 0;
+  for (double f : per_world) sum += f;
+  return sum / static_cast<double>(per_world.size());
 }
 
 robot::Pose TrialStart(const robot::World& world, std::uint64_t seed, int trial) {
@@ -55,17 +84,38 @@ robot::Pose TrialStart(const robot::World& world, std::uint64_t seed, int trial)
   return start;
 }
 
-Evolution::Evolution(const EvolutionParams& params)
-    : params_(params), world_(robot::ReadWorldFile(params.world)) {
+Evolution::Evolution(const EvolutionParams& params) : params_(params) {
   CheckParams(params_);
+  for (const std::string& path : params_.worlds) {
+    worlds_.push_back(ReadRunWorld(path));
+    world_names_.push_back(std::filesystem::path(path).stem().string());
+  }
+  for (int k = 0; k < params_.random_worlds; ++k) {
+    world_names_.push_back("random" + std::to_string(k + 1));
+  }
+  UseRandomWorlds(0);
   MachineParams m;
   m.size = kControllerSize;
   m.threshold = params_.threshold;
   m.dendrite = params_.dendrite;
   EngineOptions o;
-  o.lanes = params_.population * params_.trials;
+  o.lanes = params_.population * params_.trials * WorldCount(params_);
   o.threads = params_.threads;
   engine_ = MakeEngine(params_.engine, m, o);
+}
+
+void Evolution::UseRandomWorlds(int generation) {
+  if (params_.random_worlds == 0) return;
+  const int set = params_.random_every > 0 ? generation / params_.random_every : 0;
+  if (set == random_set_) return;
+  worlds_.erase(worlds_.begin() + static_cast<std::ptrdiff_t>(params_.worlds.size()),
+                worlds_.end());
+  for (int k = 0; k < params_.random_worlds; ++k) {
+    const robot::RandomArena arena =
+        robot::RandomWorld(RandomWorldSeed(params_.seed, set, k), robot::RandomWorldOptions());
+    worlds_.push_back(robot::ParseWorld(arena.text, world_names_[worlds_.size()]));
+  }
+  random_set_ = set;
 }
 
 void Evolution::Start() {
@@ -103,23 +153,38 @@ const GenerationLog& Evolution::Step() {
   const int pop = params_.population, trials = params_.trials;
   const std::vector<Genome>& population = state_.population;
   const int generation = state_.generation;
-  const std::vector<LaneStart> trial_starts = TrialStarts(world_, params_.seed, trials);
+  UseRandomWorlds(generation);
+  const std::size_t nw = worlds_.size();
+  // Lanes: genome-major, then world, then trial; one batch for the whole generation.
+  std::vector<std::vector<LaneStart>> world_starts;
+  for (const robot::World& w : worlds_)
+    world_starts.push_back(TrialStarts(w, params_.seed, trials));
   std::vector<Genome> lanes;
   std::vector<LaneStart> starts;
   for (int i = 0; i < pop; ++i) {
-    for (int t = 0; t < trials; ++t) {
-      lanes.push_back(population[static_cast<std::size_t>(i)]);
-      starts.push_back(trial_starts[static_cast<std::size_t>(t)]);
+    for (std::size_t w = 0; w < nw; ++w) {
+      for (int t = 0; t < trials; ++t) {
+        lanes.push_back(population[static_cast<std::size_t>(i)]);
+        starts.push_back(world_starts[w][static_cast<std::size_t>(t)]);
+      }
     }
   }
   const std::vector<EpisodeResult> results =
-      RunEpisodes(*engine_, lanes, world_, starts, params_.episode, nullptr);
+      RunEpisodes(*engine_, lanes, worlds_[0], starts, params_.episode, nullptr);
   std::vector<double> fit(static_cast<std::size_t>(pop), 0.0);
+  std::vector<std::vector<double>> per_world(static_cast<std::size_t>(pop));
   for (int i = 0; i < pop; ++i) {
-    double sum = 0;
-    for (int t = 0; t < trials; ++t)
-      sum += results[static_cast<std::size_t>(i * trials + t)].fitness;
-    fit[static_cast<std::size_t>(i)] = sum / trials;
+    std::vector<double>& pw = per_world[static_cast<std::size_t>(i)];
+    for (std::size_t w = 0; w < nw; ++w) {
+      double sum = 0;
+      for (int t = 0; t < trials; ++t) {
+        sum += results[(static_cast<std::size_t>(i) * nw + w) * static_cast<std::size_t>(trials) +
+                       static_cast<std::size_t>(t)]
+                   .fitness;
+      }
+      pw.push_back(sum / trials);
+    }
+    fit[static_cast<std::size_t>(i)] = AggregateFitness(pw, params_.aggregate);
   }
   // Rank: best first, ties by index.
   std::vector<int> order(static_cast<std::size_t>(pop));
@@ -130,6 +195,7 @@ const GenerationLog& Evolution::Step() {
   GenerationLog entry;
   entry.generation = generation;
   entry.best = fit[static_cast<std::size_t>(order[0])];
+  if (nw > 1) entry.worlds = per_world[static_cast<std::size_t>(order[0])];
   entry.mean = std::accumulate(fit.begin(), fit.end(), 0.0) / pop;
   double var = 0;
   for (double f : fit) var += (f - entry.mean) * (f - entry.mean);
@@ -174,7 +240,8 @@ const GenerationLog& Evolution::Step() {
   ++state_.generation;
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   entry.elapsed = elapsed_before + dt;
-  entry.evaluations_per_second = dt > 0 ? pop * trials / dt : 0;
+  entry.evaluations_per_second =
+      dt > 0 ? static_cast<double>(pop) * trials * static_cast<double>(nw) / dt : 0;
   state_.log.push_back(entry);
   return state_.log.back();
 }
@@ -182,7 +249,7 @@ const GenerationLog& Evolution::Step() {
 std::string Evolution::Checkpoint() const { return FormatCheckpoint(state_); }
 
 void Evolution::Restore(const std::string& text, const std::string& name) {
-  state_ = ParseCheckpoint(text, name, params_.population);
+  state_ = ParseCheckpoint(text, name, params_.population, WorldCount(params_));
 }
 
 }  // namespace codi

@@ -26,8 +26,16 @@ robot::Pose TrialStart(const robot::World& world, std::uint64_t seed, int trial)
 // comparable across generations, the best so far is a fitness that replays exactly, and
 // codi replay reproduces a trial from params.txt alone.
 std::uint64_t TrialNoiseSeed(std::uint64_t seed, int trial);
-// The lane starts of one genome's trials: TrialStart and TrialNoiseSeed of t = 0..trials-1.
+// The lane starts of one genome's trials: TrialStart and TrialNoiseSeed of t = 0..trials-1, in
+// world.
 std::vector<LaneStart> TrialStarts(const robot::World& world, std::uint64_t seed, int trials);
+// The seed of random arena k of set `set` (generations set*K .. of --random-every K).
+std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k);
+// A world file of a run: read, and checked to hold a loop round its centre (robot::HasLoop);
+// an InputError "PATH: ..." otherwise.
+robot::World ReadRunWorld(const std::string& path);
+// The fitness of one genome from its per-world fitness values (each the mean over the trials).
+double AggregateFitness(const std::vector<double>& per_world, Aggregate aggregate);
 
 class Evolution {
  public:
@@ -44,7 +52,10 @@ class Evolution {
   const Genome& best() const { return state_.best; }
   double best_fitness() const { return state_.best_fitness; }
   const EvolutionParams& params() const { return params_; }
-  const robot::World& world() const { return world_; }
+  // The worlds of the next generation: the files, then the random arenas of its set.
+  const std::vector<robot::World>& worlds() const { return worlds_; }
+  // Their names in the log: the files' stems, then random1, random2, ...
+  const std::vector<std::string>& world_names() const { return world_names_; }
 
   // The checkpoint (checkpoint.h): everything needed to continue exactly where the run
   // stopped. Restore throws InputError naming the file and line of anything inconsistent.
@@ -53,9 +64,13 @@ class Evolution {
 
  private:
   Genome Mutated(Genome g, SplitMix64& rng) const;
+  // Draws the random arenas of generation g's set (if it is not the current one).
+  void UseRandomWorlds(int generation);
 
   EvolutionParams params_;
-  robot::World world_;
+  std::vector<robot::World> worlds_;
+  std::vector<std::string> world_names_;
+  int random_set_ = -1;  // the set of random arenas in worlds_
   std::unique_ptr<Engine> engine_;
   RunState state_;
 };

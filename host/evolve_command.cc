@@ -21,7 +21,7 @@ namespace codi {
 namespace {
 
 const char kEvolveUsage[] =
-    R"(usage: codi evolve [--world W] [--population P] [--generations G] [--seed S]
+    R"(usage: codi evolve [--world W ... | --worlds DIR] [--population P] [--generations G] [--seed S]
                    [--settle K] [--max-samples N] [--trials N]
                    [--engine packed|reference|verilator] [--out DIR] [--resume DIR]
                    [more options below]
@@ -30,8 +30,11 @@ Evolves 5x5x5 CoDi-1Bit controllers that drive the Khepera clockwise round world
 (spec section 8): each genome is grown, Khepera sensors 0, 2, 3, 5 are injected on
 the module's side faces, the wheels follow the top and bottom face-centre neurons,
 and fitness is the clockwise lap fraction reached before a crash (1.0 = a full lap),
-the mean over the trials. Each generation is evaluated as one batch, one engine lane
-per genome and trial. Every random number comes from the seed, so a run is
+the mean over the trials. With several worlds (--world repeated, --worlds DIR or
+--random-worlds N) every genome meets each of them, and the fitness is the mean (or
+with --aggregate min the minimum) of its per-world fitness values; log.csv shows the
+generation best's fitness on every world. Each generation is evaluated as one batch,
+one engine lane per genome, world and trial. Every random number comes from the seed, so a run is
 reproduced exactly, on any engine; trial t's start pose and noise depend only on
 the seed and t. DIR holds params.txt, a checkpoint from the start, and after every
 generation log.csv, log.json, fitness.svg (best, mean and spread per generation) and
@@ -42,30 +45,52 @@ same results.
 
 std::string EvolveHelp() {
   return kEvolveUsage + ParamHelp(false) +
+         HelpLine("--worlds DIR", "every *.world file in DIR (instead of --world)") +
          HelpLine("--out DIR", "where the results go (default out/evolve)") +
          HelpLine("--resume DIR",
                   "continue the run in DIR; its options come from DIR/params.txt, "
                   "and only --generations may change (raise) the total");
 }
 
-std::string Csv(const std::vector<GenerationLog>& log) {
-  std::string s = "generation,best,mean,spread,best_so_far,elapsed_s,evaluations_per_s\n";
+// A world's name as a column: letters, digits, '-' and '_' kept, anything else '_'.
+std::string Column(const std::string& name) {
+  std::string out = "best_on_";
+  for (char c : name) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_';
+    out += keep ? c : '_';
+  }
+  return out;
+}
+
+std::string Csv(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds) {
+  std::string s = "generation,best,mean,spread,best_so_far,elapsed_s,evaluations_per_s";
+  if (worlds.size() > 1) {
+    for (const std::string& w : worlds) s += "," + Column(w);
+  }
+  s += "\n";
   for (const GenerationLog& e : log) {
-    s += Printf("%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.1f\n", e.generation, e.best, e.mean, e.spread,
+    s += Printf("%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.1f", e.generation, e.best, e.mean, e.spread,
                 e.best_so_far, e.elapsed, e.evaluations_per_second);
+    for (double w : e.worlds) s += Printf(",%.6f", w);
+    s += "\n";
   }
   return s;
 }
 
-std::string Json(const std::vector<GenerationLog>& log) {
+std::string Json(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds) {
   std::string s = "[\n";
   for (std::size_t i = 0; i < log.size(); ++i) {
     const GenerationLog& e = log[i];
+    std::string per_world;
+    for (std::size_t w = 0; w < e.worlds.size() && w < worlds.size(); ++w) {
+      per_world += Printf("%s\"%s\": %.6f", w ? ", " : "", Column(worlds[w]).c_str(), e.worlds[w]);
+    }
     s += Printf(
         "  {\"generation\": %d, \"best\": %.6f, \"mean\": %.6f, \"spread\": %.6f, "
-        "\"best_so_far\": %.6f, \"elapsed_s\": %.3f, \"evaluations_per_s\": %.1f}%s\n",
+        "\"best_so_far\": %.6f, \"elapsed_s\": %.3f, \"evaluations_per_s\": %.1f%s%s}%s\n",
         e.generation, e.best, e.mean, e.spread, e.best_so_far, e.elapsed, e.evaluations_per_second,
-        i + 1 < log.size() ? "," : "");
+        per_world.empty() ? "" : ", ", per_world.c_str(), i + 1 < log.size() ? "," : "");
   }
   return s + "]\n";
 }
@@ -122,6 +147,7 @@ struct EvolveOptions {
 // The command line alone, without reading any file.
 EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out) {
   std::vector<FlagSpec> flags = ParamFlags(false);
+  flags.push_back({"worlds", 1});
   flags.push_back({"out", 1});
   flags.push_back({"resume", 1});
   Args args(words, flags);
@@ -140,6 +166,8 @@ EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out)
     }
   }
   ApplyParamFlags(args, false, &o.params);
+  const std::vector<std::string> worlds = WorldFlags(args, true);
+  if (!worlds.empty()) o.params.worlds = worlds;
   if (!o.resume) CheckParams(o.params);
   if (args_out) *args_out = args;
   return o;
@@ -163,14 +191,14 @@ int EvolveCommand(const std::vector<std::string>& words) {
     p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
     ApplyParamFlags(args, false, &p);  // --generations
   } else {
-    p.world = std::filesystem::absolute(p.world).lexically_normal().string();
+    for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
     if (std::filesystem::exists(dir + "/checkpoint")) {
       throw UsageError(dir + " already holds a run (use --resume " + dir +
                        " to continue it, or another --out)");
     }
   }
   CheckParams(p);
-  Evolution ev(p);  // reads the world: a bad file fails here, before anything is written
+  Evolution ev(p);  // reads the worlds: a bad file fails here, before anything is written
   const std::string checkpoint = dir + "/checkpoint";
   const bool restored = resume && std::filesystem::exists(checkpoint);
   if (restored) {
@@ -185,13 +213,16 @@ int EvolveCommand(const std::vector<std::string>& words) {
   if (!restored) WriteFileAtomic(checkpoint, ev.Checkpoint());
   const bool tty = ::isatty(2) != 0;
   std::cerr << "codi evolve: " << p.engine << " engine, population " << p.population << " x "
-            << p.trials << " trial(s), settle " << p.episode.settle << ", world " << p.world
+            << p.trials << " trial(s), settle " << p.episode.settle << ", "
+            << (WorldCount(p) == 1 ? "world " + p.worlds[0]
+                                   : std::to_string(WorldCount(p)) + " worlds (" +
+                                         (p.aggregate == Aggregate::kMin ? "min" : "mean") + ")")
             << (resume ? ", resumed at generation " + std::to_string(ev.generation()) : "")
             << (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") << "\n";
   while (!ev.Done()) {
     ev.Step();
-    WriteFileAtomic(dir + "/log.csv", Csv(ev.log()));
-    WriteFileAtomic(dir + "/log.json", Json(ev.log()));
+    WriteFileAtomic(dir + "/log.csv", Csv(ev.log(), ev.world_names()));
+    WriteFileAtomic(dir + "/log.json", Json(ev.log(), ev.world_names()));
     WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));
     WriteFileAtomic(dir + "/fitness.svg", FitnessSvg(ev.log()));
     WriteFileAtomic(checkpoint, ev.Checkpoint());

@@ -1,5 +1,6 @@
 #include "host/evolve_options.h"
 
+#include <filesystem>
 #include <map>
 
 #include "common/tokenizer.h"
@@ -57,13 +58,29 @@ ParamOption Real(const char* name, const char* value, const std::string& help, d
 
 const std::vector<ParamOption>& Table() {
   static const std::vector<ParamOption> kTable = {
-      {"world", "W", "world file (default: the bundled worlds/default.world)", true,
-       [](const EvolutionParams& p) { return p.world; },
-       [](EvolutionParams& p, const std::string& text) {
-         if (text.empty()) throw InputError("expected a world file, found ''");
-         p.world = text;
-       },
-       true},
+      [] {
+        ParamOption o{
+            "world",
+            "W",
+            "world file, repeatable: fitness over every world (default: the bundled "
+            "worlds/default.world)",
+            true,
+            [](const EvolutionParams& p) {
+              std::string all;
+              for (const std::string& w : p.worlds) all += (all.empty() ? "" : "\n") + w;
+              return all;
+            },
+            [](EvolutionParams& p, const std::string& text) {
+              if (text.empty() || text.find('\n') != std::string::npos) {
+                throw InputError("expected a world file, found '" + text.substr(0, 40) + "'");
+              }
+              p.worlds.push_back(text);
+            },
+            true};
+        o.repeatable = true;
+        o.clear = [](EvolutionParams& p) { p.worlds.clear(); };
+        return o;
+      }(),
       Int("population", "P", "genomes per generation", false, 2, 4096,
           [](EvolutionParams& p) -> int& { return p.population; }),
       Int("generations", "G", "generations", false, 1, 1000000,
@@ -131,6 +148,29 @@ const std::vector<ParamOption>& Table() {
        [](EvolutionParams& p, const std::string& text) {
          p.keep_going = ToOnOff(text, "keep-going");
        }},
+      [] {
+        ParamOption o =
+            Int("random-worlds", "N", "random arenas added to the worlds (codi world --random)",
+                false, 0, 64, [](EvolutionParams& p) -> int& { return p.random_worlds; });
+        o.optional = true;
+        return o;
+      }(),
+      [] {
+        ParamOption o =
+            Int("random-every", "K", "a new set of random arenas every K generations (0: one set)",
+                false, 0, 1000000, [](EvolutionParams& p) -> int& { return p.random_every; });
+        o.optional = true;
+        return o;
+      }(),
+      {"aggregate", "mean|min", "fitness over the worlds: their mean or their minimum", false,
+       [](const EvolutionParams& p) {
+         return std::string(p.aggregate == Aggregate::kMin ? "min" : "mean");
+       },
+       [](EvolutionParams& p, const std::string& text) {
+         p.aggregate =
+             ToChoice(text, {"mean", "min"}) == "min" ? Aggregate::kMin : Aggregate::kMean;
+       },
+       false, true},
   };
   return kTable;
 }
@@ -139,10 +179,29 @@ const std::vector<ParamOption>& Table() {
 
 const std::vector<ParamOption>& ParamOptions() { return Table(); }
 
+std::vector<std::string> OptionValues(const ParamOption& o, const EvolutionParams& p) {
+  const std::string text = o.format(p);
+  if (!o.repeatable) return {text};
+  std::vector<std::string> values;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t end = text.find('\n', from);
+    values.push_back(text.substr(from, end - from));
+    if (end == std::string::npos) return values;
+    from = end + 1;
+  }
+}
+
+int WorldCount(const EvolutionParams& p) {
+  return static_cast<int>(p.worlds.size()) + p.random_worlds;
+}
+
 std::string FormatParams(const EvolutionParams& p) {
   std::string out = "codi-evolve 1\n";
   for (const ParamOption& o : Table()) {
-    out += o.name + " " + (o.quoted ? Quote(o.format(p)) : o.format(p)) + "\n";
+    for (const std::string& v : OptionValues(o, p)) {
+      out += o.name + " " + (o.quoted ? Quote(v) : v) + "\n";
+    }
   }
   return out;
 }
@@ -169,7 +228,8 @@ EvolutionParams ParseParams(const std::string& text, const std::string& name) {
     }
     if (!option) tz.Fail(line.number, "unknown key '" + key.substr(0, 40) + "'");
     auto [it, fresh] = seen.emplace(key, line.number);
-    if (!fresh) {
+    if (fresh && option->repeatable) option->clear(p);
+    if (!fresh && !option->repeatable) {
       tz.Fail(line.number,
               "'" + key + "' given twice (first on line " + std::to_string(it->second) + ")");
     }
@@ -193,10 +253,20 @@ EvolutionParams ParseParams(const std::string& text, const std::string& name) {
 void CheckParams(const EvolutionParams& p) {
   for (const ParamOption& o : Table()) {
     EvolutionParams copy = p;
+    if (o.repeatable) o.clear(copy);
     try {
-      o.parse(copy, o.format(p));
+      for (const std::string& v : OptionValues(o, p)) o.parse(copy, v);
     } catch (const InputError& e) {
       throw std::invalid_argument(o.name + ": " + e.what());
+    }
+  }
+  if (p.worlds.empty()) throw std::invalid_argument("world: expected at least one world file");
+  for (std::size_t i = 0; i < p.worlds.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (std::filesystem::path(p.worlds[i]).lexically_normal() ==
+          std::filesystem::path(p.worlds[j]).lexically_normal()) {
+        throw std::invalid_argument("world: '" + p.worlds[i] + "' is given twice");
+      }
     }
   }
   if (p.tournament > p.population) {
@@ -207,9 +277,9 @@ void CheckParams(const EvolutionParams& p) {
     throw std::invalid_argument("elite " + std::to_string(p.elite) +
                                 " is not less than the population " + std::to_string(p.population));
   }
-  if (static_cast<long>(p.population) * p.trials > kMaxLanes) {
-    throw std::invalid_argument("population x trials (" +
-                                std::to_string(static_cast<long>(p.population) * p.trials) +
+  const long lanes = static_cast<long>(p.population) * p.trials * WorldCount(p);
+  if (lanes > kMaxLanes) {
+    throw std::invalid_argument("population x trials x worlds (" + std::to_string(lanes) +
                                 " lanes) is more than " + std::to_string(kMaxLanes));
   }
 }

@@ -19,8 +19,20 @@ namespace codi {
 // The bundled default world (worlds/default.world of the source tree).
 extern const char* const kDefaultWorld;
 
+// How a genome's fitness on several worlds becomes one number.
+enum class Aggregate { kMean, kMin };
+
 struct EvolutionParams {
-  std::string world = kDefaultWorld;
+  // The worlds every genome is evaluated on (at least one; params.txt: one "world" line each).
+  std::vector<std::string> worlds = {kDefaultWorld};
+  // Random arenas (robot/random_world.h) added to the worlds, drawn from the seed; a new set
+  // every random_every generations (0: one set for the whole run).
+  int random_worlds = 0;
+  int random_every = 0;
+  // The fitness: per world the mean over the trials, then over the worlds their mean (the
+  // default: every world counts, and a genome improves by lapping one more world) or their
+  // minimum (only the worst world counts).
+  Aggregate aggregate = Aggregate::kMean;
   int population = 100;
   int generations = 100;
   std::uint64_t seed = 1;
@@ -40,7 +52,7 @@ struct EvolutionParams {
 
 // Throws std::invalid_argument with a one-line reason unless every parameter is in its range
 // (the table's) and they fit together (tournament and elite within the population, the
-// lanes of a generation within kMaxLanes).
+// lanes of a generation within kMaxLanes, no world given twice).
 void CheckParams(const EvolutionParams& p);
 
 struct ParamOption {
@@ -54,10 +66,18 @@ struct ParamOption {
   bool quoted = false;    // params.txt holds the value in quotes (a path)
   bool optional = false;  // a key added after params.txt files were first written: a file
                           // without it means the default
+  // A list (world): one params.txt line or flag per value, in order. format gives the values
+  // one per line; parse appends one; clear empties the list before the first.
+  bool repeatable = false;
+  std::function<void(EvolutionParams&)> clear = nullptr;
 };
 
 // The table, in params.txt order.
 const std::vector<ParamOption>& ParamOptions();
+// The values of option o in p: one, or a repeatable option's list.
+std::vector<std::string> OptionValues(const ParamOption& o, const EvolutionParams& p);
+// The number of worlds a genome meets in a generation: the files and the random arenas.
+int WorldCount(const EvolutionParams& p);
 
 // params.txt: "codi-evolve 1", then one "key value" line per option (strings quoted).
 std::string FormatParams(const EvolutionParams& p);

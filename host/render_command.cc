@@ -98,12 +98,12 @@ int RenderCommand(const std::vector<std::string>& words) {
   const Network net = ExtractNetwork(engine->Dump(), genome, ep.dendrite);
   std::string what = "grown";
   if (o.signal > 0 && o.robot) {
-    const robot::World world = robot::ReadWorldFile(ep.world);
+    const robot::World world = robot::ReadWorldFile(ep.worlds.front());
     EpisodeParams episode = ep.episode;
     episode.max_samples = static_cast<int>(o.signal);
     const EpisodeResult r =
         RunEpisodes(*engine, {genome}, world, TrialStarts(world, ep.seed, 1), episode, nullptr)[0];
-    what = "after " + std::to_string(r.samples) + " samples in " + ep.world;
+    what = "after " + std::to_string(r.samples) + " samples in " + ep.worlds.front();
   } else if (o.signal > 0) {
     engine->SignalSteps(static_cast<int>(o.signal));
     what = "after " + std::to_string(o.signal) + " signaling steps";

@@ -195,7 +195,7 @@ int ReplayCommand(const std::vector<std::string>& words) {
   const std::string dir = o.dir;
 
   const Genome genome = ReadModule(o.genome, true, false);
-  const robot::World world = robot::ReadWorldFile(p.world);
+  const robot::World world = robot::ReadWorldFile(p.worlds.front());
   auto engine = ControllerEngine(p);
   // Lane 0 runs the trial drawn; the others follow in trial order.
   const std::vector<LaneStart> trial_starts = TrialStarts(world, p.seed, p.trials);

@@ -642,6 +642,72 @@ TEST(Cli, EvaluateRejectsBadWorldSets) {
   }
 }
 
+// codi evolve over several worlds: log.csv has the best genome's fitness on each, which codi
+// evaluate of best.genome with the run's params.txt reproduces; bad world sets are refused.
+TEST(Cli, EvolveOnSeveralWorldsLogsEachWorldAndEvaluateAgrees) {
+  const std::string dir = TempDir() + "/several";
+  const std::string octagon = std::string(CODI_SOURCE_DIR) + "/worlds/octagon.world";
+  Result ev = RunCodi("evolve --world " + kWorld + " --world " + octagon +
+                      " --trials 2 --noise on --population 8 --generations 1 --max-samples 600 "
+                      "--seed 9 --out " +
+                      dir);
+  ASSERT_EQ(ev.status, 0) << ev.err;
+  EXPECT_NE(ev.err.find("2 worlds (mean)"), std::string::npos) << ev.err;
+  const std::vector<std::string> log = Lines(Slurp(dir + "/log.csv"));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_NE(log[0].find(",best_on_default,best_on_octagon"), std::string::npos) << log[0];
+  double best = 0, on[2] = {0, 0};
+  ASSERT_EQ(std::sscanf(log[1].c_str(), "0,%lf,%*f,%*f,%*f,%*f,%*f,%lf,%lf", &best, &on[0], &on[1]),
+            3)
+      << log[1];
+  EXPECT_NEAR(best, (on[0] + on[1]) / 2, 2e-6);
+  Result eval = RunCodi("evaluate --genome " + dir + "/best.genome --params " + dir +
+                        "/params.txt --trials 2 --world " + kWorld + " --world " + octagon);
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  const std::vector<std::string> lines = Lines(eval.out);
+  ASSERT_EQ(lines.size(), 3u) << eval.out;
+  for (int k = 0; k < 2; ++k) {
+    const std::string& world = k == 0 ? kWorld : octagon;
+    double mean = -1;
+    ASSERT_EQ(
+        std::sscanf(lines[static_cast<std::size_t>(k)].c_str() + world.size(), " mean %lf", &mean),
+        1);
+    EXPECT_NEAR(mean, on[k], 6e-5) << lines[static_cast<std::size_t>(k)];
+  }
+  // Bad world sets: each a one-line error, and nothing written.
+  const std::string blocked = TempDir() + "/blocked.world";
+  Write(blocked,
+        "codi-world 1\nsize 1000 1000\nbox 250 250 500 500\nwall 0 500 250 500\n"
+        "start 500 125 180\ncentre 500 500\n");
+  const std::string empty = TempDir() + "/no-worlds-here";
+  std::filesystem::create_directories(empty);
+  const std::string never = " --out " + TempDir() + "/never-several";
+  const struct {
+    std::string args;
+    int status;
+    std::string words;
+  } bad[] = {
+      {"evolve --world " + kWorld + " --world /nonexistent.world" + never, 1, "nonexistent.world"},
+      {"evolve --world " + kWorld + " --world " + blocked + never, 1, "blocked.world: no loop"},
+      {"evolve --world " + kWorld + " --world " + kWorld + never, 2, "given twice"},
+      {"evolve --world " + kWorld + " --worlds " + empty + never, 2, "cannot be combined"},
+      {"evolve --worlds " + empty + never, 2, "no *.world file"},
+      {"evolve --aggregate max" + never, 2, "--aggregate"},
+      {"evolve --random-worlds 65" + never, 2, "--random-worlds"},
+      {"evolve --resume " + dir + " --world " + kWorld, 2, "--world cannot be combined"},
+      {"evolve --resume " + dir + " --worlds " + empty, 2, "--worlds cannot be combined"},
+      {"evaluate --genome " + dir + "/best.genome --world " + blocked, 1, "no loop"},
+      {"replay --genome " + dir + "/best.genome --world " + kWorld + " --world " + octagon, 2,
+       "--world"},
+  };
+  for (const auto& c : bad) {
+    Result r = RunCodi(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
+    ExpectOneLineError(r, c.words);
+  }
+  EXPECT_FALSE(Exists(TempDir() + "/never-several"));
+}
+
 // codi world: a random arena is a file every command reads, with a loop; the same seed gives
 // the same file; --check tells a world with a loop from one without.
 TEST(Cli, WorldRandomWritesALoopAndCheckTellsOne) {

@@ -3,13 +3,17 @@
 #include "host/controller.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 
 #include "host/evolution.h"
+#include "robot/random_world.h"
 #include "sim/engine_factory.h"
 #include "sim/single_machine_engine.h"
 
@@ -18,6 +22,7 @@ namespace {
 
 const Size k5 = kControllerSize;
 const std::string kWorldFile = std::string(CODI_SOURCE_DIR) + "/worlds/default.world";
+const std::string kOctagon = std::string(CODI_SOURCE_DIR) + "/worlds/octagon.world";
 
 TEST(IoMapping, ScalingAndLevels) {
   EXPECT_EQ(ScaleSensor(0), 32);
@@ -208,7 +213,7 @@ TEST(Episode, HandBuiltGenomeTurnsClockwiseOnEveryEngine) {
 
 EvolutionParams Small(const std::string& engine) {
   EvolutionParams p;
-  p.world = kWorldFile;
+  p.worlds = {kWorldFile};
   p.population = 10;
   p.generations = 4;
   p.seed = 42;
@@ -224,7 +229,9 @@ std::string Results(const Evolution& ev) {
   std::string s;
   for (const GenerationLog& e : ev.log()) {
     s += std::to_string(e.generation) + " " + std::to_string(e.best) + " " +
-         std::to_string(e.mean) + " " + std::to_string(e.spread) + "\n";
+         std::to_string(e.mean) + " " + std::to_string(e.spread);
+    for (double w : e.worlds) s += " " + std::to_string(w);
+    s += "\n";
   }
   const std::string cp = ev.Checkpoint();
   for (std::size_t at = cp.find("genome "); at != std::string::npos;
@@ -330,6 +337,132 @@ TEST(Evolution, TrialStartsAreSeededAndClearOfWalls) {
     EXPECT_GT(w.Clearance(a.p), robot::kBodyRadius);
     EXPECT_LE((a.p - w.start().p).norm(), 30);
   }
+}
+
+// A genome's mean fitness over the trials of one world, run alone (its own batch).
+double AloneOnWorld(const EvolutionParams& p, const Genome& g, const robot::World& world) {
+  MachineParams m;
+  m.size = kControllerSize;
+  m.threshold = p.threshold;
+  m.dendrite = p.dendrite;
+  EngineOptions o;
+  o.lanes = p.trials;
+  auto engine = MakeEngine("reference", m, o);
+  const std::vector<EpisodeResult> r =
+      RunEpisodes(*engine, std::vector<Genome>(static_cast<std::size_t>(p.trials), g), world,
+                  TrialStarts(world, p.seed, p.trials), p.episode, nullptr);
+  double sum = 0;
+  for (const EpisodeResult& e : r) sum += e.fitness;
+  return sum / p.trials;
+}
+
+EvolutionParams SeveralWorlds() {
+  EvolutionParams p = Small("packed");
+  p.worlds = {kWorldFile, kOctagon};
+  p.random_worlds = 1;
+  p.random_every = 1;
+  p.trials = 2;
+  p.episode.noise = true;
+  p.generations = 3;
+  return p;
+}
+
+// The fitness over several worlds (two files and a random arena, noisy trials) is the mean,
+// or the minimum, of what the best genome scores on each world alone; the log keeps each.
+TEST(Evolution, SeveralWorldsFitnessIsTheAggregateOfEachWorldAlone) {
+  for (Aggregate aggregate : {Aggregate::kMean, Aggregate::kMin}) {
+    EvolutionParams p = SeveralWorlds();
+    p.aggregate = aggregate;
+    p.generations = 1;
+    Evolution ev(p);
+    ev.Start();
+    const GenerationLog& e = ev.Step();
+    ASSERT_EQ(e.worlds.size(), 3u);
+    EXPECT_EQ(ev.world_names(), (std::vector<std::string>{"default", "octagon", "random1"}));
+    const robot::World random = robot::ParseWorld(
+        robot::RandomWorld(RandomWorldSeed(p.seed, 0, 0), robot::RandomWorldOptions()).text, "r");
+    const std::vector<robot::World> worlds = {robot::ReadWorldFile(kWorldFile),
+                                              robot::ReadWorldFile(kOctagon), random};
+    std::vector<double> alone;
+    for (std::size_t w = 0; w < worlds.size(); ++w) {
+      alone.push_back(AloneOnWorld(p, ev.best(), worlds[w]));
+      EXPECT_EQ(alone.back(), e.worlds[w]) << "world " << w;
+    }
+    EXPECT_GT(*std::max_element(alone.begin(), alone.end()), 0.01);  // the robots move
+    EXPECT_EQ(e.best, AggregateFitness(alone, aggregate));
+    const double mean = (alone[0] + alone[1] + alone[2]) / 3;
+    EXPECT_NEAR(e.best,
+                aggregate == Aggregate::kMean ? mean : std::min({alone[0], alone[1], alone[2]}),
+                1e-12);
+  }
+}
+
+// Several worlds with noise, a new random arena every generation: the same seed gives the same
+// run on any number of threads, and a run resumed from a checkpoint (across a change of random
+// arenas) ends as the uninterrupted one.
+TEST(Evolution, SeveralNoisyWorldsAreDeterministicAndResume) {
+  const EvolutionParams p = SeveralWorlds();
+  const std::string straight = RunAll(p);
+  EXPECT_EQ(RunAll(p), straight);
+  EvolutionParams one = p;
+  one.threads = 1;
+  EXPECT_EQ(RunAll(one), straight);
+  EvolutionParams fixed = p;
+  fixed.random_every = 0;  // one random arena for the whole run: another run
+  EXPECT_NE(RunAll(fixed), straight);
+  Evolution first(p);
+  first.Start();
+  first.Step();
+  first.Step();
+  Evolution second(p);
+  second.Restore(first.Checkpoint(), "checkpoint");
+  while (!second.Done()) second.Step();
+  EXPECT_EQ(Results(second), straight);
+  // The checkpoint of a run of three worlds keeps three values per log line.
+  EvolutionParams two = p;
+  two.random_worlds = 0;
+  Evolution other(two);
+  EXPECT_THROW(other.Restore(first.Checkpoint(), "checkpoint"), std::invalid_argument);
+}
+
+TEST(Evolution, BadWorldSetsAreRejected) {
+  EvolutionParams p = Small("packed");
+  p.worlds = {kWorldFile, std::string(CODI_SOURCE_DIR) + "/worlds/../worlds/default.world"};
+  EXPECT_THROW(CheckParams(p), std::invalid_argument);
+  p.worlds = {};
+  EXPECT_THROW(CheckParams(p), std::invalid_argument);
+  p.worlds = {kWorldFile};
+  p.population = 1000;
+  p.trials = 10;
+  p.random_worlds = 6;  // 70,000 lanes
+  EXPECT_THROW(CheckParams(p), std::invalid_argument);
+  // A params.txt naming one world twice names the line.
+  EvolutionParams q = Small("packed");
+  q.worlds = {kWorldFile, kWorldFile};
+  std::string text = FormatParams(Small("packed"));
+  text.insert(text.find("population"), "world \"" + kWorldFile + "\"\n");
+  try {
+    ParseParams(text, "params.txt");
+    ADD_FAILURE() << "accepted a world twice";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("given twice"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("params.txt:", 0), 0u) << e.what();
+  }
+  // A world without a loop round its centre: a wall across the corridor.
+  const std::string blocked = std::filesystem::temp_directory_path().string() + "/codi-blocked-" +
+                              std::to_string(::getpid()) + ".world";
+  {
+    std::ofstream f(blocked);
+    f << "codi-world 1\nsize 1000 1000\nbox 250 250 500 500\nwall 0 500 250 500\n"
+         "start 500 125 180\ncentre 500 500\n";
+  }
+  try {
+    ReadRunWorld(blocked);
+    ADD_FAILURE() << "accepted a world without a loop";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(blocked + ": no loop"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(blocked);
 }
 
 }  // namespace

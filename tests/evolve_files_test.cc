@@ -18,7 +18,7 @@ const std::string kWorldFile = std::string(CODI_SOURCE_DIR) + "/worlds/default.w
 
 EvolutionParams Small() {
   EvolutionParams p;
-  p.world = kWorldFile;
+  p.worlds = {kWorldFile};
   p.population = 4;
   p.generations = 3;
   p.seed = 9;
@@ -46,7 +46,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 TEST(Params, RoundTripAndEveryOptionIsWritten) {
   EvolutionParams p = Small();
-  p.world = "/a folder/with \"quotes\".world";
+  p.worlds = {"/a folder/with \"quotes\".world"};
   p.episode.noise = true;
   p.keep_going = true;
   p.density = 0.123456789;
@@ -158,7 +158,7 @@ TEST(Evolution, NoisyTrialsAreTheSameEveryGenerationAndReplayExactly) {
   ev.Start();
   while (!ev.Done()) ev.Step();
   // The best genome, replayed alone from params and trial starts, gives the logged fitness.
-  const robot::World world = robot::ReadWorldFile(p.world);
+  const robot::World world = robot::ReadWorldFile(p.worlds.front());
   MachineParams m;
   m.size = kControllerSize;
   EngineOptions o;

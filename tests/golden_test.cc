@@ -42,7 +42,7 @@ std::string Results(const Evolution& ev) {
 
 EvolutionParams Short(const std::string& engine) {
   EvolutionParams p;
-  p.world = kSource + "/worlds/default.world";
+  p.worlds = {kSource + "/worlds/default.world"};
   p.population = 16;
   p.generations = 4;
   p.seed = 2026;

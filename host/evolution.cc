@@ -52,6 +52,12 @@ std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k) {
   return StreamSeed(seed, kWorld, static_cast<std::uint64_t>(set), static_cast<std::uint64_t>(k));
 }
 
+robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name) {
+  robot::RandomWorldOptions options;
+  options.shape = static_cast<robot::ArenaShape>(1 + k % 4);
+  return robot::ParseWorld(robot::RandomWorld(RandomWorldSeed(seed, set, k), options).text, name);
+}
+
 robot::World ReadRunWorld(const std::string& path) {
   robot::World world = robot::ReadWorldFile(path);
   if (!robot::HasLoop(world)) {
@@ -111,9 +117,7 @@ void Evolution::UseRandomWorlds(int generation) {
   worlds_.erase(worlds_.begin() + static_cast<std::ptrdiff_t>(params_.worlds.size()),
                 worlds_.end());
   for (int k = 0; k < params_.random_worlds; ++k) {
-    const robot::RandomArena arena =
-        robot::RandomWorld(RandomWorldSeed(params_.seed, set, k), robot::RandomWorldOptions());
-    worlds_.push_back(robot::ParseWorld(arena.text, world_names_[worlds_.size()]));
+    worlds_.push_back(RunRandomWorld(params_.seed, set, k, world_names_[worlds_.size()]));
   }
   random_set_ = set;
 }

@@ -31,6 +31,10 @@ std::uint64_t TrialNoiseSeed(std::uint64_t seed, int trial);
 std::vector<LaneStart> TrialStarts(const robot::World& world, std::uint64_t seed, int trials);
 // The seed of random arena k of set `set` (generations set*K .. of --random-every K).
 std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k);
+// Random arena k of a run's set: shape k mod 4 (rectangle, convex polygon, L, notched
+// rectangle, so that every set of four or more holds non-convex loops), the default widths
+// and sizes, from RandomWorldSeed.
+robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name);
 // A world file of a run: read, and checked to hold a loop round its centre (robot::HasLoop);
 // an InputError "PATH: ..." otherwise.
 robot::World ReadRunWorld(const std::string& path);

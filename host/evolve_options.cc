@@ -149,10 +149,10 @@ const std::vector<ParamOption>& Table() {
          p.keep_going = ToOnOff(text, "keep-going");
        }},
       [] {
-        ParamOption o =
-            Int("random-worlds", "N",
-                "random arenas added to the worlds (codi world --random; arena k has shape k mod 4)",
-                false, 0, 64, [](EvolutionParams& p) -> int& { return p.random_worlds; });
+        ParamOption o = Int(
+            "random-worlds", "N",
+            "random arenas added to the worlds (codi world --random; arena k has shape k mod 4)",
+            false, 0, 64, [](EvolutionParams& p) -> int& { return p.random_worlds; });
         o.optional = true;
         return o;
       }(),

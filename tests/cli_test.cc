@@ -60,9 +60,9 @@ void ExpectOneLineError(const Result& r, const std::string& words) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd :
-       {"--help", "run --help", "random-genome --help", "sense --help", "drive --help",
-        "evolve --help", "replay --help", "evaluate --help", "analyze --help"}) {
+  for (const char* cmd : {"--help", "run --help", "random-genome --help", "sense --help",
+                          "drive --help", "evolve --help", "replay --help", "evaluate --help",
+                          "analyze --help", "render --help", "world --help"}) {
     Result r = RunCodi(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("usage: codi"), std::string::npos) << cmd;

@@ -381,8 +381,8 @@ TEST(Evolution, SeveralWorldsFitnessIsTheAggregateOfEachWorldAlone) {
     EXPECT_EQ(ev.world_names(), (std::vector<std::string>{"default", "octagon", "random1"}));
     robot::RandomWorldOptions rect;
     rect.shape = robot::ArenaShape::kRect;  // arena 0 of a set is a rectangle
-    const robot::World random = robot::ParseWorld(
-        robot::RandomWorld(RandomWorldSeed(p.seed, 0, 0), rect).text, "random1");
+    const robot::World random =
+        robot::ParseWorld(robot::RandomWorld(RandomWorldSeed(p.seed, 0, 0), rect).text, "random1");
     const std::vector<robot::World> worlds = {robot::ReadWorldFile(kWorldFile),
                                               robot::ReadWorldFile(kOctagon), random};
     std::vector<double> alone;

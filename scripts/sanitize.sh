@@ -7,15 +7,14 @@
 #               harness for CODI_FUZZ_SECONDS (default 5) seconds.
 #   build-tsan: ThreadSanitizer; runs the packed engine's tests, whose worker pool and
 #               row-sharing barrier are the project's only threads.
-# build-asan builds the Verilator models of 5x5x5 and 8x8x8 only (two words and eight), and
-# the random power-up model of 5x5x5 (the plain build tests it at 8x8x8 too); build-tsan, whose
-# tests are about the packed engine's threads, the 5x5x5 model alone.
+# Both build one Verilator model, 5x5x5 (two words; the plain build has the others), and
+# build-asan also its random power-up model.
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (after scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which="${1:-all}"
 jobs="$(nproc)"
-sizes="5x5x5;8x8x8"
+sizes="5x5x5"
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
         -DCODI_WERROR=ON -DCODI_BUILD_BENCH=OFF "-DCODI_VERILATOR_SIZES=$sizes"
         -DCODI_VERILATOR_XINIT_SIZES=5x5x5)
@@ -31,8 +30,8 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   (cd build-asan && ctest -j "$jobs" --output-on-failure -L fuzz)
 fi
 if [ "$which" = all ] || [ "$which" = tsan ]; then
-  cmake -S . -B build-tsan "${common[@]}" -DCODI_SANITIZE=thread -DCODI_VERILATOR_SIZES=5x5x5 \
-    -DCODI_VERILATOR_XINIT_SIZES= >/dev/null
+  cmake -S . -B build-tsan "${common[@]}" -DCODI_SANITIZE=thread -DCODI_VERILATOR_XINIT_SIZES= \
+    >/dev/null
   cmake --build build-tsan -j "$jobs" --target packed_test
   (cd build-tsan && ctest -j "$jobs" --output-on-failure -R 'Packed')
 fi

@@ -11,6 +11,7 @@
 #include "common/input_error.h"
 #include "format/text_format.h"
 #include "host/controller.h"
+#include "host/evolution.h"
 #include "sim/engine_factory.h"
 
 namespace codi {
@@ -159,13 +160,9 @@ Genome ReadModule(const std::string& path, bool controller, bool force_io) {
 }
 
 std::unique_ptr<Engine> ControllerEngine(const EvolutionParams& p) {
-  MachineParams m;
-  m.size = kControllerSize;
-  m.threshold = p.threshold;
-  m.dendrite = p.dendrite;
   EngineOptions lanes_of_trials;
   lanes_of_trials.lanes = p.trials;
-  return MakeEngine(p.engine, m, lanes_of_trials);
+  return MakeEngine(p.engine, ControllerMachine(p), lanes_of_trials);
 }
 
 std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,

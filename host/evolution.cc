@@ -67,6 +67,14 @@ robot::World ReadRunWorld(const std::string& path) {
   return world;
 }
 
+MachineParams ControllerMachine(const EvolutionParams& p) {
+  MachineParams m;
+  m.size = kControllerSize;
+  m.threshold = p.threshold;
+  m.dendrite = p.dendrite;
+  return m;
+}
+
 double AggregateFitness(const std::vector<double>& per_world, Aggregate aggregate) {
   if (aggregate == Aggregate::kMin) return *std::min_element(per_world.begin(), per_world.end());
   double sum = 0;
@@ -100,14 +108,10 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
     world_names_.push_back("random" + std::to_string(k + 1));
   }
   UseRandomWorlds(0);
-  MachineParams m;
-  m.size = kControllerSize;
-  m.threshold = params_.threshold;
-  m.dendrite = params_.dendrite;
   EngineOptions o;
   o.lanes = params_.population * params_.trials * WorldCount(params_);
   o.threads = params_.threads;
-  engine_ = MakeEngine(params_.engine, m, o);
+  engine_ = MakeEngine(params_.engine, ControllerMachine(params_), o);
 }
 
 void Evolution::UseRandomWorlds(int generation) {

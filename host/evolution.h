@@ -38,6 +38,8 @@ robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::strin
 // A world file of a run: read, and checked to hold a loop round its centre (robot::HasLoop);
 // an InputError "PATH: ..." otherwise.
 robot::World ReadRunWorld(const std::string& path);
+// The machine of p's controllers: kControllerSize, p's threshold and dendrite mode.
+MachineParams ControllerMachine(const EvolutionParams& p);
 // The fitness of one genome from its per-world fitness values (each the mean over the trials).
 double AggregateFitness(const std::vector<double>& per_world, Aggregate aggregate);
 

@@ -341,13 +341,9 @@ TEST(Evolution, TrialStartsAreSeededAndClearOfWalls) {
 
 // A genome's mean fitness over the trials of one world, run alone (its own batch).
 double AloneOnWorld(const EvolutionParams& p, const Genome& g, const robot::World& world) {
-  MachineParams m;
-  m.size = kControllerSize;
-  m.threshold = p.threshold;
-  m.dendrite = p.dendrite;
   EngineOptions o;
   o.lanes = p.trials;
-  auto engine = MakeEngine("reference", m, o);
+  auto engine = MakeEngine("reference", ControllerMachine(p), o);
   const std::vector<EpisodeResult> r =
       RunEpisodes(*engine, std::vector<Genome>(static_cast<std::size_t>(p.trials), g), world,
                   TrialStarts(world, p.seed, p.trials), p.episode, nullptr);

@@ -21,6 +21,13 @@ string(SHA1 rtl_hash "${rtl_hashes}")
 # All models live in one library of generated code, built without the project's warnings.
 add_library(codi_vmodels STATIC)
 set_target_properties(codi_vmodels PROPERTIES COMPILE_WARNING_AS_ERROR OFF)
+# Verilator writes a large grid's next-state logic as one function of thousands of statements.
+# GCC's instruction combiner takes time superlinear in such a function's length (200 s of a
+# 24x24x24 model file's 205 s at -O3, GCC 12); combining at most two instructions at a time
+# makes that file compile in 24 s. The models run as fast (bench/README).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(codi_vmodels PRIVATE --param=max-combine-insns=2)
+endif()
 # Verilator's trace runtime (verilated_trace_imp.h) stores 64-bit values into its 32-bit
 # trace buffer at 4-byte alignment, on purpose; UndefinedBehaviorSanitizer reports each store.
 # The models and that runtime are built without the alignment check; every other check stays.

@@ -17,6 +17,8 @@ foreach(f ${rtl_files})
   string(APPEND rtl_hashes ${h})
 endforeach()
 string(SHA1 rtl_hash "${rtl_hashes}")
+# The platform (platform/) verilates the same RTL as a SystemC module.
+set(CODI_RTL_SHA1 ${rtl_hash} PARENT_SCOPE)
 
 # All models live in one library of generated code, built without the project's warnings.
 add_library(codi_vmodels STATIC)

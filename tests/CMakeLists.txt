@@ -58,3 +58,14 @@ add_subdirectory(fuzz)
 
 add_test(NAME format.clang-format
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
+
+# The SystemC platform: the register interface and the machine behind it (platform_test runs
+# its cases inside the simulation: its own sc_main, not gtest_main), and codi-sc against
+# codi replay.
+add_executable(platform_test platform_test.cc)
+target_link_libraries(platform_test PRIVATE codi_platform codi_engine_factory GTest::gtest)
+codi_set_warnings(platform_test)
+gtest_discover_tests(platform_test DISCOVERY_TIMEOUT 60)
+codi_add_test(platform_episode_test LIBS codi_format SOURCES platform_episode_test.cc)
+target_compile_definitions(platform_episode_test PRIVATE CODI_SC_BIN="$<TARGET_FILE:codi-sc>")
+add_dependencies(platform_episode_test codi codi-sc)

@@ -45,6 +45,13 @@ const std::vector<Library>& Libraries() {
        {"host/"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
         "codi_analysis", "codi_host"}},
+      {"codi_platform",
+       {"platform/"},
+       {"codi_common", "codi_format", "codi_engines", "codi_robot", "codi_host"}},
+      {"codi_sc",
+       {"platform/codi_sc"},
+       {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
+        "codi_analysis", "codi_host", "codi_cli", "codi_platform"}},
   };
   return kLibraries;
 }
@@ -70,13 +77,14 @@ std::string UnitOf(const std::string& path) { return path.substr(0, path.rfind('
 
 struct Tree {
   std::map<std::string, std::vector<std::string>> includes;  // file -> project files included
+  std::set<std::string> models;  // files that include the generated Verilator models
 };
 
 Tree ReadTree() {
   Tree tree;
   const fs::path root = CODI_SOURCE_DIR;
   for (const char* dir :
-       {"common", "format", "sim", "robot", "analysis", "host", "tests", "bench"}) {
+       {"common", "format", "sim", "robot", "analysis", "host", "platform", "tests", "bench"}) {
     for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".h" && ext != ".cc") continue;
@@ -88,8 +96,12 @@ Tree ReadTree() {
         at += 10;
         const std::size_t end = text.find('"', at);
         const std::string inc = text.substr(at, end - at);
-        // Generated at build time: the list of Verilator models.
-        if (inc != "sim/verilator_models.inc") out.push_back(inc);
+        // Generated at build time: the Verilator models.
+        if (inc.size() > 4 && inc.compare(inc.size() - 4, 4, ".inc") == 0) {
+          tree.models.insert(rel);
+        } else {
+          out.push_back(inc);
+        }
       }
     }
   }
@@ -174,6 +186,20 @@ TEST(Layout, LibrariesIncludeOnlyTheLibrariesBelowThem) {
     }
   }
   EXPECT_GT(checked, 50);
+}
+
+// Verilator's headers stay in one file per program: the engine and the platform's target.
+TEST(Layout, OnlyTheEngineAndThePlatformTargetIncludeVerilatedModels) {
+  const Tree tree = ReadTree();
+  EXPECT_EQ(tree.models,
+            (std::set<std::string>{"platform/machine_target.cc", "sim/verilator_engine.cc"}));
+  const std::string runtime = std::string("#include <") + "verilated";
+  for (const auto& [file, incs] : tree.includes) {
+    const std::string text = ReadTextFile(std::string(CODI_SOURCE_DIR) + "/" + file);
+    if (text.find(runtime) != std::string::npos) {
+      EXPECT_EQ(file, "sim/verilator_engine.cc");
+    }
+  }
 }
 
 TEST(Layout, TheLibraryTableSeesAViolation) {

@@ -1,0 +1,113 @@
+// codi-sc: one controller episode on the SystemC virtual platform (platform.h), with the
+// options of codi replay; writes the same steps.csv.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "host/cli.h"
+#include "host/controller.h"
+#include "host/evolution.h"
+#include "host/replay_trace.h"
+#include "platform/platform.h"
+#include "platform/register_map.h"
+#include "robot/world.h"
+
+namespace codi {
+namespace {
+
+const char kUsage[] =
+    R"(usage: codi-sc --genome G [--params FILE] [--trial T] [--out DIR] [--world W]
+               [--settle K] [--max-samples N] [--threshold T] [--dendrite M]
+               [--noise on|off] [--seed S]
+
+Runs one episode of genome G (a 5x5x5 controller) on the SystemC virtual platform: the
+machine's RTL, verilated as a SystemC module on a 100 MHz clock, behind a TLM-2.0
+register interface; a host initiator that runs the controller loop over the bus; and
+the simulated Khepera. Writes DIR/steps.csv (default out/sc), sample for sample the file
+codi replay writes for trial T with the same options, and prints the trial's fitness
+and the platform's figures: clock cycles, bus transactions and simulated time.
+
+)";
+
+std::string Help() {
+  return kUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
+         HelpLine("--params FILE", "an evolve run's params.txt") +
+         HelpLine("--trial T", "the trial's start pose and noise stream, 0..trials-1 (default 0)") +
+         ParamHelp(true) + HelpLine("--out DIR", "where steps.csv goes (default out/sc)");
+}
+
+int Main(const std::vector<std::string>& words) {
+  std::vector<FlagSpec> flags;
+  for (const FlagSpec& f : ParamFlags(true)) {
+    if (f.name != "engine") flags.push_back(f);
+  }
+  for (const char* f : {"genome", "params", "trial", "out"}) flags.push_back({f, 1});
+  const Args args(words, flags);
+  if (args.help()) {
+    std::string help = Help();
+    // The platform is the engine: no --engine line.
+    const std::size_t at = help.find("  --engine");
+    if (at != std::string::npos) help.erase(at, help.find("\n  --", at + 1) - at + 1);
+    std::cout << help;
+    return 0;
+  }
+  args.require("genome");
+  EvolutionParams defaults;
+  ApplyParamFlags(args, true, &defaults);
+  const EvolutionParams p = ReplayParams(args.get("params", ""), args);
+  const int trial =
+      static_cast<int>(args.integer("trial", args.get("trial", "0"), 0, p.trials - 1));
+  const std::string dir = args.get("out", "out/sc");
+  const Genome genome = ReadModule(args.get("genome", ""), true, false);
+  const robot::World world = robot::ReadWorldFile(p.worlds.front());
+
+  platform::EpisodeSetup setup;
+  setup.genome = genome;
+  setup.machine = MachineParams{kControllerSize, p.threshold, p.dendrite};
+  setup.world = &world;
+  setup.start = TrialStarts(world, p.seed, p.trials)[static_cast<std::size_t>(trial)];
+  setup.episode = p.episode;
+  std::filesystem::create_directories(dir);
+  ReplayTrace trace(dir + "/steps.csv", 0, 10000000, {});
+  setup.observer = &trace;
+  const platform::PlatformReport r = platform::RunPlatformEpisode(setup);
+  trace.Finish();
+
+  const double samples = static_cast<double>(r.samples);
+  const double bus = static_cast<double>(r.reads + r.writes);
+  std::printf("trial %d: fitness %.6f, episode ended by %s after %d samples; steps.csv in %s/\n",
+              trial, r.result.fitness, EpisodeEndName(r.result.end), r.result.samples, dir.c_str());
+  std::printf(
+      "platform: %llu clock cycles (%.3f ms simulated at %.0f MHz; growth done at %.3f ms), "
+      "%llu bus transactions (%llu reads, %llu writes); per sample %.1f transactions, %.1f "
+      "cycles, %.2f us simulated; %.2f s wall, %.0f cycles/s, %.0f samples/s\n",
+      static_cast<unsigned long long>(r.cycles), r.sim_seconds * 1e3, 1e3 / platform::kClockNs,
+      r.grown_sim_seconds * 1e3, static_cast<unsigned long long>(r.reads + r.writes),
+      static_cast<unsigned long long>(r.reads), static_cast<unsigned long long>(r.writes),
+      bus / samples, static_cast<double>(r.cycles) / samples,
+      (r.sim_seconds - r.grown_sim_seconds) / samples * 1e6, r.wall_seconds,
+      static_cast<double>(r.cycles) / r.wall_seconds, samples / r.wall_seconds);
+  return 0;
+}
+
+}  // namespace
+}  // namespace codi
+
+int sc_main(int argc, char* argv[]) {
+  std::vector<std::string> words(argv + 1, argv + argc);
+  try {
+    return codi::Main(words);
+  } catch (const codi::UsageError& e) {
+    std::cerr << "codi-sc: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "codi-sc: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int main(int argc, char** argv) { return codi::platform::PlatformMain(argc, argv); }

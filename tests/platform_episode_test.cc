@@ -1,0 +1,96 @@
+// codi-sc, the episode on the SystemC platform, against codi replay on the Verilator engine:
+// the same steps.csv (pose, inputs, every neuron's counter, outputs and wheels per sample),
+// the same fitness and end, for several genomes, with noise on and off.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string TempDir() {
+  static const std::string dir = [] {
+    char tmpl[] = "/tmp/codi-sc-XXXXXX";
+    const char* d = mkdtemp(tmpl);
+    return std::string(d ? d : "/tmp");
+  }();
+  return dir;
+}
+
+Result RunProgram(const std::string& bin, const std::string& args) {
+  const std::string out = TempDir() + "/stdout", err = TempDir() + "/stderr";
+  const std::string cmd = bin + " " + args + " >" + out + " 2>" + err;
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
+}
+
+// "trial T: fitness F, episode ended by E after N samples" from either program's output.
+std::string Outcome(const std::string& out) { return out.substr(0, out.find(';')); }
+
+void ExpectSameEpisode(const std::string& genome, const std::string& options) {
+  const std::string a = TempDir() + "/replay", b = TempDir() + "/sc";
+  const Result replay = RunProgram(
+      CODI_BIN, "replay --genome " + genome + " --engine verilator " + options + " --out " + a);
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const Result sc = RunProgram(CODI_SC_BIN, "--genome " + genome + " " + options + " --out " + b);
+  ASSERT_EQ(sc.status, 0) << sc.err;
+  EXPECT_EQ(Outcome(sc.out), Outcome(replay.out)) << options;
+  const std::string steps = Slurp(a + "/steps.csv");
+  EXPECT_GT(steps.size(), 1000u);
+  EXPECT_EQ(Slurp(b + "/steps.csv"), steps) << genome << " " << options;
+  EXPECT_NE(sc.out.find("platform: "), std::string::npos) << sc.out;
+  EXPECT_EQ(sc.err, "");
+}
+
+const std::string kController = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
+
+TEST(PlatformEpisode, TheEvolvedControllerDrivesAsInReplay) {
+  ExpectSameEpisode(kController, "--max-samples 400");
+  ExpectSameEpisode(kController, "--max-samples 400 --noise on --seed 5");
+}
+
+TEST(PlatformEpisode, RandomGenomesAndOtherRulesDriveAsInReplay) {
+  for (int seed : {3, 11}) {
+    const std::string g = TempDir() + "/g" + std::to_string(seed) + ".genome";
+    ASSERT_EQ(RunProgram(CODI_BIN, "random-genome --size 5 5 5 --seed " + std::to_string(seed) +
+                                       " --neuron-density 0.3 --out " + g)
+                  .status,
+              0);
+    ExpectSameEpisode(g, "--max-samples 300 --noise on --seed 2 --settle 3 --threshold 1");
+    ExpectSameEpisode(g, "--max-samples 300 --dendrite or --input-coding binary");
+  }
+}
+
+TEST(PlatformEpisode, BadCommandLinesGetOneLineErrors) {
+  for (const char* args :
+       {"", "--genome", "--genome x.genome --engine packed", "--genome x.genome --bogus 1",
+        "--genome x.genome --settle 0", "--genome /nonexistent.genome"}) {
+    const Result r = RunProgram(CODI_SC_BIN, args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_EQ(r.err.find("codi-sc: error: "), 0u) << args << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+  const Result help = RunProgram(CODI_SC_BIN, "--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_EQ(help.out.find("usage: codi-sc"), 0u);
+  EXPECT_EQ(help.out.find("--engine"), std::string::npos);
+}
+
+}  // namespace

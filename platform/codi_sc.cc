@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <systemc>
 #include <vector>
@@ -22,7 +23,7 @@ namespace {
 const char kUsage[] =
     R"(usage: codi-sc --genome G [--params FILE] [--trial T] [--out DIR] [--world W]
                [--settle K] [--max-samples N] [--threshold T] [--dendrite M]
-               [--noise on|off] [--seed S]
+               [--noise on|off] [--seed S] [--no-steps]
 
 Runs one episode of genome G (a 5x5x5 controller) on the SystemC virtual platform: the
 machine's RTL, verilated as a SystemC module on a 100 MHz clock, behind a TLM-2.0
@@ -37,7 +38,10 @@ std::string Help() {
   return kUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
          HelpLine("--params FILE", "an evolve run's params.txt") +
          HelpLine("--trial T", "the trial's start pose and noise stream, 0..trials-1 (default 0)") +
-         ParamHelp(true) + HelpLine("--out DIR", "where steps.csv goes (default out/sc)");
+         ParamHelp(true) + HelpLine("--out DIR", "where steps.csv goes (default out/sc)") +
+         HelpLine("--no-steps",
+                  "no steps.csv: the host reads only the two output neurons per sample, as "
+                  "a board's controller would");
 }
 
 int Main(const std::vector<std::string>& words) {
@@ -46,6 +50,7 @@ int Main(const std::vector<std::string>& words) {
     if (f.name != "engine") flags.push_back(f);
   }
   for (const char* f : {"genome", "params", "trial", "out"}) flags.push_back({f, 1});
+  flags.push_back({"no-steps", 0});
   const Args args(words, flags);
   if (args.help()) {
     std::string help = Help();
@@ -71,16 +76,21 @@ int Main(const std::vector<std::string>& words) {
   setup.world = &world;
   setup.start = TrialStarts(world, p.seed, p.trials)[static_cast<std::size_t>(trial)];
   setup.episode = p.episode;
-  std::filesystem::create_directories(dir);
-  ReplayTrace trace(dir + "/steps.csv", 0, 10000000, {});
-  setup.observer = &trace;
+  const bool steps = !args.has("no-steps");
+  std::unique_ptr<ReplayTrace> trace;
+  if (steps) {
+    std::filesystem::create_directories(dir);
+    trace = std::make_unique<ReplayTrace>(dir + "/steps.csv", 0, 10000000, std::vector<long>{});
+    setup.observer = trace.get();
+  }
   const platform::PlatformReport r = platform::RunPlatformEpisode(setup);
-  trace.Finish();
+  if (trace) trace->Finish();
 
   const double samples = static_cast<double>(r.samples);
   const double bus = static_cast<double>(r.reads + r.writes);
-  std::printf("trial %d: fitness %.6f, episode ended by %s after %d samples; steps.csv in %s/\n",
-              trial, r.result.fitness, EpisodeEndName(r.result.end), r.result.samples, dir.c_str());
+  const std::string where = steps ? "; steps.csv in " + dir + "/" : "";
+  std::printf("trial %d: fitness %.6f, episode ended by %s after %d samples%s\n", trial,
+              r.result.fitness, EpisodeEndName(r.result.end), r.result.samples, where.c_str());
   std::printf(
       "platform: %llu clock cycles (%.3f ms simulated at %.0f MHz; growth done at %.3f ms), "
       "%llu bus transactions (%llu reads, %llu writes); per sample %.1f transactions, %.1f "

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -41,7 +42,9 @@ Result RunProgram(const std::string& bin, const std::string& args) {
 }
 
 // "trial T: fitness F, episode ended by E after N samples" from either program's output.
-std::string Outcome(const std::string& out) { return out.substr(0, out.find(';')); }
+std::string Outcome(const std::string& out) {
+  return out.substr(0, std::min(out.find(';'), out.find('\n')));
+}
 
 void ExpectSameEpisode(const std::string& genome, const std::string& options) {
   const std::string a = TempDir() + "/replay", b = TempDir() + "/sc";
@@ -63,6 +66,15 @@ const std::string kController = std::string(CODI_SOURCE_DIR) + "/examples/contro
 TEST(PlatformEpisode, TheEvolvedControllerDrivesAsInReplay) {
   ExpectSameEpisode(kController, "--max-samples 400");
   ExpectSameEpisode(kController, "--max-samples 400 --noise on --seed 5");
+  // Without steps.csv the host reads only the outputs: the same episode, fewer bus reads.
+  const Result full = RunProgram(
+      CODI_SC_BIN, "--genome " + kController + " --max-samples 400 --out " + TempDir() + "/f");
+  const Result lean =
+      RunProgram(CODI_SC_BIN, "--genome " + kController + " --max-samples 400 --no-steps");
+  ASSERT_EQ(lean.status, 0) << lean.err;
+  EXPECT_EQ(Outcome(lean.out), Outcome(full.out));
+  EXPECT_NE(Outcome(lean.out).find("fitness 0."), std::string::npos) << lean.out;
+  EXPECT_EQ(lean.out.find("steps.csv"), std::string::npos);
 }
 
 TEST(PlatformEpisode, RandomGenomesAndOtherRulesDriveAsInReplay) {

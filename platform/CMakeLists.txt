@@ -1,6 +1,15 @@
 # The SystemC virtual platform. codi_sc_model: the RTL verilated as a SystemC module (5x5x5,
 # the controller's size); codi_platform: the machine's TLM-2.0 target, the host initiator and
 # the robot; codi-sc: one controller episode on the platform.
+# SystemC 2.3 (Debian: libsystemc-dev), found through pkg-config; Verilator's
+# verilator_link_systemc() then takes its folders from SYSTEMC_INCLUDE and SYSTEMC_LIBDIR.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CODI_SYSTEMC REQUIRED systemc>=2.3)
+pkg_get_variable(systemc_includedir systemc includedir)
+pkg_get_variable(systemc_libdir systemc libdir)
+set(ENV{SYSTEMC_INCLUDE} ${systemc_includedir})
+set(ENV{SYSTEMC_LIBDIR} ${systemc_libdir})
+
 add_library(codi_sc_model STATIC)
 set_target_properties(codi_sc_model PROPERTIES COMPILE_WARNING_AS_ERROR OFF)
 if(CODI_SANITIZE MATCHES "undefined")

@@ -9,6 +9,7 @@
 
 #include "format/cell.h"
 #include "platform/register_map.h"
+#include "sim/rtl_host_interface.h"
 
 namespace codi::platform {
 
@@ -110,8 +111,8 @@ void HostInitiator::Episode() {
     throw std::runtime_error("the machine on the bus is not " + size.str());
   }
   bus_.Write(kRegIrqEnable, kIrqDone);
-  bus_.Write(kRegConfig, static_cast<std::uint32_t>(machine_.threshold) |
-                             (machine_.dendrite == Dendrite::kOr ? 8u : 0u));
+  bus_.Write(kRegConfig, static_cast<std::uint32_t>(rtl::ConfigWord(
+                             machine_.threshold, machine_.dendrite == Dendrite::kOr)));
   const Genome forced = ForceIoNeurons(genome_);
   bus_.Write(kRegGeneAddr, 0);
   for (std::uint8_t gene : forced.genes) bus_.Write(kRegGeneData, gene);

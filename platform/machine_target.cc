@@ -7,24 +7,13 @@
 
 #include "platform/register_map.h"
 #include "platform/sc_models.inc"  // generated: the SystemC model's header and its size
+#include "sim/rtl_host_interface.h"
 
 namespace codi::platform {
 namespace {
 
-// Host command codes (rtl/codi_defs.vh).
-enum Op : std::uint8_t {
-  kOpNop = 0,
-  kOpGene = 1,
-  kOpInject = 2,
-  kOpConfig = 3,
-  kOpLoad = 4,
-  kOpGrow = 5,
-  kOpSignal = 6,
-  kOpClamp = 7,
-};
+using namespace rtl;  // the RTL's command codes and read latency
 
-// Rising edges from an address on rd_addr_i to its word on rd_word_o.
-constexpr int kReadLatency = 3;
 // Clocks between presenting a command and presenting a readout address that sees its effect.
 constexpr std::uint64_t kReadAfterCommand = 2;
 

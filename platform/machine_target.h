@@ -10,6 +10,7 @@
 // run first sends every non-zero inject word (OP_INJECT, one clock each), then OP_SIGNAL.
 // When a run ends with the queue empty, IRQ_STATUS.DONE is set, and irq is high while DONE
 // and IRQ_ENABLE.DONE are.
+// The bridge serves one initiator (the board's CPU): one CELL read is in flight at a time.
 //
 // Errors, answered in the transaction's response status, with nothing changed: an address
 // outside the map (TLM_ADDRESS_ERROR_RESPONSE), an unaligned address (the same), a length or

@@ -29,8 +29,8 @@ struct PlatformReport {
   std::uint64_t cycles = 0;                         // machine clock cycles simulated
   std::uint64_t commands = 0;                       // clocks that sent the machine a command
   std::uint64_t reads = 0, writes = 0, errors = 0;  // bus transactions at the target
-  double sim_seconds = 0;                           // simulated time, reset to the episode's end
-  double grown_sim_seconds = 0;                     // simulated time, reset to the end of growth
+  double sim_seconds = 0;                           // simulated time, power-up to the episode's end
+  double grown_sim_seconds = 0;                     // simulated time, power-up to the end of growth
   double wall_seconds = 0;                          // host time in sc_start
 };
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/engine_checks.h"
+#include "sim/rtl_host_interface.h"
 #include "sim/single_machine_engine.h"
 #include "sim/verilator_models.inc"  // generated: #include of every model's header
 
@@ -23,20 +24,7 @@ void SetPort(Port& port, V v) {
   port = static_cast<std::decay_t<Port>>(v);
 }
 
-// Host command codes (rtl/codi_defs.vh).
-// Rising edges from an address on rd_addr_i to its word on rd_word_o.
-constexpr int kReadLatency = 3;
-
-enum Op : std::uint8_t {
-  kOpNop = 0,
-  kOpGene = 1,
-  kOpInject = 2,
-  kOpConfig = 3,
-  kOpLoad = 4,
-  kOpGrow = 5,
-  kOpSignal = 6,
-  kOpClamp = 7,
-};
+using namespace rtl;  // the RTL's command codes
 
 template <class Model>
 class VerilatorEngine : public SingleMachineEngine {
@@ -57,9 +45,7 @@ class VerilatorEngine : public SingleMachineEngine {
     model_->op_i = kOpNop;
     Tick();
     model_->rst_i = 0;
-    Issue(kOpConfig, 0,
-          static_cast<std::uint64_t>(params_.threshold) |
-              (params_.dendrite == Dendrite::kOr ? 8u : 0u));
+    Issue(kOpConfig, 0, ConfigWord(params_.threshold, params_.dendrite == Dendrite::kOr));
     Flush();
   }
 

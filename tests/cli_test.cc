@@ -14,36 +14,15 @@
 #include <string>
 #include <thread>
 
+#include "tests/run_program.h"
+
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
+using codi::test_support::Result;
+using codi::test_support::Slurp;
+using codi::test_support::TempDir;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string TempDir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/codi-cli-XXXXXX";
-    const char* d = mkdtemp(tmpl);
-    return std::string(d ? d : "/tmp");
-  }();
-  return dir;
-}
-
-Result RunCodi(const std::string& args) {
-  const std::string out = TempDir() + "/stdout", err = TempDir() + "/stderr";
-  const std::string cmd = std::string(CODI_BIN) + " " + args + " >" + out + " 2>" + err;
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
-}
+Result RunCodi(const std::string& args) { return codi::test_support::RunProgram(CODI_BIN, args); }
 
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 

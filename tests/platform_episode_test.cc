@@ -2,7 +2,6 @@
 // the same steps.csv (pose, inputs, every neuron's counter, outputs and wheels per sample),
 // the same fitness and end, for several genomes, with noise on and off.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -10,36 +9,14 @@
 #include <sstream>
 #include <string>
 
+#include "tests/run_program.h"
+
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string TempDir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/codi-sc-XXXXXX";
-    const char* d = mkdtemp(tmpl);
-    return std::string(d ? d : "/tmp");
-  }();
-  return dir;
-}
-
-Result RunProgram(const std::string& bin, const std::string& args) {
-  const std::string out = TempDir() + "/stdout", err = TempDir() + "/stderr";
-  const std::string cmd = bin + " " + args + " >" + out + " 2>" + err;
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
-}
+using codi::test_support::Result;
+using codi::test_support::RunProgram;
+using codi::test_support::Slurp;
+using codi::test_support::TempDir;
 
 // "trial T: fitness F, episode ended by E after N samples" from either program's output.
 std::string Outcome(const std::string& out) {

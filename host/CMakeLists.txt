@@ -5,7 +5,8 @@ add_library(codi_host STATIC
   controller.cc
   evolution.cc
   evolve_options.cc
-  network_roles.cc)
+  network_roles.cc
+  sweep.cc)
 target_link_libraries(codi_host PUBLIC codi_engine_factory codi_robot codi_analysis)
 target_compile_definitions(codi_host PRIVATE
   CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
@@ -22,6 +23,7 @@ add_library(codi_cli STATIC
   render_command.cc
   robot_commands.cc
   world_command.cc
+  sweep_command.cc
   run_command.cc)
 target_link_libraries(codi_cli PUBLIC codi_host codi_analysis)
 codi_set_warnings(codi_cli)

@@ -19,6 +19,7 @@ int EvaluateCommand(const std::vector<std::string>& args);
 int AnalyzeCommand(const std::vector<std::string>& args);
 int RenderCommand(const std::vector<std::string>& args);
 int WorldCommand(const std::vector<std::string>& args);
+int SweepCommand(const std::vector<std::string>& args);
 
 // Each command's command line checked as the command checks it, without reading a file or
 // running anything: throws UsageError (or InputError) exactly where the command would.
@@ -32,6 +33,7 @@ void CheckEvaluateCommandLine(const std::vector<std::string>& args);
 void CheckAnalyzeCommandLine(const std::vector<std::string>& args);
 void CheckRenderCommandLine(const std::vector<std::string>& args);
 void CheckWorldCommandLine(const std::vector<std::string>& args);
+void CheckSweepCommandLine(const std::vector<std::string>& args);
 
 }  // namespace codi
 

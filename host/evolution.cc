@@ -156,29 +156,39 @@ Genome Evolution::Mutated(Genome g, SplitMix64& rng) const {
 }
 
 const GenerationLog& Evolution::Step() {
-  const double elapsed_before = state_.log.empty() ? 0 : state_.log.back().elapsed;
-  const auto t0 = std::chrono::steady_clock::now();
-  const int pop = params_.population, trials = params_.trials;
-  const std::vector<Genome>& population = state_.population;
-  const int generation = state_.generation;
-  UseRandomWorlds(generation);
-  const std::size_t nw = worlds_.size();
+  std::vector<Genome> lanes;
+  std::vector<LaneStart> starts;
+  GenerationLanes(&lanes, &starts);
+  return Consume(RunEpisodes(*engine_, lanes, worlds_[0], starts, params_.episode, nullptr));
+}
+
+void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStart>* starts) {
+  step_start_ = std::chrono::steady_clock::now();
+  UseRandomWorlds(state_.generation);
+  const int trials = params_.trials;
   // Lanes: genome-major, then world, then trial; one batch for the whole generation.
   std::vector<std::vector<LaneStart>> world_starts;
   for (const robot::World& w : worlds_)
     world_starts.push_back(TrialStarts(w, params_.seed, trials));
-  std::vector<Genome> lanes;
-  std::vector<LaneStart> starts;
-  for (int i = 0; i < pop; ++i) {
-    for (std::size_t w = 0; w < nw; ++w) {
+  for (const Genome& g : state_.population) {
+    for (std::size_t w = 0; w < worlds_.size(); ++w) {
       for (int t = 0; t < trials; ++t) {
-        lanes.push_back(population[static_cast<std::size_t>(i)]);
-        starts.push_back(world_starts[w][static_cast<std::size_t>(t)]);
+        lanes->push_back(g);
+        starts->push_back(world_starts[w][static_cast<std::size_t>(t)]);
       }
     }
   }
-  const std::vector<EpisodeResult> results =
-      RunEpisodes(*engine_, lanes, worlds_[0], starts, params_.episode, nullptr);
+}
+
+const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& results) {
+  const double elapsed_before = state_.log.empty() ? 0 : state_.log.back().elapsed;
+  const int pop = params_.population, trials = params_.trials;
+  const std::vector<Genome>& population = state_.population;
+  const int generation = state_.generation;
+  const std::size_t nw = worlds_.size();
+  if (results.size() != static_cast<std::size_t>(pop) * nw * static_cast<std::size_t>(trials)) {
+    throw std::invalid_argument("Evolution::Consume: one result per lane of GenerationLanes");
+  }
   std::vector<double> fit(static_cast<std::size_t>(pop), 0.0);
   std::vector<std::vector<double>> per_world(static_cast<std::size_t>(pop));
   for (int i = 0; i < pop; ++i) {
@@ -246,7 +256,8 @@ const GenerationLog& Evolution::Step() {
   }
   state_.population = std::move(next);
   ++state_.generation;
-  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double dt =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
   entry.elapsed = elapsed_before + dt;
   entry.evaluations_per_second =
       dt > 0 ? static_cast<double>(pop) * trials * static_cast<double>(nw) / dt : 0;

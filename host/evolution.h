@@ -5,6 +5,7 @@
 #ifndef CODI_HOST_EVOLUTION_H_
 #define CODI_HOST_EVOLUTION_H_
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -51,6 +52,11 @@ class Evolution {
   void Start();
   // Evaluates the current population, logs it, keeps the best and breeds the next one.
   const GenerationLog& Step();
+  // Step in two halves, so that several evolutions can share one batch (RunSweep): the lanes
+  // of the current generation (genomes and starts, each start naming its world), then the
+  // episode results of exactly those lanes, in that order.
+  void GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStart>* starts);
+  const GenerationLog& Consume(const std::vector<EpisodeResult>& results);
   bool Done() const;
 
   int generation() const { return state_.generation; }  // the next to evaluate
@@ -79,6 +85,7 @@ class Evolution {
   int random_set_ = -1;  // the set of random arenas in worlds_
   std::unique_ptr<Engine> engine_;
   RunState state_;
+  std::chrono::steady_clock::time_point step_start_;
 };
 
 }  // namespace codi

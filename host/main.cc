@@ -22,6 +22,7 @@ commands:
   drive           drive the Khepera with fixed motor values, one line per step
   world           write a random arena (a closed corridor loop), or check a world's loop
   evolve          evolve controllers that drive the Khepera clockwise round a world
+  sweep           one evolution per seed, side by side in one batch, and their table
   replay          run one controller episode and draw its trajectory and signals
   evaluate        a controller's fitness and laps on several worlds, several starts each
   analyze         read the network a genome grows into: neurons, links, signs, delays
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     if (cmd == "analyze") return codi::AnalyzeCommand(words);
     if (cmd == "render") return codi::RenderCommand(words);
     if (cmd == "world") return codi::WorldCommand(words);
+    if (cmd == "sweep") return codi::SweepCommand(words);
     std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
     return 2;
   } catch (const codi::UsageError& e) {

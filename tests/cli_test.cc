@@ -41,10 +41,38 @@ void ExpectOneLineError(const Result& r, const std::string& words) {
 TEST(Cli, EveryCommandHasHelp) {
   for (const char* cmd : {"--help", "run --help", "random-genome --help", "sense --help",
                           "drive --help", "evolve --help", "replay --help", "evaluate --help",
-                          "analyze --help", "render --help", "world --help"}) {
+                          "analyze --help", "render --help", "world --help", "sweep --help"}) {
     Result r = RunCodi(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("usage: codi"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, SweepPrintsTheTableOfSeedsAndWritesEachBestGenome) {
+  const std::string dir = TempDir() + "/sweep";
+  Result r = RunCodi(
+      "sweep --seeds 1-3 --population 30 --generations 8 --max-samples 3000 "
+      "--mutation 0.02 --density 0.1 --out " +
+      dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("       1  yes            7  1.0000\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 3 seeds with a full lap; generations to the lap, per seed: 7, -, -;"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(Slurp(dir + "/sweep.csv").substr(0, 51),
+            "seed,lap,generations,best_fitness\n1,yes,7,1.000000\n");
+  EXPECT_TRUE(Exists(dir + "/seed3.genome"));
+  // The same seed alone: the same best genome.
+  const std::string alone = TempDir() + "/sweep-alone";
+  ASSERT_EQ(RunCodi("evolve --seed 1 --population 30 --generations 8 --max-samples 3000 "
+                    "--mutation 0.02 --density 0.1 --out " +
+                    alone)
+                .status,
+            0);
+  EXPECT_EQ(Slurp(alone + "/best.genome"), Slurp(dir + "/seed1.genome"));
+  for (const char* bad : {"sweep", "sweep --seeds 5", "sweep --seeds 5-3", "sweep --seeds 1-65",
+                          "sweep --seeds 1-2 --seed 4", "sweep --seeds 1-64 --population 2000"}) {
+    ExpectOneLineError(RunCodi(bad), "");
   }
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "host/evolution.h"
+#include "host/sweep.h"
 #include "robot/random_world.h"
 #include "sim/engine_factory.h"
 #include "sim/single_machine_engine.h"
@@ -278,6 +279,43 @@ TEST(Evolution, EveryEngineGivesTheSameRun) {
   EXPECT_EQ(RunAll(p), packed);
   p.engine = "verilator";
   EXPECT_EQ(RunAll(p), packed);
+}
+
+// A sweep's runs share one batch per generation and end at different generations (seed 1
+// laps at generation 7 and leaves the batch); each gives the results it gives alone.
+TEST(Sweep, EachRunEqualsTheSameRunAlone) {
+  EvolutionParams p = Small("packed");
+  p.population = 30;
+  p.generations = 8;
+  p.episode.max_samples = 3000;
+  p.mutation = 0.02;
+  const std::vector<std::uint64_t> seeds = {1, 2, 3};
+  std::vector<int> going;
+  const std::vector<SweepRun> runs =
+      RunSweep(p, seeds, [&](int, int running) { going.push_back(running); });
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(going.front(), 3);
+  EXPECT_EQ(going.back(), 2);  // seed 1 left after its lap
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    EvolutionParams alone = p;
+    alone.seed = seeds[i];
+    Evolution ev(alone);
+    ev.Start();
+    while (!ev.Done()) ev.Step();
+    EXPECT_EQ(runs[i].seed, seeds[i]);
+    ASSERT_EQ(runs[i].log.size(), ev.log().size()) << seeds[i];
+    for (std::size_t g = 0; g < ev.log().size(); ++g) {
+      EXPECT_EQ(runs[i].log[g].best, ev.log()[g].best) << seeds[i] << " " << g;
+      EXPECT_EQ(runs[i].log[g].mean, ev.log()[g].mean) << seeds[i] << " " << g;
+      EXPECT_EQ(runs[i].log[g].spread, ev.log()[g].spread) << seeds[i] << " " << g;
+    }
+    EXPECT_EQ(runs[i].best.genes, ev.best().genes) << seeds[i];
+    EXPECT_EQ(runs[i].best_fitness, ev.best_fitness());
+    EXPECT_EQ(runs[i].lap_generation,
+              ev.best_fitness() >= 1.0 ? static_cast<int>(ev.log().size()) : 0);
+  }
+  EXPECT_EQ(runs[0].lap_generation, 7);
+  EXPECT_THROW(RunSweep(p, {}), std::invalid_argument);
 }
 
 TEST(Evolution, ResumeEqualsAnUninterruptedRun) {

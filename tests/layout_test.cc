@@ -38,7 +38,7 @@ const std::vector<Library>& Libraries() {
       {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format", "codi_engines"}},
       {"codi_host",
        {"host/checkpoint", "host/controller", "host/evolution", "host/evolve_options",
-        "host/network_roles"},
+        "host/network_roles", "host/sweep.h", "host/sweep.cc"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
         "codi_analysis"}},
       {"codi_cli",

@@ -122,6 +122,7 @@ void FuzzCli(const std::uint8_t* data, std::size_t size) {
     if (cmd == "analyze") CheckAnalyzeCommandLine(words);
     if (cmd == "render") CheckRenderCommandLine(words);
     if (cmd == "world") CheckWorldCommandLine(words);
+    if (cmd == "sweep") CheckSweepCommandLine(words);
   } catch (const UsageError&) {
   } catch (const std::invalid_argument&) {
   }

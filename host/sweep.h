@@ -1,0 +1,36 @@
+// sweep.h: independent evolutions, one per seed, run side by side. Every generation of every
+// run still going is one batch on one engine, so that the machine's lanes fill up (15 runs of
+// population 100 are 1,500 lanes: three 512-lane blocks on two threads, where one run fills a
+// quarter of one block). Lanes are independent and engines agree whatever the batch, so each
+// run gives exactly the results it gives alone (codi evolve --seed S with the same options).
+#ifndef CODI_HOST_SWEEP_H_
+#define CODI_HOST_SWEEP_H_
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "format/genome.h"
+#include "host/checkpoint.h"
+#include "host/evolve_options.h"
+
+namespace codi {
+
+struct SweepRun {
+  std::uint64_t seed = 0;
+  std::vector<GenerationLog> log;  // as codi evolve logs it (elapsed: the sweep's time)
+  Genome best;
+  double best_fitness = 0;
+  // Generations evaluated when the best first reached fitness 1.0 (a full lap); 0: never.
+  int lap_generation = 0;
+};
+
+// Runs params once per seed (params.seed is ignored). progress, when set, is called after every
+// generation of the sweep with the generation done and the number of runs still going.
+std::vector<SweepRun> RunSweep(
+    const EvolutionParams& params, const std::vector<std::uint64_t>& seeds,
+    const std::function<void(int generation, int running)>& progress = {});
+
+}  // namespace codi
+
+#endif  // CODI_HOST_SWEEP_H_

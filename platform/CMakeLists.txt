@@ -12,8 +12,8 @@ set(ENV{SYSTEMC_LIBDIR} ${systemc_libdir})
 
 add_library(codi_sc_model STATIC)
 set_target_properties(codi_sc_model PROPERTIES COMPILE_WARNING_AS_ERROR OFF)
-if(CODI_SANITIZE MATCHES "undefined")
-  target_compile_options(codi_sc_model PRIVATE -fno-sanitize=alignment)
+if(CODI_SANITIZE OR CODI_FUZZ)  # as codi_vmodels (sim/CMakeLists.txt)
+  target_compile_options(codi_sc_model PRIVATE -fno-sanitize=all)
 endif()
 verilate(codi_sc_model SYSTEMC
   PREFIX Vcodi_sc_5x5x5

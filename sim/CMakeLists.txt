@@ -30,11 +30,12 @@ set_target_properties(codi_vmodels PROPERTIES COMPILE_WARNING_AS_ERROR OFF)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(codi_vmodels PRIVATE --param=max-combine-insns=2)
 endif()
-# Verilator's trace runtime (verilated_trace_imp.h) stores 64-bit values into its 32-bit
-# trace buffer at 4-byte alignment, on purpose; UndefinedBehaviorSanitizer reports each store.
-# The models and that runtime are built without the alignment check; every other check stays.
-if(CODI_SANITIZE MATCHES "undefined")
-  target_compile_options(codi_vmodels PRIVATE -fno-sanitize=alignment)
+# The sanitizer builds check the project's code; the generated models and Verilator's runtime
+# build without sanitizers or fuzzing coverage (instrumenting them took 125 s of compile time
+# for the 5x5x5 models, 49 s without, and checks no line of the project). The runtime's trace
+# buffer also stores 64-bit values at 4-byte alignment on purpose, which UBSan would report.
+if(CODI_SANITIZE OR CODI_FUZZ)
+  target_compile_options(codi_vmodels PRIVATE -fno-sanitize=all)
 endif()
 # Sizes also built as models whose registers power up random (--x-initial unique), to prove
 # that nothing depends on a register the host does not reset or write.

@@ -179,9 +179,10 @@ std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionPa
   return e;
 }
 
-std::vector<FlagSpec> ParamFlags(bool replay) {
+std::vector<FlagSpec> ParamFlags(bool replay, const std::string& except) {
   std::vector<FlagSpec> out;
   for (const ParamOption& o : ParamOptions()) {
+    if (o.name == except) continue;
     // A replay runs in one world: its world flag is not repeatable.
     if (!replay || o.replay)
       out.push_back({o.name, o.value.empty() ? 0 : 1, o.repeatable && !replay});
@@ -211,11 +212,11 @@ std::string HelpLine(const std::string& flag, const std::string& help) {
   return line + help + "\n";
 }
 
-std::string ParamHelp(bool replay) {
+std::string ParamHelp(bool replay, const std::string& except) {
   const EvolutionParams defaults;
   std::string out;
   for (const ParamOption& o : ParamOptions()) {
-    if (replay && !o.replay) continue;
+    if ((replay && !o.replay) || o.name == except) continue;
     std::string help = o.help;
     if (o.repeatable && replay) {
       help =

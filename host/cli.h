@@ -56,13 +56,13 @@ class Args {
 };
 
 // The options of the evolve_options.h table that a command accepts (replay: those marked
-// .replay), as flags for Args.
-std::vector<FlagSpec> ParamFlags(bool replay);
+// .replay; never the option named except), as flags for Args.
+std::vector<FlagSpec> ParamFlags(bool replay, const std::string& except = "");
 // Sets every option of the table given on the command line; throws UsageError
 // "--NAME: expected ...".
 void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p);
 // The --help lines of those options: "  --NAME VALUE   help (default D)".
-std::string ParamHelp(bool replay);
+std::string ParamHelp(bool replay, const std::string& except = "");
 // One --help line in that layout.
 std::string HelpLine(const std::string& flag, const std::string& help);
 

@@ -35,11 +35,9 @@ and DIR/seed<S>.genome (each run's best).
 )";
 
 std::string SweepHelp() {
-  std::string params = ParamHelp(false);
-  const std::size_t at = params.find("  --seed ");
-  if (at != std::string::npos) params.erase(at, params.find("\n  --", at + 1) - at + 1);
   return kSweepUsage + HelpLine("--seeds A-B", "the runs' seeds, A <= B, at most 64 of them") +
-         params + HelpLine("--worlds DIR", "every *.world file in DIR (instead of --world)") +
+         ParamHelp(false, "seed") +
+         HelpLine("--worlds DIR", "every *.world file in DIR (instead of --world)") +
          HelpLine("--out DIR", "where sweep.csv and the best genomes go (default: none)");
 }
 
@@ -51,10 +49,7 @@ struct SweepOptions {
 };
 
 SweepOptions ParseSweep(const std::vector<std::string>& words) {
-  std::vector<FlagSpec> flags;
-  for (const FlagSpec& f : ParamFlags(false)) {
-    if (f.name != "seed") flags.push_back(f);
-  }
+  std::vector<FlagSpec> flags = ParamFlags(false, "seed");
   flags.push_back({"seeds", 1});
   flags.push_back({"worlds", 1});
   flags.push_back({"out", 1});

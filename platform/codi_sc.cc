@@ -38,26 +38,21 @@ std::string Help() {
   return kUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
          HelpLine("--params FILE", "an evolve run's params.txt") +
          HelpLine("--trial T", "the trial's start pose and noise stream, 0..trials-1 (default 0)") +
-         ParamHelp(true) + HelpLine("--out DIR", "where steps.csv goes (default out/sc)") +
+         ParamHelp(true, "engine") +
+         HelpLine("--out DIR", "where steps.csv goes (default out/sc)") +
          HelpLine("--no-steps",
                   "no steps.csv: the host reads only the two output neurons per sample, as "
                   "a board's controller would");
 }
 
 int Main(const std::vector<std::string>& words) {
-  std::vector<FlagSpec> flags;
-  for (const FlagSpec& f : ParamFlags(true)) {
-    if (f.name != "engine") flags.push_back(f);
-  }
+  // The platform is the engine: no --engine.
+  std::vector<FlagSpec> flags = ParamFlags(true, "engine");
   for (const char* f : {"genome", "params", "trial", "out"}) flags.push_back({f, 1});
   flags.push_back({"no-steps", 0});
   const Args args(words, flags);
   if (args.help()) {
-    std::string help = Help();
-    // The platform is the engine: no --engine line.
-    const std::size_t at = help.find("  --engine");
-    if (at != std::string::npos) help.erase(at, help.find("\n  --", at + 1) - at + 1);
-    std::cout << help;
+    std::cout << Help();
     return 0;
   }
   args.require("genome");

@@ -35,30 +35,25 @@ tlm::tlm_response_status Bus::Access(tlm::tlm_command cmd, std::uint64_t addr, s
   return t.get_response_status();
 }
 
-std::string ResponseName(tlm::tlm_response_status status) {
+// Throws "bus read at 0x000010: TLM_ADDRESS_ERROR_RESPONSE" unless status is OK.
+void Check(tlm::tlm_response_status status, const char* access, std::uint32_t addr) {
+  if (status == tlm::TLM_OK_RESPONSE) return;
   tlm::tlm_generic_payload t;
   t.set_response_status(status);
-  return t.get_response_string();
+  char where[16];
+  std::snprintf(where, sizeof where, "0x%06x", addr);
+  throw std::runtime_error(std::string("bus ") + access + " at " + where + ": " +
+                           t.get_response_string());
 }
 
 std::uint32_t Bus::Read(std::uint32_t addr) {
   std::uint32_t v = 0;
-  const tlm::tlm_response_status s = Access(tlm::TLM_READ_COMMAND, addr, &v);
-  if (s != tlm::TLM_OK_RESPONSE) {
-    char where[16];
-    std::snprintf(where, sizeof where, "0x%06x", addr);
-    throw std::runtime_error(std::string("bus read at ") + where + ": " + ResponseName(s));
-  }
+  Check(Access(tlm::TLM_READ_COMMAND, addr, &v), "read", addr);
   return v;
 }
 
 void Bus::Write(std::uint32_t addr, std::uint32_t value) {
-  const tlm::tlm_response_status s = Access(tlm::TLM_WRITE_COMMAND, addr, &value);
-  if (s != tlm::TLM_OK_RESPONSE) {
-    char where[16];
-    std::snprintf(where, sizeof where, "0x%06x", addr);
-    throw std::runtime_error(std::string("bus write at ") + where + ": " + ResponseName(s));
-  }
+  Check(Access(tlm::TLM_WRITE_COMMAND, addr, &value), "write", addr);
 }
 
 HostInitiator::HostInitiator(sc_core::sc_module_name name, const Genome& genome,

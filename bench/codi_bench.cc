@@ -2,15 +2,25 @@
 // controller's size (5x5x5) and a CBM module's (24x24x24); the packed engine with 64 to 512
 // lanes on 1 and 2 threads. items_per_second is cell updates per second (cells x lanes x
 // steps). After the runs a summary gives every figure as a ratio to the CAM-Brain Machine and
-// to CAM-8, and the packed engine's figures as ratios to the other engines from the same run.
+// to CAM-8, and the packed engine's figures as ratios to the other engines and to its previous
+// layout from the same run. Before the runs it measures the machine's peak 512-bit logic rate
+// (independent vpternlog chains on every thread) and gives every figure as peak bit-operations
+// per cell update: the machine's logic spent on one update, comparable across machines.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include "format/random_genome.h"
 #include "sim/engine.h"
@@ -28,6 +38,7 @@ struct Setup {
   int lanes = 1;
   int threads = 1;
   std::string isa = "auto";
+  std::string layout = "cells";
 };
 
 std::unique_ptr<Engine> Grown(const Setup& s, int n) {
@@ -37,6 +48,7 @@ std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   o.lanes = s.lanes;
   o.threads = s.threads;
   o.isa = s.isa;
+  o.layout = s.layout;
   auto e = MakeEngine(s.engine, p, o);
   std::vector<Genome> genomes;
   for (int l = 0; l < s.lanes; ++l) {
@@ -76,6 +88,11 @@ void Register() {
            {"packed", lanes, threads}});
     }
   }
+  // The previous layout at 512 lanes.
+  for (int threads : {1, 2}) {
+    setups.push_back({"packed-planes/lanes:512/threads:" + std::to_string(threads),
+                      {"packed", 512, threads, "auto", "planes"}});
+  }
   // The other kernels this CPU runs, at 512 lanes on one thread.
   for (const std::string& isa : PackedIsas()) {
     if (isa != PackedIsas().front()) {
@@ -97,6 +114,8 @@ void Register() {
 // The console output, then the summary of ratios.
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
+  explicit SummaryReporter(double peak) : peak_(peak) {}
+
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
@@ -116,33 +135,107 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::Finalize();
     std::FILE* out = stdout;
     std::fprintf(out, "\nSummary (cell updates/s; ratios from this run)\n");
-    std::fprintf(out, "%-46s %12s %10s %10s %10s %10s\n", "benchmark", "G/s", "x CBM", "x CAM-8",
-                 "/verilator", "/reference");
+    std::fprintf(out, "peak logic: %.3g bit-operations/s (512-bit vpternlog on every thread)\n",
+                 peak_);
+    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %9s\n", "benchmark", "G/s", "x CBM",
+                 "x CAM-8", "/verilator", "/reference", "/planes", "peak/upd");
     for (const auto& [name, rate] : rate_) {
       const std::string op = name.substr(0, name.find('/'));
       const std::string size = name.substr(name.rfind('/'));
-      std::string vs_v = "", vs_r = "";
+      std::string vs_v = "", vs_r = "", vs_p = "";
       if (name.find("/packed") != std::string::npos) {
         vs_v = Ratio(rate, op + "/verilator" + size);
         vs_r = Ratio(rate, op + "/reference" + size);
       }
-      std::fprintf(out, "%-46s %12.3f %10.4f %10.1f %10s %10s\n", name.c_str(), rate / 1e9,
-                   rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str());
+      // The cells layout against the planes layout at the same lanes and threads.
+      const std::string cells = op + "/packed/lanes:512/";
+      if (name.rfind(cells, 0) == 0) {
+        vs_p = Ratio(rate, op + "/packed-planes/lanes:512/" + name.substr(cells.size()), 2);
+      }
+      std::string per = "-";
+      if (peak_ > 0 && rate > 0) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.0f", peak_ / rate);
+        per = buf;
+      }
+      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %8s %9s\n", name.c_str(), rate / 1e9,
+                   rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str(), vs_p.c_str(),
+                   per.c_str());
+    }
+    if (peak_ > 0) {
+      std::fprintf(out, "1.0x the CBM on this machine: %.0f peak bit-operations per update\n",
+                   peak_ / kCbm);
     }
   }
 
  private:
-  std::string Ratio(double rate, const std::string& other) const {
+  std::string Ratio(double rate, const std::string& other, int digits = 1) const {
     const auto it = rate_.find(other);
     if (it == rate_.end() || it->second <= 0) return "-";
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f", rate / it->second);
+    std::snprintf(buf, sizeof buf, "%.*f", digits, rate / it->second);
     return buf;
   }
 
+  double peak_;
   std::map<std::string, double> rate_;
   std::set<std::string> has_median_;
 };
+
+#if defined(__x86_64__)
+// Bit-operations of one thread's independent vpternlog chains over a fixed time: 12 chains, so
+// that latency never limits, written as instructions so that the compiler cannot merge them.
+__attribute__((target("avx512f"))) double ThreadLogic(double seconds) {
+  __m512i x0 = _mm512_set1_epi64(1), x1 = x0, x2 = x0, x3 = x0, x4 = x0, x5 = x0;
+  __m512i x6 = x0, x7 = x0, x8 = x0, x9 = x0, x10 = x0, x11 = x0;
+  const __m512i a = _mm512_set1_epi64(0x5555), b = _mm512_set1_epi64(0x3333);
+  using Clock = std::chrono::steady_clock;
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  double ops = 0;
+  while (Clock::now() < end) {
+    for (int r = 0; r < 4096; ++r) {
+#define CODI_TERN(x) "vpternlogq $0x96, %[a], %[b], %[" #x "]\n\t"
+      asm volatile(CODI_TERN(x0) CODI_TERN(x1) CODI_TERN(x2) CODI_TERN(x3) CODI_TERN(x4)
+                       CODI_TERN(x5) CODI_TERN(x6) CODI_TERN(x7) CODI_TERN(x8) CODI_TERN(x9)
+                           CODI_TERN(x10) CODI_TERN(x11)
+                   : [x0] "+v"(x0), [x1] "+v"(x1), [x2] "+v"(x2), [x3] "+v"(x3), [x4] "+v"(x4),
+                     [x5] "+v"(x5), [x6] "+v"(x6), [x7] "+v"(x7), [x8] "+v"(x8), [x9] "+v"(x9),
+                     [x10] "+v"(x10), [x11] "+v"(x11)
+                   : [a] "v"(a), [b] "v"(b));
+#undef CODI_TERN
+    }
+    ops += 4096.0 * 12 * 512;
+  }
+  const __m512i all = _mm512_xor_si512(_mm512_xor_si512(x0, x1), _mm512_xor_si512(x2, x3));
+  const __m512i more = _mm512_xor_si512(_mm512_xor_si512(x4, x5), _mm512_xor_si512(x6, x7));
+  const __m512i rest = _mm512_xor_si512(_mm512_xor_si512(x8, x9), _mm512_xor_si512(x10, x11));
+  asm volatile("" : : "v"(all), "v"(more), "v"(rest));
+  return ops;
+}
+#endif
+
+// The machine's peak 512-bit logic rate, bit-operations per second on every hardware thread;
+// 0 without AVX-512.
+double PeakLogic() {
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx512f")) return 0;
+  const unsigned n = std::max(1u, std::thread::hardware_concurrency());
+  const double seconds = 0.5;
+  std::vector<double> ops(n, 0);
+  std::vector<std::thread> threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (unsigned i = 0; i < n; ++i)
+    threads.emplace_back([&ops, i, seconds] { ops[i] = ThreadLogic(seconds); });
+  for (std::thread& t : threads) t.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double total = 0;
+  for (double o : ops) total += o;
+  return total / wall;
+#else
+  return 0;
+#endif
+}
 
 std::string CpuModel() {
   std::ifstream in("/proc/cpuinfo");
@@ -165,8 +258,14 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("packed_kernels", kernels);
   benchmark::AddCustomContext("cbm_cell_updates_per_second", "130e9");
   benchmark::AddCustomContext("cam8_cell_updates_per_second", "200e6");
+  // The best of three: the machine is shared, and the peak is what it can do.
+  double peak = 0;
+  for (int i = 0; i < 3; ++i) peak = std::max(peak, codi::PeakLogic());
+  char peak_text[32];
+  std::snprintf(peak_text, sizeof peak_text, "%.4g", peak);
+  benchmark::AddCustomContext("peak_logic_bit_operations_per_second", peak_text);
   codi::Register();
-  codi::SummaryReporter reporter;
+  codi::SummaryReporter reporter(peak);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

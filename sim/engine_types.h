@@ -25,6 +25,10 @@ struct EngineOptions {
   int lanes = 1;             // machines in the batch, 1..kMaxLanes
   int threads = 1;           // worker threads (packed engine), 1..kMaxThreads
   std::string isa = "auto";  // packed engine kernel: auto, avx512, avx2 or generic
+  // Packed engine storage (packed_layout.h): "cells", 64-lane blocks of cell-major words that
+  // stay in the first-level cache at the controller's sizes, or "planes", blocks of up to 512
+  // lanes of K-word vectors per cell on the padded grid.
+  std::string layout = "cells";
   // Verilator engine: 0, the registers power up zero; otherwise the model built with
   // --x-initial unique (CODI_VERILATOR_XINIT_SIZES), every register powering up random from
   // this seed before the reset, as real hardware's would.

@@ -21,11 +21,29 @@ Geometry::Geometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
   std::copy(off, off + 6, offset);
 }
 
+CellGeometry::CellGeometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
+  cells = x * y * z;
+  vectors = (cells + 7) / 8;
+  halo = (x * y + 7) / 8 * 8;
+  stride = 2 * halo + 8 * vectors;
+  const int off[6] = {1, -1, x, -x, x * y, -(x * y)};
+  std::copy(off, off + 6, offset);
+  inside.assign(static_cast<std::size_t>(6 * span()), 0);
+  for (int c = 0; c < cells; ++c) {
+    const int cx = c % x, cy = (c / x) % y, cz = c / (x * y);
+    const bool has[6] = {cx + 1 < x, cx > 0, cy + 1 < y, cy > 0, cz + 1 < z, cz > 0};
+    for (int d = 0; d < 6; ++d) {
+      inside[static_cast<std::size_t>(d * span() + c)] = has[d] ? ~std::uint64_t{0} : 0;
+    }
+  }
+}
+
 }  // namespace packed
 
 namespace {
 
 using packed::Block;
+using packed::CellGeometry;
 using packed::Geometry;
 using packed::KernelTable;
 
@@ -58,18 +76,21 @@ class PackedEngine : public Engine {
                const KernelTable& kernels)
       : params_(params),
         lanes_(options.lanes),
+        cells_(options.layout == "cells"),
         geo_(params.size.x, params.size.y, params.size.z),
+        cgeo_(params.size.x, params.size.y, params.size.z),
         kernels_(kernels),
         pool_(options.threads) {
     // Blocks as wide as the lanes allow, up to 8 words (512 lanes): wider vectors cost the same
     // instructions per cell for more lanes. Threads take whole blocks, or share one block's rows
     // when its steps are long enough to repay a barrier after each; when they are not, the
     // blocks are made narrower (but at least two words wide) so that every thread has one.
+    // The cells layout has blocks of 64 lanes.
     const int words = (lanes_ + 63) / 64;
     const int threads = options.threads;
     words_ = 1;
-    while (words_ < words && words_ < 8) words_ *= 2;
-    if ((words + words_ - 1) / words_ < threads &&
+    while (!cells_ && words_ < words && words_ < 8) words_ *= 2;
+    if (!cells_ && (words + words_ - 1) / words_ < threads &&
         static_cast<long>(geo_.padded) * words_ < kMinSplitWork) {
       const int per_thread = std::max(std::min(words, 2), (words + threads - 1) / threads);
       words_ = 1;
@@ -77,8 +98,10 @@ class PackedEngine : public Engine {
     }
     level_ = words_ == 1 ? 0 : words_ == 2 ? 1 : words_ == 4 ? 2 : 3;
     const int blocks = (words + words_ - 1) / words_;
-    const std::size_t plane_words = Index(geo_.padded, 0);
-    const std::size_t block_words = plane_words * (packed::kPlanes + packed::kRecord);
+    const std::size_t plane_words =
+        cells_ ? static_cast<std::size_t>(cgeo_.stride) : Index(geo_.padded, 0);
+    const std::size_t record_words = cells_ ? static_cast<std::size_t>(cgeo_.span()) : plane_words;
+    const std::size_t block_words = plane_words * packed::kPlanes + record_words * packed::kRecord;
     // aligned_alloc takes only sizes that are a multiple of the alignment.
     const std::size_t bytes =
         (block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks) + 63) / 64 * 64;
@@ -101,6 +124,7 @@ class PackedEngine : public Engine {
 
   const MachineParams& params() const override { return params_; }
   std::string name() const override { return "packed"; }
+  std::string layout() const { return cells_ ? "cells" : "planes"; }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
   int block_lanes() const { return 64 * words_; }
@@ -124,7 +148,11 @@ class PackedEngine : public Engine {
     std::vector<char> changed(parts.size(), 0);
     RunParts(parts, 1, [&](const Part& pt, std::size_t i) {
       bool c = false;
-      kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
+      if (cells_) {
+        kernels_.cell_grow(blocks_[pt.block], cgeo_, pt.row0, pt.row1, &c);
+      } else {
+        kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
+      }
       changed[i] = c ? 1 : 0;
     });
     for (Block& b : blocks_) {
@@ -245,7 +273,7 @@ class PackedEngine : public Engine {
                            packed::kG1, packed::kG2, packed::kSig};
     for (int k = 0; k < 6; ++k) out[k] = b.plane[planes[k]][word];
     const std::uint64_t* acc = Acc(b, p, in_block);
-    for (int k = 0; k < 4; ++k) out[6 + k] = acc[k * words_];
+    for (int k = 0; k < 4; ++k) out[6 + k] = acc[k * AccStep()];
   }
   // Lane j's canonical cell word from Gather's planes.
   static CellWord WordOfLane(const std::uint64_t words[10], int j) {
@@ -258,11 +286,18 @@ class PackedEngine : public Engine {
     return static_cast<std::size_t>(p) * static_cast<std::size_t>(words_) +
            static_cast<std::size_t>(w);
   }
-  // Word w of counter bit 0 of padded cell p; bit k is k * words_ further.
+  // Word w of counter bit 0 of padded cell p; bit k is AccStep() words further.
   std::uint64_t* Acc(const Block& b, int p, int w) const {
+    if (cells_) {
+      const int c = p - cgeo_.halo;
+      return b.record + ((c >> 3) * packed::kRecord + packed::kAcc) * 8 + (c & 7);
+    }
     return b.record + Index(p * packed::kRecord + packed::kAcc, w);
   }
+  std::ptrdiff_t AccStep() const { return cells_ ? 8 : words_; }
+  // Where a cell's words are in a plane (in K-word vectors).
   int Padded(int index) const {
+    if (cells_) return cgeo_.halo + index;
     const Size& s = params_.size;
     return geo_.Padded(index % s.x, (index / s.x) % s.y, index / (s.x * s.y));
   }
@@ -297,7 +332,7 @@ class PackedEngine : public Engine {
       put(packed::kG2, k == 3);
       put(packed::kSig, false);
       std::uint64_t* acc = Acc(b, Padded(i), in_block / 64);
-      for (int a = 0; a < 4; ++a) acc[a * words_] &= ~bit;
+      for (int a = 0; a < 4; ++a) acc[a * AccStep()] &= ~bit;
     }
   }
 
@@ -346,10 +381,11 @@ class PackedEngine : public Engine {
   // threads and a step of a block is long enough to repay a barrier, a block's rows split
   // between the threads.
   std::vector<Part> Parts(int steps) const {
-    const int rows = geo_.y * geo_.z;
+    const int rows = cells_ ? cgeo_.vectors : geo_.y * geo_.z;
     const int threads = pool_.threads();
     std::vector<Part> parts;
-    if (blocks_.size() == 1 && threads > 1 && Work(1) >= kMinSplitWork &&
+    const long split_work = cells_ ? kMinSplitCells : kMinSplitWork;
+    if (blocks_.size() == 1 && threads > 1 && Work(1) >= split_work &&
         Work(steps) >= kMinParallelWork) {
       for (int t = 0; t < threads; ++t)
         parts.push_back({0, rows * t / threads, rows * (t + 1) / threads});
@@ -359,13 +395,16 @@ class PackedEngine : public Engine {
     return parts;
   }
   bool Split(const std::vector<Part>& parts) const { return parts.size() > blocks_.size(); }
-  long Work(int steps) const { return static_cast<long>(steps) * geo_.padded * words_; }
+  long Work(int steps) const {
+    return static_cast<long>(steps) * (cells_ ? cgeo_.stride : geo_.padded) * words_;
+  }
 
   // Runs task on every part (a job of `steps` steps): on the worker threads when there is
   // enough work to repay waking them, else on this thread.
   void RunParts(const std::vector<Part>& parts, int steps,
                 const std::function<void(const Part&, std::size_t)>& task) {
-    if (Split(parts) || (parts.size() > 1 && Work(steps) >= kMinParallelWork)) {
+    const long total = Work(steps) * static_cast<long>(parts.size());
+    if (Split(parts) || (parts.size() > 1 && total >= kMinParallelWork)) {
       pool_.Run(static_cast<int>(parts.size()), [&](int i) {
         task(parts[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
       });
@@ -380,11 +419,18 @@ class PackedEngine : public Engine {
   // saves: the barrier after each step takes one to several microseconds on this machine's
   // shared cores, as long as a whole 5x5x5 step (bench/README.md).
   static constexpr long kMinSplitWork = 16384;
+  // The same for the cells layout, whose step of a word costs about half as much: a 20x20x20
+  // block's step (8,800 words) is the smallest shared.
+  static constexpr long kMinSplitCells = 8192;
 
   void Step(int steps) {
     if (!static_ready_) {
       RunParts(Parts(1), 1, [&](const Part& pt, std::size_t) {
-        kernels_.build[level_](blocks_[pt.block], geo_, pt.row0, pt.row1);
+        if (cells_) {
+          kernels_.cell_build(blocks_[pt.block], cgeo_, pt.row0, pt.row1);
+        } else {
+          kernels_.build[level_](blocks_[pt.block], geo_, pt.row0, pt.row1);
+        }
       });
       static_ready_ = true;
     }
@@ -404,7 +450,11 @@ class PackedEngine : public Engine {
         std::uint64_t* sig = b.plane[packed::kSig];
         std::uint64_t* out = b.plane[packed::kSigNext];
         for (int step = 0; step < steps; ++step) {
-          kernels_.signal_rows[level_](b, geo_, config_, pt.row0, pt.row1, sig, out);
+          if (cells_) {
+            kernels_.cell_signal_range(b, cgeo_, config_, pt.row0, pt.row1, sig, out);
+          } else {
+            kernels_.signal_rows[level_](b, geo_, config_, pt.row0, pt.row1, sig, out);
+          }
           barrier.Wait();
           std::swap(sig, out);
         }
@@ -412,7 +462,11 @@ class PackedEngine : public Engine {
       if (steps % 2 == 1) std::swap(b.plane[packed::kSig], b.plane[packed::kSigNext]);
     } else if (steps > 0) {
       RunParts(parts, steps, [&](const Part& pt, std::size_t) {
-        kernels_.signal[level_](blocks_[pt.block], geo_, config_, steps);
+        if (cells_) {
+          kernels_.cell_signal(blocks_[pt.block], cgeo_, config_, steps);
+        } else {
+          kernels_.signal[level_](blocks_[pt.block], geo_, config_, steps);
+        }
       });
     }
     for (Block& b : blocks_) ClearInject(b);
@@ -420,7 +474,9 @@ class PackedEngine : public Engine {
 
   MachineParams params_;
   int lanes_;
+  bool cells_;  // the cells layout, else the planes layout
   Geometry geo_;
+  CellGeometry cgeo_;
   const KernelTable& kernels_;
   WorkerPool pool_;
   packed::SignalConfig config_;
@@ -452,12 +508,21 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
                                 "' (expected auto, avx512, avx2 or generic)");
   }
   if (!CpuHas(isa)) throw std::invalid_argument("this CPU cannot run the " + isa + " kernel");
+  if (options.layout != "cells" && options.layout != "planes") {
+    throw std::invalid_argument("unknown layout '" + options.layout +
+                                "' (expected cells or planes)");
+  }
   return std::make_unique<PackedEngine>(params, options, Kernels(isa));
 }
 
 std::string PackedIsaOf(const Engine& engine) {
   const auto* p = dynamic_cast<const PackedEngine*>(&engine);
   return p ? p->isa() : std::string();
+}
+
+std::string PackedLayoutOf(const Engine& engine) {
+  const auto* p = dynamic_cast<const PackedEngine*>(&engine);
+  return p ? p->layout() : std::string();
 }
 
 int PackedBlockLanes(const Engine& engine) {

@@ -21,6 +21,8 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params, const Engi
 
 // The kernel a packed engine runs ("avx512", ...); "" for other engines.
 std::string PackedIsaOf(const Engine& engine);
+// The layout a packed engine's blocks use ("cells" or "planes"); "" for other engines.
+std::string PackedLayoutOf(const Engine& engine);
 // The lanes of one of a packed engine's blocks (64, 128, 256 or 512); 0 for other engines.
 int PackedBlockLanes(const Engine& engine);
 

@@ -108,6 +108,12 @@ inline V AndOr(V a, V b, V c) {
   V r;
   return TernOp<0xE0>(a, b, c, &r) ? r : a & (b | c);
 }
+// a | b | c
+template <class V>
+inline V Or3(V a, V b, V c) {
+  V r;
+  return TernOp<0xFE>(a, b, c, &r) ? r : a | b | c;
+}
 // a | ~b, ~(a ^ b)
 template <class V>
 inline V OrNot(V a, V b) {
@@ -131,203 +137,242 @@ inline V AxisIs(int a, V g1, V g2) {
   return a == 0 ? ~(g1 | g2) : (a == 1 ? g1 : g2);
 }
 
-// Spec 5: a BLANK lane that receives exactly one axon growth signal becomes AXON, else with no
-// axon signal and exactly one dendrite signal DENDRITE; its gate is the signal's direction.
+// Spec 5 for one vector of cells: a BLANK lane that receives exactly one axon growth signal
+// becomes AXON, else with no axon signal and exactly one dendrite signal DENDRITE; its gate is
+// the signal's direction. Nb(d, k) gives the neighbour in direction d's plane k (kT0, kT1, kG1,
+// kG2, or kM0 + (d ^ 1), the neighbour's mask bit toward this cell), Inside(d) the lanes whose
+// neighbour in direction d lies in the grid (all lanes when the outside reads as BLANK). Writes
+// the next type and gate, returns the lanes that grew.
+template <class V, class NbF, class InsideF>
+inline V GrowVector(V T0, V T1, V G0, V G1, V G2, NbF Nb, InsideF Inside, V* n0, V* n1, V* ng0,
+                    V* ng1, V* ng2) {
+  const V blank = ~(T0 | T1);
+  V any_a = V{} ^ V {}, two_a = any_a, any_d = any_a, two_d = any_a;
+  V odd_a = any_a, y_a = any_a, z_a = any_a, odd_d = any_a, y_d = any_a, z_d = any_a;
+#pragma GCC unroll 6
+  for (int d = 0; d < 6; ++d) {
+    const V in = Inside(d);
+    const V nt0 = Nb(d, kT0), nt1 = Nb(d, kT1);
+    const V neuron = nt0 & ~nt1;
+    const V on_axis = neuron & AxisIs(d >> 1, Nb(d, kG1), Nb(d, kG2));
+    const V nm = Nb(d, kM0 + (d ^ 1));
+    const V a = ((nt1 & ~nt0 & nm) | on_axis) & in;
+    const V dd = ((nt1 & nt0 & nm) | (neuron & ~on_axis)) & in;
+    two_a |= any_a & a;
+    any_a |= a;
+    two_d |= any_d & dd;
+    any_d |= dd;
+    if (d & 1) {
+      odd_a |= a;
+      odd_d |= dd;
+    }
+    if ((d >> 1) == 1) {
+      y_a |= a;
+      y_d |= dd;
+    } else if ((d >> 1) == 2) {
+      z_a |= a;
+      z_d |= dd;
+    }
+  }
+  const V new_a = blank & any_a & ~two_a;
+  const V new_d = blank & ~any_a & any_d & ~two_d;
+  *n1 = T1 | new_a | new_d;
+  *n0 = T0 | new_d;
+  *ng0 = G0 | (new_a & odd_a) | (new_d & odd_d);
+  *ng1 = G1 | (new_a & y_a) | (new_d & y_d);
+  *ng2 = G2 | (new_a & z_a) | (new_d & z_d);
+  return new_a | new_d;
+}
+
+// Spec 6, the structural part, for one vector of cells: the lanes in which the cell takes its
+// neighbour's signal. A neighbour n sends toward c when it is an AXON, a DENDRITE whose gate
+// points at c, or a NEURON with c on its axon axis; c takes the signal from d when it is an AXON
+// with gate d, a DENDRITE with gate other than d, or a NEURON with d off its axon axis. Nb and
+// Inside as for GrowVector; Put(k, v) stores record vector k.
+template <class V, class NbF, class InsideF, class PutF>
+inline void BuildVector(V T0, V T1, V G0, V G1, V G2, const V* M, NbF Nb, InsideF Inside,
+                        PutF Put) {
+  const V axon = T1 & ~T0, dend = T1 & T0, neuron = T0 & ~T1;
+#pragma GCC unroll 6
+  for (int d = 0; d < 6; ++d) {
+    const int e = d ^ 1;
+    const V nt0 = Nb(d, kT0), nt1 = Nb(d, kT1);
+    const V n_neuron = nt0 & ~nt1;
+    const V sends = ((nt1 & ~nt0) | (nt1 & nt0 & GateIs(e, Nb(d, kG0), Nb(d, kG1), Nb(d, kG2))) |
+                     (n_neuron & AxisIs(d >> 1, Nb(d, kG1), Nb(d, kG2)))) &
+                    Inside(d);
+    const V gate_d = GateIs(d, G0, G1, G2);
+    const V takes = (axon & gate_d) | (dend & ~gate_d) | (neuron & ~AxisIs(d >> 1, G1, G2));
+    const V recv = sends & takes;
+    Put(kPass + d, recv & (~neuron | M[d]));
+    Put(kInhibit + d, recv & neuron & ~M[d]);
+  }
+  Put(kNeuron, neuron);
+}
+
+// Spec 6 and 7, the signaling step for one vector of cells: AXON copies its parent, DENDRITE
+// combines its inputs (XOR, or OR), NEURON adds its inputs to its counter, fires above T and
+// saturates at -8. s[d]: the neighbours' signals; Rec(k): record vector k; acc: the counter,
+// updated in place. Returns the next signal.
+template <bool kOr, class V, class RecF>
+inline V SignalVector(const V* s, RecF Rec, V* acc, V tb0, V tb1, V tb2) {
+  const V e0 = s[0] & Rec(kPass + 0), e1 = s[1] & Rec(kPass + 1), e2 = s[2] & Rec(kPass + 2),
+          e3 = s[3] & Rec(kPass + 3), e4 = s[4] & Rec(kPass + 4), e5 = s[5] & Rec(kPass + 5);
+  const V i0 = s[0] & Rec(kInhibit + 0), i1 = s[1] & Rec(kInhibit + 1),
+          i2 = s[2] & Rec(kInhibit + 2), i3 = s[3] & Rec(kInhibit + 3),
+          i4 = s[4] & Rec(kInhibit + 4), i5 = s[5] & Rec(kInhibit + 5);
+  const V neuron = Rec(kNeuron);
+  // pe, pn: counts of excitatory and inhibitory inputs (at most four of each).
+  V sa = Xor3(e0, e1, e2), ca = Maj3(e0, e1, e2);
+  V sb = Xor3(e3, e4, e5), cb = Maj3(e3, e4, e5);
+  V h = sa & sb;
+  const V pe0 = sa ^ sb, pe1 = Xor3(ca, cb, h), pe2 = Maj3(ca, cb, h);
+  // AXON (one input) and DENDRITE lanes; neuron lanes are masked out below. The XOR of all six
+  // inputs is pe0; their OR is "the count is not zero".
+  const V comb = kOr ? Or3(pe0, pe1, pe2) : pe0;
+  sa = Xor3(i0, i1, i2);
+  ca = Maj3(i0, i1, i2);
+  sb = Xor3(i3, i4, i5);
+  cb = Maj3(i3, i4, i5);
+  h = sa & sb;
+  const V pn0 = sa ^ sb, pn1 = Xor3(ca, cb, h), pn2 = Maj3(ca, cb, h);
+  // u = acc + pe (five bits), then s = u - pn = u + ~pn + 1.
+  const V a0 = acc[0], a1 = acc[1], a2 = acc[2], a3 = acc[3];
+  const V u0 = a0 ^ pe0;
+  V cr = a0 & pe0;
+  const V u1 = Xor3(a1, pe1, cr);
+  cr = Maj3(a1, pe1, cr);
+  const V u2 = Xor3(a2, pe2, cr);
+  cr = Maj3(a2, pe2, cr);
+  const V u3 = a3 ^ cr;
+  cr = a3 & cr;
+  const V u4 = a3 ^ cr;
+  const V q0 = u0 ^ pn0;
+  cr = OrNot(u0, pn0);
+  const V q1 = Xnor3(u1, pn1, cr);
+  cr = MajNot(u1, pn1, cr);
+  const V q2 = Xnor3(u2, pn2, cr);
+  cr = MajNot(u2, pn2, cr);
+  const V q3 = Xnor(u3, cr);
+  cr = u3 | cr;
+  const V q4 = Xnor(u4, cr);
+  // s > T for s >= 0: the low four bits exceed T (T < 8).
+  V gt = q0 & ~tb0;
+  gt = MajNot(q1, tb1, gt);
+  gt = MajNot(q2, tb2, gt);
+  gt = q3 | gt;
+  const V fire = ~q4 & gt;
+  const V sat = q4 & ~q3;  // s < -8
+  const V keep = neuron & ~fire;
+  acc[0] = AndNotAnd(keep, sat, q0);
+  acc[1] = AndNotAnd(keep, sat, q1);
+  acc[2] = AndNotAnd(keep, sat, q2);
+  acc[3] = AndOr(keep, sat, q3);
+  return Mux(neuron, fire, comb);
+}
+
+// The planes layout (packed_layout.h, Block with K-word vectors on the padded grid).
+
 template <int K>
 void GrowRows(Block& b, const Geometry& g, int row0, int row1, bool* changed) {
   using V = typename VecOf<K>::type;
   auto P = [&b](int k) { return reinterpret_cast<V*>(b.plane[k]); };
   V *t0 = P(kT0), *t1 = P(kT1), *g0 = P(kG0), *g1 = P(kG1), *g2 = P(kG2);
-  V* m[6] = {P(kM0), P(kM1), P(kM2), P(kM3), P(kM4), P(kM5)};
   V *n0 = P(kNextT0), *n1 = P(kNextT1), *ng0 = P(kNextG0), *ng1 = P(kNextG1), *ng2 = P(kNextG2);
+  const V ones = ~(V{} ^ V{});
   V grew = V{} ^ V {};
   for (int row = row0; row < row1; ++row) {
-    {
-      int p = g.Padded(0, row % g.y, row / g.y);
-      for (int cx = 0; cx < g.x; ++cx, ++p) {
-        const V T0 = t0[p], T1 = t1[p];
-        const V blank = ~(T0 | T1);
-        V any_a = V{} ^ V {}, two_a = any_a, any_d = any_a, two_d = any_a;
-        V odd_a = any_a, y_a = any_a, z_a = any_a, odd_d = any_a, y_d = any_a, z_d = any_a;
-        for (int d = 0; d < 6; ++d) {
-          const int n = p + g.offset[d];
-          const int e = d ^ 1;  // where this cell lies, seen from n
-          const V nt0 = t0[n], nt1 = t1[n];
-          const V neuron = nt0 & ~nt1;
-          const V on_axis = neuron & AxisIs(d >> 1, g1[n], g2[n]);
-          const V a = (nt1 & ~nt0 & m[e][n]) | on_axis;
-          const V dd = (nt1 & nt0 & m[e][n]) | (neuron & ~on_axis);
-          two_a |= any_a & a;
-          any_a |= a;
-          two_d |= any_d & dd;
-          any_d |= dd;
-          if (d & 1) {
-            odd_a |= a;
-            odd_d |= dd;
-          }
-          if ((d >> 1) == 1) {
-            y_a |= a;
-            y_d |= dd;
-          } else if ((d >> 1) == 2) {
-            z_a |= a;
-            z_d |= dd;
-          }
-        }
-        const V new_a = blank & any_a & ~two_a;
-        const V new_d = blank & ~any_a & any_d & ~two_d;
-        n1[p] = T1 | new_a | new_d;
-        n0[p] = T0 | new_d;
-        ng0[p] = g0[p] | (new_a & odd_a) | (new_d & odd_d);
-        ng1[p] = g1[p] | (new_a & y_a) | (new_d & y_d);
-        ng2[p] = g2[p] | (new_a & z_a) | (new_d & z_d);
-        grew |= new_a | new_d;
-      }
+    int p = g.Padded(0, row % g.y, row / g.y);
+    for (int cx = 0; cx < g.x; ++cx, ++p) {
+      auto nb = [&](int d, int k) { return P(k)[p + g.offset[d]]; };
+      auto inside = [&](int) { return ones; };
+      grew |= GrowVector(t0[p], t1[p], g0[p], g1[p], g2[p], nb, inside, &n0[p], &n1[p], &ng0[p],
+                         &ng1[p], &ng2[p]);
     }
   }
   *changed = Any<K>(grew);
 }
 
-// Spec 6, the structural part: for every cell and direction, the lanes in which the cell takes
-// its neighbour's signal. A neighbour n sends toward c when it is an AXON, a DENDRITE whose gate
-// points at c, or a NEURON with c on its axon axis; c takes the signal from d when it is an AXON
-// with gate d, a DENDRITE with gate other than d, or a NEURON with d off its axon axis.
 template <int K>
 void BuildRows(Block& b, const Geometry& g, int row0, int row1) {
   using V = typename VecOf<K>::type;
   auto P = [&b](int k) { return reinterpret_cast<V*>(b.plane[k]); };
-  V *t0 = P(kT0), *t1 = P(kT1), *g0 = P(kG0), *g1 = P(kG1), *g2 = P(kG2);
-  V* m[6] = {P(kM0), P(kM1), P(kM2), P(kM3), P(kM4), P(kM5)};
   V* rec = reinterpret_cast<V*>(b.record);
+  const V ones = ~(V{} ^ V{});
   for (int row = row0; row < row1; ++row) {
-    {
-      int p = g.Padded(0, row % g.y, row / g.y);
-      for (int cx = 0; cx < g.x; ++cx, ++p) {
-        V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
-        const V axon = t1[p] & ~t0[p], dend = t1[p] & t0[p], neuron = t0[p] & ~t1[p];
-        for (int d = 0; d < 6; ++d) {
-          const int n = p + g.offset[d];
-          const int e = d ^ 1;
-          const V n_neuron = t0[n] & ~t1[n];
-          const V sends = (t1[n] & ~t0[n]) | (t1[n] & t0[n] & GateIs(e, g0[n], g1[n], g2[n])) |
-                          (n_neuron & AxisIs(d >> 1, g1[n], g2[n]));
-          const V gate_d = GateIs(d, g0[p], g1[p], g2[p]);
-          const V takes =
-              (axon & gate_d) | (dend & ~gate_d) | (neuron & ~AxisIs(d >> 1, g1[p], g2[p]));
-          const V recv = sends & takes;
-          st[kPass + d] = recv & (~neuron | m[d][p]);
-          st[kInhibit + d] = recv & neuron & ~m[d][p];
-        }
-        st[kNeuron] = neuron;
-      }
+    int p = g.Padded(0, row % g.y, row / g.y);
+    for (int cx = 0; cx < g.x; ++cx, ++p) {
+      V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
+      const V m[6] = {P(kM0)[p], P(kM1)[p], P(kM2)[p], P(kM3)[p], P(kM4)[p], P(kM5)[p]};
+      auto nb = [&](int d, int k) { return P(k)[p + g.offset[d]]; };
+      auto inside = [&](int) { return ones; };
+      auto put = [&](int k, V v) { st[k] = v; };
+      BuildVector(P(kT0)[p], P(kT1)[p], P(kG0)[p], P(kG1)[p], P(kG2)[p], m, nb, inside, put);
     }
   }
 }
 
-// Spec 6 and 7, the signaling step: AXON copies its parent, DENDRITE combines its inputs (XOR,
-// or OR), NEURON adds its inputs to its counter, fires above T and saturates at -8; an injected
-// NEURON fires; a clamped NEURON ends with sig 0 and acc 0, injected or not. kInj holds the
-// inject bits of every step of this call, kClamp the clamp bits.
+// The threshold's bits as all-ones or all-zero vectors.
+template <class V>
+void ThresholdBits(int threshold, V tb[3]) {
+  const V zero = V{} ^ V {};
+  for (int k = 0; k < 3; ++k) tb[k] = ((threshold >> k) & 1) ? ~zero : zero;
+}
+
+// After a signaling step: injected neurons fire and reset, whatever their inputs, then clamped
+// neurons are silent and reset (clamp wins). Only the cells for which mine(p) holds (the ones
+// this call stepped) are touched; neuron(p) gives cell p's NEURON lanes, acc(p, k) its counter
+// bit k.
+template <class V, class MineF, class NeuronF, class AccF>
+void FixInjectClamp(const Block& b, MineF mine, V* out, NeuronF neuron, AccF acc) {
+  const V* inj = reinterpret_cast<const V*>(b.plane[kInj]);
+  const V* clamp = reinterpret_cast<const V*>(b.plane[kClamp]);
+  for (int p : b.injected) {
+    if (!mine(p)) continue;
+    const V fire = inj[p] & neuron(p);
+    out[p] |= fire;
+    for (int k = 0; k < 4; ++k) acc(p, k) &= ~fire;
+  }
+  for (int p : b.clamped) {
+    if (!mine(p)) continue;
+    const V off = clamp[p] & neuron(p);
+    out[p] &= ~off;
+    for (int k = 0; k < 4; ++k) acc(p, k) &= ~off;
+  }
+}
+
+// Spec 6 and 7, the signaling step of rows [row0, row1) on the planes layout, then the inject
+// and clamp bits: an injected NEURON fires; a clamped NEURON ends with sig 0 and acc 0,
+// injected or not. kInj holds the inject bits of every step of this call, kClamp the clamp
+// bits.
 template <int K, bool kOr>
 void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                  const std::uint64_t* sig_words, std::uint64_t* out_words) {
   using V = typename VecOf<K>::type;
-  const V zero = V{} ^ V {};
-  const V ones = ~zero;
-  const V tb0 = (c.threshold & 1) ? ones : zero;
-  const V tb1 = (c.threshold & 2) ? ones : zero;
-  const V tb2 = (c.threshold & 4) ? ones : zero;
+  V tb[3];
+  ThresholdBits(c.threshold, tb);
   V* rec = reinterpret_cast<V*>(b.record);
-  const V* inj = reinterpret_cast<const V*>(b.plane[kInj]);
-  const V* clamp = reinterpret_cast<const V*>(b.plane[kClamp]);
-  const int o0 = g.offset[0], o1 = g.offset[1], o2 = g.offset[2], o3 = g.offset[3],
-            o4 = g.offset[4], o5 = g.offset[5];
-  {
-    const V* sig = reinterpret_cast<const V*>(sig_words);
-    V* out = reinterpret_cast<V*>(out_words);
-    for (int row = row0; row < row1; ++row) {
-      {
-        int p = g.Padded(0, row % g.y, row / g.y);
-        for (int cx = 0; cx < g.x; ++cx, ++p) {
-          V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
-          const V s0 = sig[p + o0], s1 = sig[p + o1], s2 = sig[p + o2], s3 = sig[p + o3],
-                  s4 = sig[p + o4], s5 = sig[p + o5];
-          const V e0 = s0 & st[kPass + 0], e1 = s1 & st[kPass + 1], e2 = s2 & st[kPass + 2],
-                  e3 = s3 & st[kPass + 3], e4 = s4 & st[kPass + 4], e5 = s5 & st[kPass + 5];
-          const V i0 = s0 & st[kInhibit + 0], i1 = s1 & st[kInhibit + 1],
-                  i2 = s2 & st[kInhibit + 2], i3 = s3 & st[kInhibit + 3],
-                  i4 = s4 & st[kInhibit + 4], i5 = s5 & st[kInhibit + 5];
-          const V neuron = st[kNeuron];
-          // pe, pn: counts of excitatory and inhibitory inputs (at most four of each).
-          V sa = Xor3(e0, e1, e2), ca = Maj3(e0, e1, e2);
-          V sb = Xor3(e3, e4, e5), cb = Maj3(e3, e4, e5);
-          V h = sa & sb;
-          const V pe0 = sa ^ sb, pe1 = Xor3(ca, cb, h), pe2 = Maj3(ca, cb, h);
-          // AXON (one input) and DENDRITE lanes; neuron lanes are masked out below. The XOR of
-          // all six inputs is pe0.
-          const V comb = kOr ? (e0 | e1 | e2 | e3 | e4 | e5) : pe0;
-          sa = Xor3(i0, i1, i2);
-          ca = Maj3(i0, i1, i2);
-          sb = Xor3(i3, i4, i5);
-          cb = Maj3(i3, i4, i5);
-          h = sa & sb;
-          const V pn0 = sa ^ sb, pn1 = Xor3(ca, cb, h), pn2 = Maj3(ca, cb, h);
-          // u = acc + pe (five bits), then s = u - pn = u + ~pn + 1.
-          const V a0 = st[kAcc], a1 = st[kAcc + 1], a2 = st[kAcc + 2], a3 = st[kAcc + 3];
-          const V u0 = a0 ^ pe0;
-          V cr = a0 & pe0;
-          const V u1 = Xor3(a1, pe1, cr);
-          cr = Maj3(a1, pe1, cr);
-          const V u2 = Xor3(a2, pe2, cr);
-          cr = Maj3(a2, pe2, cr);
-          const V u3 = a3 ^ cr;
-          cr = a3 & cr;
-          const V u4 = a3 ^ cr;
-          const V q0 = u0 ^ pn0;
-          cr = OrNot(u0, pn0);
-          const V q1 = Xnor3(u1, pn1, cr);
-          cr = MajNot(u1, pn1, cr);
-          const V q2 = Xnor3(u2, pn2, cr);
-          cr = MajNot(u2, pn2, cr);
-          const V q3 = Xnor(u3, cr);
-          cr = u3 | cr;
-          const V q4 = Xnor(u4, cr);
-          // s > T for s >= 0: the low four bits exceed T (T < 8).
-          V gt = q0 & ~tb0;
-          gt = MajNot(q1, tb1, gt);
-          gt = MajNot(q2, tb2, gt);
-          gt = q3 | gt;
-          const V fire = ~q4 & gt;
-          const V sat = q4 & ~q3;  // s < -8
-          const V keep = neuron & ~fire;
-          st[kAcc] = AndNotAnd(keep, sat, q0);
-          st[kAcc + 1] = AndNotAnd(keep, sat, q1);
-          st[kAcc + 2] = AndNotAnd(keep, sat, q2);
-          st[kAcc + 3] = AndOr(keep, sat, q3);
-          out[p] = Mux(neuron, fire, comb);
-        }
-      }
-    }
-    // Injected neurons fire and reset, whatever their inputs.
-    for (int p : b.injected) {
-      const int row = (p / g.pxy - 1) * g.y + (p % g.pxy) / g.px - 1;
-      if (row < row0 || row >= row1) continue;
+  const V* sig = reinterpret_cast<const V*>(sig_words);
+  V* out = reinterpret_cast<V*>(out_words);
+  for (int row = row0; row < row1; ++row) {
+    int p = g.Padded(0, row % g.y, row / g.y);
+    for (int cx = 0; cx < g.x; ++cx, ++p) {
       V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
-      const V fire = inj[p] & st[kNeuron];
-      out[p] |= fire;
-      for (int k = 0; k < 4; ++k) st[kAcc + k] &= ~fire;
-    }
-    // Clamped neurons are silent and reset, after the inject bits: clamp wins.
-    for (int p : b.clamped) {
-      const int row = (p / g.pxy - 1) * g.y + (p % g.pxy) / g.px - 1;
-      if (row < row0 || row >= row1) continue;
-      V* st = rec + static_cast<std::ptrdiff_t>(p) * kRecord;
-      const V off = clamp[p] & st[kNeuron];
-      out[p] &= ~off;
-      for (int k = 0; k < 4; ++k) st[kAcc + k] &= ~off;
+      V s[6];
+      for (int d = 0; d < 6; ++d) s[d] = sig[p + g.offset[d]];
+      auto r = [st](int k) { return st[k]; };
+      out[p] = SignalVector<kOr>(s, r, st + kAcc, tb[0], tb[1], tb[2]);
     }
   }
+  auto in_rows = [&](int p) {
+    const int row = (p / g.pxy - 1) * g.y + (p % g.pxy) / g.px - 1;
+    return row >= row0 && row < row1;
+  };
+  auto state = [&](int p) { return rec + static_cast<std::ptrdiff_t>(p) * kRecord; };
+  FixInjectClamp<V>(
+      b, in_rows, out, [&](int p) { return state(p)[kNeuron]; },
+      [&](int p, int k) -> V& { return state(p)[kAcc + k]; });
 }
-
 template <int K>
 void SignalRows(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                 const std::uint64_t* sig, std::uint64_t* out) {
@@ -347,6 +392,95 @@ void SignalBlock(Block& b, const Geometry& g, const SignalConfig& c, int steps) 
   }
 }
 
+// The cells layout (packed_layout.h, CellGeometry): 64-lane blocks, one word per cell, eight
+// neighbouring cells per vector. A plane's cells and record vectors are 64-byte aligned; the
+// neighbours' words are unaligned loads at fixed offsets. The record vectors of each group of
+// eight cells lie together (record vector k of vector v at words (v * kRecord + k) * 8), so
+// that one pointer reaches them all.
+using V8 = VecOf<8>::type;
+typedef std::uint64_t U8 __attribute__((vector_size(64), aligned(8), may_alias));
+
+inline V8 LoadU(const std::uint64_t* p) {
+  return reinterpret_cast<V8>(*reinterpret_cast<const U8*>(p));
+}
+inline V8& At(std::uint64_t* p) { return *reinterpret_cast<V8*>(p); }
+
+void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, bool* changed) {
+  V8 grew = V8{} ^ V8 {};
+  for (int v = v0; v < v1; ++v) {
+    const int c = 8 * v, p = g.halo + c;
+    auto pl = [&](int k) { return b.plane[k] + p; };
+    auto nb = [&](int d, int k) { return LoadU(b.plane[k] + p + g.offset[d]); };
+    auto inside = [&](int d) { return LoadU(g.inside.data() + d * g.span() + c); };
+    grew |= GrowVector(At(pl(kT0)), At(pl(kT1)), At(pl(kG0)), At(pl(kG1)), At(pl(kG2)), nb, inside,
+                       &At(pl(kNextT0)), &At(pl(kNextT1)), &At(pl(kNextG0)), &At(pl(kNextG1)),
+                       &At(pl(kNextG2)));
+  }
+  *changed = Any<8>(grew);
+}
+
+void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
+  for (int v = v0; v < v1; ++v) {
+    const int c = 8 * v, p = g.halo + c;
+    auto pl = [&](int k) { return At(b.plane[k] + p); };
+    const V8 m[6] = {pl(kM0), pl(kM1), pl(kM2), pl(kM3), pl(kM4), pl(kM5)};
+    auto nb = [&](int d, int k) { return LoadU(b.plane[k] + p + g.offset[d]); };
+    auto inside = [&](int d) { return LoadU(g.inside.data() + d * g.span() + c); };
+    auto put = [&](int k, V8 x) { At(b.record + (v * kRecord + k) * 8) = x; };
+    BuildVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), m, nb, inside, put);
+  }
+}
+
+template <bool kOr>
+void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v0, int v1,
+                 const std::uint64_t* sig, std::uint64_t* out) {
+  V8 tb[3];
+  ThresholdBits(cfg.threshold, tb);
+  const int o0 = g.offset[0], o1 = g.offset[1], o2 = g.offset[2], o3 = g.offset[3],
+            o4 = g.offset[4], o5 = g.offset[5];
+  for (int v = v0; v < v1; ++v) {
+    const int c = 8 * v, p = g.halo + c;
+    const std::uint64_t* sp = sig + p;
+    const V8 s[6] = {LoadU(sp + o0), LoadU(sp + o1), LoadU(sp + o2),
+                     LoadU(sp + o3), LoadU(sp + o4), LoadU(sp + o5)};
+    std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
+    auto rec = [r](int k) { return At(r + 8 * k); };
+    V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};
+    At(out + p) = SignalVector<kOr>(s, rec, acc, tb[0], tb[1], tb[2]);
+    for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) = acc[k];
+  }
+  using W = VecOf<1>::type;
+  auto mine = [&](int p) {
+    const int v = (p - g.halo) / 8;
+    return v >= v0 && v < v1;
+  };
+  auto word = [&](int k, int p) -> W& {
+    const int c = p - g.halo;
+    return *reinterpret_cast<W*>(b.record + ((c >> 3) * kRecord + k) * 8 + (c & 7));
+  };
+  FixInjectClamp<W>(
+      b, mine, reinterpret_cast<W*>(out), [&](int p) { return word(kNeuron, p); },
+      [&](int p, int k) -> W& { return word(kAcc + k, p); });
+}
+
+void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
+                     const std::uint64_t* sig, std::uint64_t* out) {
+  if (c.dendrite_or) {
+    CellSignalT<true>(b, g, c, v0, v1, sig, out);
+  } else {
+    CellSignalT<false>(b, g, c, v0, v1, sig, out);
+  }
+}
+
+// steps signaling steps of the whole block, which stays in the first-level cache at the
+// controller's sizes.
+void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
+  for (int step = 0; step < steps; ++step) {
+    CellSignalRange(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
+    std::swap(b.plane[kSig], b.plane[kSigNext]);
+  }
+}
+
 }  // namespace
 
 const KernelTable& Table() {
@@ -356,6 +490,10 @@ const KernelTable& Table() {
       {&BuildRows<1>, &BuildRows<2>, &BuildRows<4>, &BuildRows<8>},
       {&SignalBlock<1>, &SignalBlock<2>, &SignalBlock<4>, &SignalBlock<8>},
       {&SignalRows<1>, &SignalRows<2>, &SignalRows<4>, &SignalRows<8>},
+      &CellGrow,
+      &CellBuild,
+      &CellSignal,
+      &CellSignalRange,
   };
   return table;
 }

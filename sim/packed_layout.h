@@ -26,7 +26,30 @@ struct Geometry {
   }
 };
 
-// The planes of a block, each `padded` vectors of K words. The growth step reads the current
+// The cells layout: blocks of 64 lanes, one word per cell in every plane, the cells in index
+// order (x fastest, no padding), so that one 512-bit vector holds eight neighbouring cells and
+// a 5x5x5 block's planes and records (about 20 KB) stay in the first-level cache while it runs
+// all the steps of a call. A plane holds `halo` words, the cells rounded up to whole vectors,
+// and `halo` words again; the neighbour of cell c in direction d is at c + offset[d], which for
+// a cell on the grid's edge is another cell (or the halo): the kernels mask what comes from
+// outside with `inside`, and the derived records already hold no link to outside.
+struct CellGeometry {
+  int x = 0, y = 0, z = 0;
+  int cells = 0;    // x * y * z
+  int vectors = 0;  // eight cells each: (cells + 7) / 8
+  int halo = 0;     // x * y rounded up to a multiple of 8
+  int stride = 0;   // words of a plane: 2 * halo + 8 * vectors
+  int offset[6] = {};
+  // inside[d * span() + c]: all ones when cell c has a neighbour in direction d, else zero
+  // (and zero for the cells past the grid's end).
+  std::vector<std::uint64_t> inside;
+
+  explicit CellGeometry(int gx = 1, int gy = 1, int gz = 1);
+  int span() const { return 8 * vectors; }  // words of a record plane
+};
+
+// The planes of a block, each `padded` vectors of K words (planes layout) or `stride` words
+// (cells layout). The growth step reads the current
 // type/gate planes and writes the next ones; a signaling step reads kSig and writes kSigNext.
 // The kernels swap the pointers, not the data.
 enum Plane : int {
@@ -53,7 +76,8 @@ enum Plane : int {
   kPlanes
 };
 
-// The cell record: what the signaling step reads and writes of a cell besides the signals, kept
+// The cell record (in the cells layout, kRecord vectors of eight cells per group of eight): what
+// the signaling step reads and writes of a cell besides the signals, kept
 // together so that one pointer reaches all of it. The first 13 vectors are derived from the
 // grown structure (spec 6) before signaling: kPass + d, the lanes in which the cell takes the
 // signal from direction d and, for a neuron, as excitatory; kInhibit + d, the neuron lanes with
@@ -93,6 +117,12 @@ struct KernelTable {
   // cells of those rows included.
   void (*signal_rows[4])(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                          const std::uint64_t* sig, std::uint64_t* out);
+  // The same on the cells layout, over vectors [v0, v1) of eight cells.
+  void (*cell_grow)(Block& b, const CellGeometry& g, int v0, int v1, bool* changed);
+  void (*cell_build)(Block& b, const CellGeometry& g, int v0, int v1);
+  void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
+  void (*cell_signal_range)(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
+                            const std::uint64_t* sig, std::uint64_t* out);
 };
 
 const KernelTable& GenericKernels();

@@ -18,6 +18,7 @@ namespace codi {
 namespace {
 
 struct Case {
+  std::string layout;
   std::string isa;
   int lanes;
   int threads;
@@ -38,11 +39,13 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   po.lanes = c.lanes;
   po.threads = c.threads;
   po.isa = c.isa;
+  po.layout = c.layout;
   EngineOptions ro;
   ro.lanes = c.lanes;
   auto packed = MakeEngine("packed", p, po);
   auto ref = MakeEngine(oracle, p, ro);
   ASSERT_EQ(PackedIsaOf(*packed), c.isa);
+  ASSERT_EQ(PackedLayoutOf(*packed), c.layout);
   SplitMix64 rng(c.seed * 104729 + 3);
   std::vector<Genome> genomes;
   for (int l = 0; l < c.lanes; ++l) {
@@ -127,54 +130,69 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
   const int lane_counts[] = {1, 63, 64, 65, 500, 512};
-  for (const std::string& isa : PackedIsas()) {
-    int combo = 0;
-    for (int lanes : lane_counts) {
-      const Dendrite d = combo % 2 ? Dendrite::kOr : Dendrite::kXor;
-      const int t = (combo / 2) % 3 == 0 ? 0 : ((combo / 2) % 3 == 1 ? 2 : 6);
-      ++combo;
-      const int steps = lanes >= 500 ? 24 : 48;
-      out.push_back({isa, lanes, 2, {5, 5, 5}, d, t, seed++, steps});
+  for (const std::string layout : {"cells", "planes"}) {
+    for (const std::string& isa : PackedIsas()) {
+      int combo = 0;
+      for (int lanes : lane_counts) {
+        const Dendrite d = combo % 2 ? Dendrite::kOr : Dendrite::kXor;
+        const int t = (combo / 2) % 3 == 0 ? 0 : ((combo / 2) % 3 == 1 ? 2 : 6);
+        ++combo;
+        const int steps = lanes >= 500 ? 24 : 48;
+        out.push_back({layout, isa, lanes, 2, {5, 5, 5}, d, t, seed++, steps});
+      }
+      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+        for (int t : {0, 2, 6}) out.push_back({layout, isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
+      }
+      // Grids whose rows, slices or cells are not whole vectors of eight cells, and a row of
+      // one vector exactly.
+      out.push_back({layout, isa, 3, 1, {1, 1, 1}, Dendrite::kXor, 2, seed++, 10});
+      out.push_back({layout, isa, 66, 1, {3, 2, 1}, Dendrite::kOr, 1, seed++, 10});
+      out.push_back({layout, isa, 65, 1, {8, 1, 3}, Dendrite::kXor, 0, seed++, 20});
+      out.push_back({layout, isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
     }
-    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      for (int t : {0, 2, 6}) out.push_back({isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
-    }
-    out.push_back({isa, 3, 1, {1, 1, 1}, Dendrite::kXor, 2, seed++, 10});
-    out.push_back({isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
   }
   return out;
 }
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  return c.isa + "Lanes" + std::to_string(c.lanes) + "Threads" + std::to_string(c.threads) + "_" +
-         std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
-         std::to_string(c.size.z) + (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" +
-         std::to_string(c.threshold);
+  return c.layout + "_" + c.isa + "Lanes" + std::to_string(c.lanes) + "Threads" +
+         std::to_string(c.threads) + "_" + std::to_string(c.size.x) + "x" +
+         std::to_string(c.size.y) + "x" + std::to_string(c.size.z) +
+         (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold);
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
 
-// The 512-lane block is the only one whose kernel uses 512-bit vectors: against the reference
-// in every lane, on one thread, and with two threads sharing its rows, both dendrite modes.
+// The planes layout's 512-lane block is the only one whose kernel uses 512-bit vectors there:
+// against the reference in every lane, on one thread, and with two threads sharing its rows,
+// both dendrite modes. The cells layout's blocks are 64 lanes at every size; one block's
+// vectors shared by two threads at 20x20x20.
 TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
   MachineParams p;
   p.size = {5, 5, 5};
   EngineOptions o;
   o.lanes = 512;
   o.threads = 1;
+  o.layout = "planes";
   EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 512);
+  o.layout = "cells";
+  EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 64);
+  EXPECT_EQ(PackedLayoutOf(*MakeEngine("packed", p, EngineOptions{})), "cells");
   p.size = {11, 11, 11};  // the smallest cube whose step is long enough to share its rows
   o.threads = 2;
+  o.layout = "planes";
   EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 512);
   EXPECT_EQ(PackedBlockLanes(*MakeEngine("reference", p)), 0);
+  EXPECT_EQ(PackedLayoutOf(*MakeEngine("reference", p)), "");
   std::uint64_t seed = 600;
   for (const std::string& isa : PackedIsas()) {
     for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      RunLockstep({isa, 512, 1, {5, 5, 5}, d, d == Dendrite::kXor ? 2 : 1, seed++, 24},
+      RunLockstep({"planes", isa, 512, 1, {5, 5, 5}, d, d == Dendrite::kXor ? 2 : 1, seed++, 24},
                   "reference");
       if (isa == PackedIsas().front()) {
-        RunLockstep({isa, 512, 2, {11, 11, 11}, d, 2, seed++, 6}, "reference");
+        RunLockstep({"planes", isa, 512, 2, {11, 11, 11}, d, 2, seed++, 6}, "reference");
+        RunLockstep({"cells", isa, 64, 2, {20, 20, 20}, d, 2, seed++, 4}, "reference");
       }
     }
   }
@@ -185,9 +203,10 @@ TEST(PackedEngine, AgreesWithVerilatorAtEverySizeBuilt) {
   std::uint64_t seed = 77;
   for (const Size& s : VerilatorSizes()) {
     const bool large = s.cells() > 4096;
-    RunLockstep({isa, large ? 2 : 4, large ? 1 : 2, s, seed % 2 ? Dendrite::kOr : Dendrite::kXor,
-                 static_cast<int>(seed % 3) * 2, seed, large ? 10 : 40},
-                "verilator");
+    RunLockstep(
+        {"cells", isa, large ? 2 : 4, large ? 1 : 2, s, seed % 2 ? Dendrite::kOr : Dendrite::kXor,
+         static_cast<int>(seed % 3) * 2, seed, large ? 10 : 40},
+        "verilator");
     ++seed;
   }
 }
@@ -228,6 +247,10 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
   o.isa = "sse9";
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
   o.isa = "auto";
+  o.layout = "rows";
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.layout = "cells";
+  o.isa = "auto";
   o.lanes = 0;
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
   o.lanes = 10;
@@ -251,11 +274,11 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
 namespace codi {
 namespace {
 
-// One thread against two on the same batch: two threads split one block's rows (20x20x20 x
-// 256 lanes: each step is long enough) or take a block each (5x5x5 x 512 lanes, 8x8x8 x 130
-// lanes), for growth and for signaling jobs long enough to be spread; odd and even step counts,
-// with injects.
-void OneAndTwoThreadsAgree(const Size& size, int lanes, int steps) {
+// One thread against two on the same batch: two threads split one block's rows or vectors
+// (20x20x20 x 256 lanes in the planes layout, x 64 in the cells layout: each step is long
+// enough) or take a block each (5x5x5 x 512 lanes, 8x8x8 x 130 lanes), for growth and for
+// signaling jobs long enough to be spread; odd and even step counts, with injects.
+void OneAndTwoThreadsAgree(const std::string& layout, const Size& size, int lanes, int steps) {
   MachineParams p;
   p.size = size;
   p.threshold = 1;
@@ -268,6 +291,7 @@ void OneAndTwoThreadsAgree(const Size& size, int lanes, int steps) {
   one.lanes = two.lanes = lanes;
   one.threads = 1;
   two.threads = 2;
+  one.layout = two.layout = layout;
   auto a = MakeEngine("packed", p, one);
   auto b = MakeEngine("packed", p, two);
   a->LoadLanes(genomes);
@@ -292,12 +316,15 @@ void OneAndTwoThreadsAgree(const Size& size, int lanes, int steps) {
 }
 
 TEST(PackedEngine, TwoThreadsSharingOneBlockEqualOne) {
-  OneAndTwoThreadsAgree({20, 20, 20}, 256, 4);
+  OneAndTwoThreadsAgree("planes", {20, 20, 20}, 256, 4);
+  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5);
 }
 
 TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
-  OneAndTwoThreadsAgree({5, 5, 5}, 512, 64);
-  OneAndTwoThreadsAgree({8, 8, 8}, 130, 40);
+  for (const std::string layout : {"cells", "planes"}) {
+    OneAndTwoThreadsAgree(layout, {5, 5, 5}, 512, 64);
+    OneAndTwoThreadsAgree(layout, {8, 8, 8}, 130, 40);
+  }
 }
 
 }  // namespace

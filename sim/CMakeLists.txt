@@ -89,10 +89,14 @@ ${model_includes}#define CODI_MODEL_LIST${model_list}
 ")
 
 # The packed engine's kernels: one source compiled once per instruction set, picked at run time.
+# Their vector helpers have internal linkage and are compiled with the one set of flags of their
+# file, so GCC's note that wide vectors pass differently per instruction set (-Wpsabi, which it
+# gives at the end of the file, past the reach of a pragma) does not apply.
 set(packed_kernels packed_kernel_generic.cc)
+set_source_files_properties(packed_kernel_generic.cc PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   list(APPEND packed_kernels packed_kernel_avx2.cc packed_kernel_avx512.cc)
-  set_source_files_properties(packed_kernel_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(packed_kernel_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-psabi")
   set_source_files_properties(packed_kernel_avx512.cc PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mprefer-vector-width=512")
 endif()

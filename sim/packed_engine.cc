@@ -101,7 +101,9 @@ class PackedEngine : public Engine {
     const std::size_t plane_words =
         cells_ ? static_cast<std::size_t>(cgeo_.stride) : Index(geo_.padded, 0);
     const std::size_t record_words = cells_ ? static_cast<std::size_t>(cgeo_.span()) : plane_words;
-    const std::size_t block_words = plane_words * packed::kPlanes + record_words * packed::kRecord;
+    const int planes = cells_ ? packed::kCellPlanes : packed::kPlanes;
+    const std::size_t block_words =
+        plane_words * static_cast<std::size_t>(planes) + record_words * packed::kRecord;
     // aligned_alloc takes only sizes that are a multiple of the alignment.
     const std::size_t bytes =
         (block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks) + 63) / 64 * 64;
@@ -113,10 +115,11 @@ class PackedEngine : public Engine {
       Block& b = blocks_[static_cast<std::size_t>(bi)];
       std::uint64_t* base = storage_.get() + block_words * static_cast<std::size_t>(bi);
       b.words = words_;
-      for (int k = 0; k < packed::kPlanes; ++k) {
+      for (int k = 0; k < planes; ++k) {
+        // The cells kernels find plane k at plane 0 + k * stride (but the signal planes).
         b.plane[k] = base + plane_words * static_cast<std::size_t>(k);
       }
-      b.record = base + plane_words * packed::kPlanes;
+      b.record = base + plane_words * static_cast<std::size_t>(planes);
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
@@ -146,16 +149,25 @@ class PackedEngine : public Engine {
     static_ready_ = false;
     const std::vector<Part> parts = Parts(1);
     std::vector<char> changed(parts.size(), 0);
-    RunParts(parts, 1, [&](const Part& pt, std::size_t i) {
+    const int cost = cells_ ? kGrowSteps : 1;
+    if (cells_ && Split(parts)) {  // every part's signals sent before any is received
+      RunParts(parts, cost, [&](const Part& pt, std::size_t) {
+        kernels_.cell_growth_sent(blocks_[pt.block], cgeo_, pt.row0, pt.row1);
+      });
+    }
+    RunParts(parts, cost, [&](const Part& pt, std::size_t i) {
       bool c = false;
-      if (cells_) {
+      if (cells_ && Split(parts)) {
         kernels_.cell_grow(blocks_[pt.block], cgeo_, pt.row0, pt.row1, &c);
+      } else if (cells_) {
+        kernels_.cell_grow_block(blocks_[pt.block], cgeo_, &c);
       } else {
         kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
       }
       changed[i] = c ? 1 : 0;
     });
     for (Block& b : blocks_) {
+      if (cells_) break;  // updated in place
       std::swap(b.plane[packed::kT0], b.plane[packed::kNextT0]);
       std::swap(b.plane[packed::kT1], b.plane[packed::kNextT1]);
       std::swap(b.plane[packed::kG0], b.plane[packed::kNextG0]);
@@ -384,17 +396,24 @@ class PackedEngine : public Engine {
     const int rows = cells_ ? cgeo_.vectors : geo_.y * geo_.z;
     const int threads = pool_.threads();
     std::vector<Part> parts;
+    // The cells layout shares every block's rows when a block's step is long enough: then each
+    // thread keeps its share of the block's records in its own cache (a 24x24x24 block's 1.9 MB
+    // does not fit one core's second-level cache, half of it does), the blocks one after
+    // another. Parts are block-major, one per thread.
     const long split_work = cells_ ? kMinSplitCells : kMinSplitWork;
-    if (blocks_.size() == 1 && threads > 1 && Work(1) >= split_work &&
+    if ((cells_ || blocks_.size() == 1) && threads > 1 && Work(1) >= split_work &&
         Work(steps) >= kMinParallelWork) {
-      for (int t = 0; t < threads; ++t)
-        parts.push_back({0, rows * t / threads, rows * (t + 1) / threads});
+      for (std::size_t b = 0; b < blocks_.size(); ++b) {
+        for (int t = 0; t < threads; ++t)
+          parts.push_back({b, rows * t / threads, rows * (t + 1) / threads});
+      }
     } else {
       for (std::size_t b = 0; b < blocks_.size(); ++b) parts.push_back({b, 0, rows});
     }
     return parts;
   }
   bool Split(const std::vector<Part>& parts) const { return parts.size() > blocks_.size(); }
+  // A part's share of work is rows[row0, row1) of one block.
   long Work(int steps) const {
     return static_cast<long>(steps) * (cells_ ? cgeo_.stride : geo_.padded) * words_;
   }
@@ -403,8 +422,11 @@ class PackedEngine : public Engine {
   // enough work to repay waking them, else on this thread.
   void RunParts(const std::vector<Part>& parts, int steps,
                 const std::function<void(const Part&, std::size_t)>& task) {
-    const long total = Work(steps) * static_cast<long>(parts.size());
-    if (Split(parts) || (parts.size() > 1 && total >= kMinParallelWork)) {
+    // The planes layout's threshold is per part; the cells layout's blocks are small, so the
+    // whole job counts.
+    const long work = cells_ ? Work(steps) * static_cast<long>(parts.size()) : Work(steps);
+    const long min_work = cells_ ? kMinParallelCells : kMinParallelWork;
+    if (Split(parts) || (parts.size() > 1 && work >= min_work)) {
       pool_.Run(static_cast<int>(parts.size()), [&](int i) {
         task(parts[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
       });
@@ -415,6 +437,11 @@ class PackedEngine : public Engine {
   // Padded cells x words x steps of a job below which threads cost more than they save: a
   // handoff to a spinning worker takes about a microsecond (bench/README.md).
   static constexpr long kMinParallelWork = 32768;
+  // The same for the cells layout, summed over the job's blocks: 4,096 words take about 2 us
+  // for a signaling step. A growth step counts as kGrowSteps signaling steps, its cost per
+  // word (bench/README.md).
+  static constexpr long kMinParallelCells = 4096;
+  static constexpr int kGrowSteps = 4;
   // Padded cells x words of one step below which sharing a block's rows costs more than it
   // saves: the barrier after each step takes one to several microseconds on this machine's
   // shared cores, as long as a whole 5x5x5 step (bench/README.md).
@@ -442,24 +469,31 @@ class PackedEngine : public Engine {
     }
     const std::vector<Part> parts = Parts(steps);
     if (steps > 0 && Split(parts)) {
-      // The threads share the block's rows, meeting at a barrier after every step.
-      Block& b = blocks_[0];
-      SpinBarrier barrier(static_cast<int>(parts.size()));
-      pool_.Run(static_cast<int>(parts.size()), [&](int i) {
-        const Part& pt = parts[static_cast<std::size_t>(i)];
-        std::uint64_t* sig = b.plane[packed::kSig];
-        std::uint64_t* out = b.plane[packed::kSigNext];
-        for (int step = 0; step < steps; ++step) {
-          if (cells_) {
-            kernels_.cell_signal_range(b, cgeo_, config_, pt.row0, pt.row1, sig, out);
-          } else {
-            kernels_.signal_rows[level_](b, geo_, config_, pt.row0, pt.row1, sig, out);
+      // The threads share each block's rows, meeting at a barrier after every step; thread t
+      // takes part t of every block.
+      const int threads = pool_.threads();
+      SpinBarrier barrier(threads);
+      pool_.Run(threads, [&](int t) {
+        for (std::size_t i = static_cast<std::size_t>(t); i < parts.size();
+             i += static_cast<std::size_t>(threads)) {
+          const Part& pt = parts[i];
+          Block& b = blocks_[pt.block];
+          std::uint64_t* sig = b.plane[packed::kSig];
+          std::uint64_t* out = b.plane[packed::kSigNext];
+          for (int step = 0; step < steps; ++step) {
+            if (cells_) {
+              kernels_.cell_signal_range(b, cgeo_, config_, pt.row0, pt.row1, sig, out);
+            } else {
+              kernels_.signal_rows[level_](b, geo_, config_, pt.row0, pt.row1, sig, out);
+            }
+            barrier.Wait();
+            std::swap(sig, out);
           }
-          barrier.Wait();
-          std::swap(sig, out);
         }
       });
-      if (steps % 2 == 1) std::swap(b.plane[packed::kSig], b.plane[packed::kSigNext]);
+      if (steps % 2 == 1) {
+        for (Block& b : blocks_) std::swap(b.plane[packed::kSig], b.plane[packed::kSigNext]);
+      }
     } else if (steps > 0) {
       RunParts(parts, steps, [&](const Part& pt, std::size_t) {
         if (cells_) {

@@ -2,6 +2,7 @@
 // once with the compiler's vector extension and compiled once per instruction set by
 // packed_kernel_<isa>.cc, each of which defines CODI_KERNEL_NS and CODI_KERNEL_ISA first. Only
 // bitwise logic is used, so every instruction set gives the same bits.
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 
@@ -137,27 +138,33 @@ inline V AxisIs(int a, V g1, V g2) {
   return a == 0 ? ~(g1 | g2) : (a == 1 ? g1 : g2);
 }
 
+// Spec 5, the growth signals a vector of cells sends toward its neighbour in direction e: an
+// AXON sends axon growth where its gene mask has bit e, a DENDRITE dendrite growth likewise; a
+// NEURON sends axon growth along its axon axis and dendrite growth in the four other directions.
+// M: the cells' mask bit e.
+template <class V>
+inline void GrowthSent(int e, V T0, V T1, V G1, V G2, V M, V* axon_growth, V* dendrite_growth) {
+  const V neuron = T0 & ~T1;
+  const V on_axis = neuron & AxisIs(e >> 1, G1, G2);
+  *axon_growth = (T1 & ~T0 & M) | on_axis;
+  *dendrite_growth = (T1 & T0 & M) | (neuron & ~on_axis);
+}
+
 // Spec 5 for one vector of cells: a BLANK lane that receives exactly one axon growth signal
 // becomes AXON, else with no axon signal and exactly one dendrite signal DENDRITE; its gate is
-// the signal's direction. Nb(d, k) gives the neighbour in direction d's plane k (kT0, kT1, kG1,
-// kG2, or kM0 + (d ^ 1), the neighbour's mask bit toward this cell), Inside(d) the lanes whose
-// neighbour in direction d lies in the grid (all lanes when the outside reads as BLANK). Writes
-// the next type and gate, returns the lanes that grew.
-template <class V, class NbF, class InsideF>
-inline V GrowVector(V T0, V T1, V G0, V G1, V G2, NbF Nb, InsideF Inside, V* n0, V* n1, V* ng0,
-                    V* ng1, V* ng2) {
+// the signal's direction. Received(d, &a, &dd) gives the axon and dendrite growth signals that
+// come from direction d (none from outside the grid). Writes the next type and gate, returns
+// the lanes that grew.
+template <class V, class ReceivedF>
+inline V GrowVector(V T0, V T1, V G0, V G1, V G2, ReceivedF Received, V* n0, V* n1, V* ng0, V* ng1,
+                    V* ng2) {
   const V blank = ~(T0 | T1);
   V any_a = V{} ^ V {}, two_a = any_a, any_d = any_a, two_d = any_a;
   V odd_a = any_a, y_a = any_a, z_a = any_a, odd_d = any_a, y_d = any_a, z_d = any_a;
 #pragma GCC unroll 6
   for (int d = 0; d < 6; ++d) {
-    const V in = Inside(d);
-    const V nt0 = Nb(d, kT0), nt1 = Nb(d, kT1);
-    const V neuron = nt0 & ~nt1;
-    const V on_axis = neuron & AxisIs(d >> 1, Nb(d, kG1), Nb(d, kG2));
-    const V nm = Nb(d, kM0 + (d ^ 1));
-    const V a = ((nt1 & ~nt0 & nm) | on_axis) & in;
-    const V dd = ((nt1 & nt0 & nm) | (neuron & ~on_axis)) & in;
+    V a, dd;
+    Received(d, &a, &dd);
     two_a |= any_a & a;
     any_a |= a;
     two_d |= any_d & dd;
@@ -279,14 +286,16 @@ void GrowRows(Block& b, const Geometry& g, int row0, int row1, bool* changed) {
   auto P = [&b](int k) { return reinterpret_cast<V*>(b.plane[k]); };
   V *t0 = P(kT0), *t1 = P(kT1), *g0 = P(kG0), *g1 = P(kG1), *g2 = P(kG2);
   V *n0 = P(kNextT0), *n1 = P(kNextT1), *ng0 = P(kNextG0), *ng1 = P(kNextG1), *ng2 = P(kNextG2);
-  const V ones = ~(V{} ^ V{});
   V grew = V{} ^ V {};
   for (int row = row0; row < row1; ++row) {
     int p = g.Padded(0, row % g.y, row / g.y);
     for (int cx = 0; cx < g.x; ++cx, ++p) {
-      auto nb = [&](int d, int k) { return P(k)[p + g.offset[d]]; };
-      auto inside = [&](int) { return ones; };
-      grew |= GrowVector(t0[p], t1[p], g0[p], g1[p], g2[p], nb, inside, &n0[p], &n1[p], &ng0[p],
+      // The padding cells are BLANK: nothing comes from outside.
+      auto received = [&](int d, V* a, V* dd) {
+        const int n = p + g.offset[d];
+        GrowthSent(d ^ 1, t0[n], t1[n], g1[n], g2[n], P(kM0 + (d ^ 1))[n], a, dd);
+      };
+      grew |= GrowVector(t0[p], t1[p], g0[p], g1[p], g2[p], received, &n0[p], &n1[p], &ng0[p],
                          &ng1[p], &ng2[p]);
     }
   }
@@ -405,44 +414,109 @@ inline V8 LoadU(const std::uint64_t* p) {
 }
 inline V8& At(std::uint64_t* p) { return *reinterpret_cast<V8*>(p); }
 
-void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, bool* changed) {
+// The cells layout's geometry as the kernels see it. The planes of a block lie `stride` words
+// apart from plane 0 (packed_engine.cc allocates them so), so that one pointer reaches every
+// plane of a vector of cells; the signal planes, whose pointers the steps swap, are passed to
+// the signaling kernels. (A variant with the geometry compiled in for 5x5x5 and 24x24x24, all
+// displacements constant, measured the same speed: bench/README.md.)
+struct RuntimeCells {
+  const CellGeometry& g;
+  int vectors() const { return g.vectors; }
+  int halo() const { return g.halo; }
+  int stride() const { return g.stride; }
+  int span() const { return g.span(); }
+  int slice() const { return g.x * g.y; }
+  int offset(int d) const { return g.offset[d]; }
+  const std::uint64_t* inside() const { return g.inside.data(); }
+};
+
+// Growth on the cells layout: GrowthSentVector writes the growth signals each cell sends toward
+// each direction (planes kSentAxon + e, kSentDendrite + e), zero toward the outside of the
+// grid; GrowVectorInPlace reads them at the neighbours and updates the type and gate planes in
+// place. A cell on the grid's edge finds zero for the neighbour it lacks: the cell it reads
+// there (at the other end of a row or slice, or the halo) sends nothing its way.
+template <class G>
+inline void GrowthSentVector(Block& b, const G& g, int v) {
+  const int c = 8 * v;
+  std::uint64_t* q = b.plane[0] + g.halo() + c;
+  auto pl = [&](int k) -> V8& { return At(q + k * g.stride()); };
+  const V8 T0 = pl(kT0), T1 = pl(kT1), G1 = pl(kG1), G2 = pl(kG2);
+#pragma GCC unroll 6
+  for (int e = 0; e < 6; ++e) {
+    V8 a, dd;
+    GrowthSent(e, T0, T1, G1, G2, pl(kM0 + e), &a, &dd);
+    const V8 in = LoadU(g.inside() + e * g.span() + c);
+    pl(kSentAxon + e) = a & in;
+    pl(kSentDendrite + e) = dd & in;
+  }
+}
+
+// ORs the lanes that grew into *grew.
+template <class G>
+inline void GrowVectorInPlace(Block& b, const G& g, int v, V8* grew) {
+  std::uint64_t* q = b.plane[0] + g.halo() + 8 * v;
+  auto pl = [&](int k) -> V8& { return At(q + k * g.stride()); };
+  auto received = [&](int d, V8* a, V8* dd) {
+    *a = LoadU(q + (kSentAxon + (d ^ 1)) * g.stride() + g.offset(d));
+    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * g.stride() + g.offset(d));
+  };
+  *grew |= GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0), &pl(kT1),
+                      &pl(kG0), &pl(kG1), &pl(kG2));
+}
+
+template <class G>
+void GrowthSentRange(Block& b, const G& g, int v0, int v1) {
+  for (int v = v0; v < v1; ++v) GrowthSentVector(b, g, v);
+}
+
+template <class G>
+void GrowRange(Block& b, const G& g, int v0, int v1, bool* changed) {
   V8 grew = V8{} ^ V8 {};
-  for (int v = v0; v < v1; ++v) {
-    const int c = 8 * v, p = g.halo + c;
-    auto pl = [&](int k) { return b.plane[k] + p; };
-    auto nb = [&](int d, int k) { return LoadU(b.plane[k] + p + g.offset[d]); };
-    auto inside = [&](int d) { return LoadU(g.inside.data() + d * g.span() + c); };
-    grew |= GrowVector(At(pl(kT0)), At(pl(kT1)), At(pl(kG0)), At(pl(kG1)), At(pl(kG2)), nb, inside,
-                       &At(pl(kNextT0)), &At(pl(kNextT1)), &At(pl(kNextG0)), &At(pl(kNextG1)),
-                       &At(pl(kNextG2)));
+  for (int v = v0; v < v1; ++v) GrowVectorInPlace(b, g, v, &grew);
+  *changed = Any<8>(grew);
+}
+
+// A growth step of the whole block in one pass: the signals of vector v + lag are sent just
+// before vector v receives, lag being more than the farthest neighbour (a slice), so that only
+// a few slices of the sent planes are in use at a time.
+template <class G>
+void GrowBlock(Block& b, const G& g, bool* changed) {
+  const int lag = std::min(g.vectors(), (g.slice() + 7) / 8 + 1);
+  for (int v = 0; v < lag; ++v) GrowthSentVector(b, g, v);
+  V8 grew = V8{} ^ V8 {};
+  for (int v = 0; v < g.vectors(); ++v) {
+    if (v + lag < g.vectors()) GrowthSentVector(b, g, v + lag);
+    GrowVectorInPlace(b, g, v, &grew);
   }
   *changed = Any<8>(grew);
 }
 
-void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
+template <class G>
+void BuildRange(Block& b, const G& g, int v0, int v1) {
   for (int v = v0; v < v1; ++v) {
-    const int c = 8 * v, p = g.halo + c;
-    auto pl = [&](int k) { return At(b.plane[k] + p); };
+    const int c = 8 * v;
+    std::uint64_t* q = b.plane[0] + g.halo() + c;
+    auto pl = [&](int k) { return At(q + k * g.stride()); };
     const V8 m[6] = {pl(kM0), pl(kM1), pl(kM2), pl(kM3), pl(kM4), pl(kM5)};
-    auto nb = [&](int d, int k) { return LoadU(b.plane[k] + p + g.offset[d]); };
-    auto inside = [&](int d) { return LoadU(g.inside.data() + d * g.span() + c); };
-    auto put = [&](int k, V8 x) { At(b.record + (v * kRecord + k) * 8) = x; };
+    auto nb = [&](int d, int k) { return LoadU(q + k * g.stride() + g.offset(d)); };
+    auto inside = [&](int d) { return LoadU(g.inside() + d * g.span() + c); };
+    std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
+    auto put = [&](int k, V8 x) { At(r + 8 * k) = x; };
     BuildVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), m, nb, inside, put);
   }
 }
 
-template <bool kOr>
-void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v0, int v1,
+template <bool kOr, class G>
+void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
                  const std::uint64_t* sig, std::uint64_t* out) {
   V8 tb[3];
   ThresholdBits(cfg.threshold, tb);
-  const int o0 = g.offset[0], o1 = g.offset[1], o2 = g.offset[2], o3 = g.offset[3],
-            o4 = g.offset[4], o5 = g.offset[5];
   for (int v = v0; v < v1; ++v) {
-    const int c = 8 * v, p = g.halo + c;
+    const int p = g.halo() + 8 * v;
     const std::uint64_t* sp = sig + p;
-    const V8 s[6] = {LoadU(sp + o0), LoadU(sp + o1), LoadU(sp + o2),
-                     LoadU(sp + o3), LoadU(sp + o4), LoadU(sp + o5)};
+    V8 s[6];
+#pragma GCC unroll 6
+    for (int d = 0; d < 6; ++d) s[d] = LoadU(sp + g.offset(d));
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) { return At(r + 8 * k); };
     V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};
@@ -451,11 +525,11 @@ void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v
   }
   using W = VecOf<1>::type;
   auto mine = [&](int p) {
-    const int v = (p - g.halo) / 8;
+    const int v = (p - g.halo()) / 8;
     return v >= v0 && v < v1;
   };
   auto word = [&](int k, int p) -> W& {
-    const int c = p - g.halo;
+    const int c = p - g.halo();
     return *reinterpret_cast<W*>(b.record + ((c >> 3) * kRecord + k) * 8 + (c & 7));
   };
   FixInjectClamp<W>(
@@ -463,22 +537,42 @@ void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v
       [&](int p, int k) -> W& { return word(kAcc + k, p); });
 }
 
-void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
-                     const std::uint64_t* sig, std::uint64_t* out) {
-  if (c.dendrite_or) {
-    CellSignalT<true>(b, g, c, v0, v1, sig, out);
-  } else {
-    CellSignalT<false>(b, g, c, v0, v1, sig, out);
+template <class G>
+void SignalSteps(Block& b, const G& g, const SignalConfig& c, int steps) {
+  for (int step = 0; step < steps; ++step) {
+    if (c.dendrite_or) {
+      SignalRange<true>(b, g, c, 0, g.vectors(), b.plane[kSig], b.plane[kSigNext]);
+    } else {
+      SignalRange<false>(b, g, c, 0, g.vectors(), b.plane[kSig], b.plane[kSigNext]);
+    }
+    std::swap(b.plane[kSig], b.plane[kSigNext]);
   }
 }
 
-// steps signaling steps of the whole block, which stays in the first-level cache at the
-// controller's sizes.
-void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
-  for (int step = 0; step < steps; ++step) {
-    CellSignalRange(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
-    std::swap(b.plane[kSig], b.plane[kSigNext]);
+void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
+  GrowthSentRange(b, RuntimeCells{g}, v0, v1);
+}
+void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, bool* changed) {
+  GrowRange(b, RuntimeCells{g}, v0, v1, changed);
+}
+void CellGrowBlock(Block& b, const CellGeometry& g, bool* changed) {
+  GrowBlock(b, RuntimeCells{g}, changed);
+}
+void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
+  BuildRange(b, RuntimeCells{g}, v0, v1);
+}
+void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
+                     const std::uint64_t* sig, std::uint64_t* out) {
+  if (c.dendrite_or) {
+    SignalRange<true>(b, RuntimeCells{g}, c, v0, v1, sig, out);
+  } else {
+    SignalRange<false>(b, RuntimeCells{g}, c, v0, v1, sig, out);
   }
+}
+// steps signaling steps of the whole block, which stays in the first-level cache at the
+// controller's size.
+void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
+  SignalSteps(b, RuntimeCells{g}, c, steps);
 }
 
 }  // namespace
@@ -490,7 +584,9 @@ const KernelTable& Table() {
       {&BuildRows<1>, &BuildRows<2>, &BuildRows<4>, &BuildRows<8>},
       {&SignalBlock<1>, &SignalBlock<2>, &SignalBlock<4>, &SignalBlock<8>},
       {&SignalRows<1>, &SignalRows<2>, &SignalRows<4>, &SignalRows<8>},
+      &CellGrowthSent,
       &CellGrow,
+      &CellGrowBlock,
       &CellBuild,
       &CellSignal,
       &CellSignalRange,

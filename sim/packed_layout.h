@@ -73,7 +73,12 @@ enum Plane : int {
   kSigNext,  // signal, current and next
   kInj,      // inject bits of the coming steps
   kClamp,    // clamp bits, kept until set again (spec 7)
-  kPlanes
+  kPlanes,
+  // The cells layout's growth signals that each cell sends toward direction e, derived from
+  // the type planes before each growth step.
+  kSentAxon = kPlanes,
+  kSentDendrite = kSentAxon + 6,
+  kCellPlanes = kSentDendrite + 6
 };
 
 // The cell record (in the cells layout, kRecord vectors of eight cells per group of eight): what
@@ -90,11 +95,11 @@ inline constexpr int kAcc = 13;
 inline constexpr int kRecord = 17;
 
 struct Block {
-  int words = 1;                       // K
-  std::uint64_t* plane[kPlanes] = {};  // each padded * K words, 64-byte aligned
-  std::uint64_t* record = nullptr;     // padded * kRecord * K words
-  std::vector<int> injected;           // padded cells whose kInj vector may be non-zero
-  std::vector<int> clamped;            // padded cells whose kClamp vector may be non-zero
+  int words = 1;                           // K
+  std::uint64_t* plane[kCellPlanes] = {};  // kPlanes (or kCellPlanes) planes, 64-byte aligned
+  std::uint64_t* record = nullptr;         // padded * kRecord * K words
+  std::vector<int> injected;               // padded cells whose kInj vector may be non-zero
+  std::vector<int> clamped;                // padded cells whose kClamp vector may be non-zero
 };
 
 struct SignalConfig {
@@ -117,8 +122,12 @@ struct KernelTable {
   // cells of those rows included.
   void (*signal_rows[4])(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                          const std::uint64_t* sig, std::uint64_t* out);
-  // The same on the cells layout, over vectors [v0, v1) of eight cells.
+  // The same on the cells layout, over vectors [v0, v1) of eight cells. A growth step updates
+  // the type and gate planes in place: cell_growth_sent on every vector, then cell_grow; or
+  // cell_grow_block for the whole block at once.
+  void (*cell_growth_sent)(Block& b, const CellGeometry& g, int v0, int v1);
   void (*cell_grow)(Block& b, const CellGeometry& g, int v0, int v1, bool* changed);
+  void (*cell_grow_block)(Block& b, const CellGeometry& g, bool* changed);
   void (*cell_build)(Block& b, const CellGeometry& g, int v0, int v1);
   void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
   void (*cell_signal_range)(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,

@@ -318,6 +318,7 @@ void OneAndTwoThreadsAgree(const std::string& layout, const Size& size, int lane
 TEST(PackedEngine, TwoThreadsSharingOneBlockEqualOne) {
   OneAndTwoThreadsAgree("planes", {20, 20, 20}, 256, 4);
   OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5);
+  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 130, 5);  // three blocks, each shared
 }
 
 TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {

@@ -7,6 +7,7 @@
 // (independent vpternlog chains on every thread) and gives every figure as peak bit-operations
 // per cell update: the machine's logic spent on one update, comparable across machines.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -114,7 +115,9 @@ void Register() {
 // The console output, then the summary of ratios.
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
-  explicit SummaryReporter(double peak) : peak_(peak) {}
+  // Colours only on a terminal, so that saved output is plain text.
+  explicit SummaryReporter(double peak)
+      : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular), peak_(peak) {}
 
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);

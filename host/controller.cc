@@ -146,6 +146,12 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   }
   std::vector<EpisodeResult> result(n);
   std::vector<char> active(n, 1);
+  // The exact early end (controller.h): samples a robot has stood still, the sample of the next
+  // check, the state kept for it and the samples left to compare with it.
+  const bool early_end = extras.early_end && !params.noise && !observer && !extras.tracks;
+  constexpr int kMaxPeriod = 64;
+  std::vector<int> still(n, 0), check_at(n, 2), compare_left(n, 0);
+  std::vector<std::vector<CellWord>> kept(n);
   std::size_t running = n;
   const InputCells& in = Inputs();
   CellLanes plan;
@@ -213,6 +219,29 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       if (!done && r.samples >= params.max_samples) {
         r.end = EpisodeEnd::kSampleLimit;
         done = true;
+      }
+      if (!done && early_end) {
+        const bool stands = MotorSpeed(left[l]) == 0 && MotorSpeed(right[l]) == 0;
+        still[l] = stands ? still[l] + 1 : 0;
+        if (!stands) {
+          if (!kept[l].empty()) {  // moved before a cycle showed: look again later
+            kept[l].clear();
+            check_at[l] = 2 * r.samples;
+          }
+        } else if (!kept[l].empty()) {
+          if (engine.Dump(static_cast<int>(l)) == kept[l]) {
+            r.samples = params.max_samples;
+            r.end = EpisodeEnd::kSampleLimit;
+            done = true;
+            if (extras.early_ends) ++*extras.early_ends;
+          } else if (--compare_left[l] == 0) {  // no short cycle yet: look again later
+            kept[l].clear();
+            check_at[l] = 2 * r.samples;
+          }
+        } else if (still[l] >= 2 && r.samples >= check_at[l]) {
+          kept[l] = engine.Dump(static_cast<int>(l));
+          compare_left[l] = kMaxPeriod;
+        }
       }
       if (done) {
         active[l] = 0;

@@ -113,12 +113,24 @@ struct EpisodeExtras {
   EpisodeObserver* observer = nullptr;  // watches lane 0
   const LaneInject* clamp = nullptr;    // clamp bits per lane (spec 7), set after growth
   std::vector<std::vector<TrackPoint>>* tracks = nullptr;  // per lane, one point per sample
+  // The exact early end (RunEpisodes): off, every episode runs sample by sample to its end.
+  bool early_end = true;
+  int* early_ends = nullptr;  // when not null, counts the episodes that ended early
 };
 
 // Loads genomes[lane] (with the I/O neurons forced) into the engine's lanes, grows them to
 // completion and runs one episode per lane from starts[lane] in its world (starts[lane].world,
-// or world). Lanes whose episode has
-// ended get no more input and are ignored. observer, when not null, watches lane 0.
+// or world). Lanes whose episode has ended get no more input and are ignored. observer, when
+// not null, watches lane 0.
+//
+// The exact early end: without noise, a lane is a deterministic system of its machine state
+// and its robot's pose. When a lane's robot stands still (both wheels 0, so its pose, sensor
+// readings and inject bits stay the same) and its whole machine state after a sample equals
+// the state k <= 8 samples earlier, with the wheels 0 in between, the lane repeats those k
+// samples for ever: its robot never moves, crashes or gains fitness again, so its result is
+// known (the sample limit, the fitness it has) and the lane ends there. The check compares
+// whole states (Dump), not hashes, at backed-off samples of a still robot; it is off with
+// noise, an observer or tracks (whose records must run to the end), or extras.early_end off.
 std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
                                        const robot::World& world,
                                        const std::vector<LaneStart>& starts,

@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 
+#include "format/random_genome.h"
 #include "host/evolution.h"
 #include "host/sweep.h"
 #include "robot/random_world.h"
@@ -209,6 +210,55 @@ TEST(Episode, HandBuiltGenomeTurnsClockwiseOnEveryEngine) {
     EXPECT_EQ(results[i].samples, results[0].samples);
     EXPECT_EQ(traces[i].speeds, traces[0].speeds);
     EXPECT_EQ(traces[i].acc, traces[0].acc);
+  }
+}
+
+// The exact early end (controller.h) gives every lane the result it gets when run to the end:
+// random genomes, some of whose robots stand still for good, some for a while, on the packed
+// engine (150 lanes) and the reference engine (50 of them, shorter episodes).
+TEST(Episode, ExactEarlyEndGivesTheResultsOfTheFullRun) {
+  const robot::World w = robot::ReadWorldFile(kWorldFile);
+  MachineParams m;
+  m.size = k5;
+  for (const char* name : {"packed", "reference"}) {
+    const bool packed = std::string(name) == "packed";
+    EpisodeParams p;
+    p.max_samples = packed ? 2000 : 500;
+    const int first = packed ? 0 : 100, lanes = packed ? 150 : 50;
+    std::vector<Genome> genomes;
+    std::vector<LaneStart> starts;
+    for (int l = first; l < first + lanes; ++l) {
+      genomes.push_back(RandomGenome(k5, 7000 + static_cast<std::uint64_t>(l), 0.02 + 0.002 * l));
+      starts.push_back({w.start(), 0});
+    }
+    EngineOptions o;
+    o.lanes = lanes;
+    auto e = MakeEngine(name, m, o);
+    EpisodeExtras full;
+    full.early_end = false;
+    const std::vector<EpisodeResult> want = RunEpisodes(*e, genomes, w, starts, p, full);
+    int early = 0;
+    EpisodeExtras fast;
+    fast.early_ends = &early;
+    const std::vector<EpisodeResult> got = RunEpisodes(*e, genomes, w, starts, p, fast);
+    int limit = 0;
+    for (int l = 0; l < lanes; ++l) {
+      const EpisodeResult& a = want[static_cast<std::size_t>(l)];
+      const EpisodeResult& b = got[static_cast<std::size_t>(l)];
+      EXPECT_EQ(b.fitness, a.fitness) << name << " lane " << l;
+      EXPECT_EQ(b.end, a.end) << name << " lane " << l;
+      EXPECT_EQ(b.samples, a.samples) << name << " lane " << l;
+      limit += a.end == EpisodeEnd::kSampleLimit;
+    }
+    EXPECT_GE(early, 5) << name;  // the early end was taken
+    EXPECT_LE(early, limit) << name;
+    // Noise on: no early end.
+    early = 0;
+    EpisodeParams noisy = p;
+    noisy.noise = true;
+    noisy.max_samples = 100;
+    RunEpisodes(*e, genomes, w, starts, noisy, fast);
+    EXPECT_EQ(early, 0) << name;
   }
 }
 

@@ -130,8 +130,10 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
   const int lane_counts[] = {1, 63, 64, 65, 500, 512};
+  // The cells layout on every kernel; the planes layout (kept for comparison) on the best.
   for (const std::string layout : {"cells", "planes"}) {
     for (const std::string& isa : PackedIsas()) {
+      if (layout == "planes" && isa != PackedIsas().front()) continue;
       int combo = 0;
       for (int lanes : lane_counts) {
         const Dendrite d = combo % 2 ? Dendrite::kOr : Dendrite::kXor;
@@ -211,8 +213,8 @@ TEST(PackedEngine, AgreesWithVerilatorAtEverySizeBuilt) {
   }
 }
 
-TEST(PackedEngine, EveryKernelGivesTheSameBits) {
-  // One batch, run on each kernel; the dumps of all lanes must be equal.
+TEST(PackedEngine, EveryKernelAndLayoutGivesTheSameBits) {
+  // One batch, run on each kernel in each layout; the dumps of all lanes must be equal.
   MachineParams p;
   p.size = {6, 5, 4};
   std::vector<Genome> genomes;
@@ -220,23 +222,26 @@ TEST(PackedEngine, EveryKernelGivesTheSameBits) {
     genomes.push_back(RandomGenome(p.size, 500 + static_cast<std::uint64_t>(l), 0.1));
   std::vector<std::vector<CellWord>> first;
   for (const std::string& isa : PackedIsas()) {
-    EngineOptions o;
-    o.lanes = 200;
-    o.isa = isa;
-    auto e = MakeEngine("packed", p, o);
-    e->LoadLanes(genomes);
-    while (e->Grow()) {
-    }
-    LaneInject inject(200);
-    for (int l = 0; l < 200; ++l) inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
-    e->SignalLanes(inject, 5);
-    e->SignalSteps(20);
-    std::vector<std::vector<CellWord>> dumps;
-    for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
-    if (first.empty()) {
-      first = dumps;
-    } else {
-      EXPECT_EQ(dumps, first) << isa;
+    for (const std::string layout : {"cells", "planes"}) {
+      EngineOptions o;
+      o.lanes = 200;
+      o.isa = isa;
+      o.layout = layout;
+      auto e = MakeEngine("packed", p, o);
+      e->LoadLanes(genomes);
+      while (e->Grow()) {
+      }
+      LaneInject inject(200);
+      for (int l = 0; l < 200; ++l) inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
+      e->SignalLanes(inject, 5);
+      e->SignalSteps(20);
+      std::vector<std::vector<CellWord>> dumps;
+      for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
+      if (first.empty()) {
+        first = dumps;
+      } else {
+        EXPECT_EQ(dumps, first) << isa << " " << layout;
+      }
     }
   }
 }

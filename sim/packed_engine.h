@@ -1,7 +1,8 @@
 // packed_engine.h: the bit-packed engine. Many machines (lanes) with the same size and rule
-// parameters step together, one bit lane per machine in every bit plane (packed_layout.h), with
-// kernels for AVX-512, AVX2 or the compiler's baseline chosen at run time and lane blocks spread
-// over worker threads. Results do not depend on the kernel, the block size or the threads.
+// parameters step together, one bit lane per machine in every bit plane (packed_layout.h: the
+// cells layout by default, the planes layout on request), with kernels for AVX-512, AVX2 or the
+// compiler's baseline chosen at run time and lane blocks spread over worker threads. Results do
+// not depend on the layout, the kernel, the block size or the threads.
 #ifndef CODI_SIM_PACKED_ENGINE_H_
 #define CODI_SIM_PACKED_ENGINE_H_
 

@@ -1,11 +1,13 @@
 // packed_layout.h: the storage the packed engine's kernels work on, independent of the
 // instruction set they are compiled for.
 //
-// A batch of lanes is cut into blocks of 64*K lanes (K = 1, 2, 4 or 8 words). In a block, every
-// field of the cell state is a bit plane: one K-word vector per cell, bit j of the vector being
-// lane j of the block. Cells are stored on a grid padded by one BLANK cell on every side, so the
+// Two layouts. In both, every field of the cell state is a bit plane: bit j of a cell's word is
+// lane j of a block. The planes layout cuts a batch into blocks of 64*K lanes (K = 1, 2, 4 or 8
+// words), one K-word vector per cell, on a grid padded by one BLANK cell on every side, so the
 // neighbour of a cell in direction d is always at the fixed index offset Geometry::offset[d] and
-// the padding cells, which are never written, stand for the outside of the grid (spec 1).
+// the padding cells, which are never written, stand for the outside of the grid (spec 1). The
+// cells layout (CellGeometry, below) cuts it into blocks of 64 lanes, one word per cell, and
+// the kernels step eight neighbouring cells per vector.
 #ifndef CODI_SIM_PACKED_LAYOUT_H_
 #define CODI_SIM_PACKED_LAYOUT_H_
 

@@ -413,6 +413,7 @@ inline V8 LoadU(const std::uint64_t* p) {
   return reinterpret_cast<V8>(*reinterpret_cast<const U8*>(p));
 }
 inline V8& At(std::uint64_t* p) { return *reinterpret_cast<V8*>(p); }
+inline V8 LoadA(const std::uint64_t* p) { return *reinterpret_cast<const V8*>(p); }
 
 // The cells layout's geometry as the kernels see it. The planes of a block lie `stride` words
 // apart from plane 0 (packed_engine.cc allocates them so), so that one pointer reaches every
@@ -511,12 +512,20 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
                  const std::uint64_t* sig, std::uint64_t* out) {
   V8 tb[3];
   ThresholdBits(cfg.threshold, tb);
+  // The +-x neighbours come from the vector before, the cell's own and the one after (aligned
+  // loads, each used three times) by a lane shift; the others are unaligned loads.
+  V8 before = LoadA(sig + g.halo() + 8 * v0 - 8), own = LoadA(sig + g.halo() + 8 * v0);
   for (int v = v0; v < v1; ++v) {
     const int p = g.halo() + 8 * v;
     const std::uint64_t* sp = sig + p;
+    const V8 after = LoadA(sp + 8);
     V8 s[6];
-#pragma GCC unroll 6
-    for (int d = 0; d < 6; ++d) s[d] = LoadU(sp + g.offset(d));
+    s[0] = __builtin_shuffle(own, after, V8{1, 2, 3, 4, 5, 6, 7, 8});
+    s[1] = __builtin_shuffle(before, own, V8{7, 8, 9, 10, 11, 12, 13, 14});
+#pragma GCC unroll 4
+    for (int d = 2; d < 6; ++d) s[d] = LoadU(sp + g.offset(d));
+    before = own;
+    own = after;
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) { return At(r + 8 * k); };
     V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};

@@ -512,20 +512,29 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
                  const std::uint64_t* sig, std::uint64_t* out) {
   V8 tb[3];
   ThresholdBits(cfg.threshold, tb);
-  // The +-x neighbours come from the vector before, the cell's own and the one after (aligned
-  // loads, each used three times) by a lane shift; the others are unaligned loads.
+  // With AVX-512 the +-x neighbours come from the vector before, the cell's own and the one
+  // after (aligned loads, each used three times) by a lane shift (valignq); the others, and
+  // all six with narrower registers (where a shift across them costs more than the unaligned
+  // load), are unaligned loads.
+#if defined(__AVX512F__)
   V8 before = LoadA(sig + g.halo() + 8 * v0 - 8), own = LoadA(sig + g.halo() + 8 * v0);
+#endif
   for (int v = v0; v < v1; ++v) {
     const int p = g.halo() + 8 * v;
     const std::uint64_t* sp = sig + p;
-    const V8 after = LoadA(sp + 8);
     V8 s[6];
+#if defined(__AVX512F__)
+    const V8 after = LoadA(sp + 8);
     s[0] = __builtin_shuffle(own, after, V8{1, 2, 3, 4, 5, 6, 7, 8});
     s[1] = __builtin_shuffle(before, own, V8{7, 8, 9, 10, 11, 12, 13, 14});
-#pragma GCC unroll 4
-    for (int d = 2; d < 6; ++d) s[d] = LoadU(sp + g.offset(d));
     before = own;
     own = after;
+#else
+    s[0] = LoadU(sp + 1);
+    s[1] = LoadU(sp - 1);
+#endif
+#pragma GCC unroll 4
+    for (int d = 2; d < 6; ++d) s[d] = LoadU(sp + g.offset(d));
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) { return At(r + 8 * k); };
     V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};

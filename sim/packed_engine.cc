@@ -413,7 +413,7 @@ class PackedEngine : public Engine {
     return parts;
   }
   bool Split(const std::vector<Part>& parts) const { return parts.size() > blocks_.size(); }
-  // A part's share of work is rows[row0, row1) of one block.
+  // Words of one block's planes x steps: the work of a job of `steps` steps on one block.
   long Work(int steps) const {
     return static_cast<long>(steps) * (cells_ ? cgeo_.stride : geo_.padded) * words_;
   }

@@ -525,8 +525,8 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
     V8 s[6];
 #if defined(__AVX512F__)
     const V8 after = LoadA(sp + 8);
-    s[0] = __builtin_shuffle(own, after, V8{1, 2, 3, 4, 5, 6, 7, 8});
-    s[1] = __builtin_shuffle(before, own, V8{7, 8, 9, 10, 11, 12, 13, 14});
+    s[0] = __builtin_shufflevector(own, after, 1, 2, 3, 4, 5, 6, 7, 8);
+    s[1] = __builtin_shufflevector(before, own, 7, 8, 9, 10, 11, 12, 13, 14);
     before = own;
     own = after;
 #else

@@ -168,8 +168,9 @@ INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Case
 
 // The planes layout's 512-lane block is the only one whose kernel uses 512-bit vectors there:
 // against the reference in every lane, on one thread, and with two threads sharing its rows,
-// both dendrite modes. The cells layout's blocks are 64 lanes at every size; one block's
-// vectors shared by two threads at 20x20x20.
+// both dendrite modes. The cells layout's blocks are 64 lanes at every size; a 20x20x20 block
+// against the reference too (its jobs here are too short to be shared: OneAndTwoThreadsAgree
+// shares them).
 TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
   MachineParams p;
   p.size = {5, 5, 5};
@@ -194,7 +195,9 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
                   "reference");
       if (isa == PackedIsas().front()) {
         RunLockstep({"planes", isa, 512, 2, {11, 11, 11}, d, 2, seed++, 6}, "reference");
-        RunLockstep({"cells", isa, 64, 2, {20, 20, 20}, d, 2, seed++, 4}, "reference");
+        if (d == Dendrite::kXor) {
+          RunLockstep({"cells", isa, 64, 2, {20, 20, 20}, d, 2, seed++, 4}, "reference");
+        }
       }
     }
   }

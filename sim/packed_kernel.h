@@ -415,63 +415,49 @@ inline V8 LoadU(const std::uint64_t* p) {
 inline V8& At(std::uint64_t* p) { return *reinterpret_cast<V8*>(p); }
 inline V8 LoadA(const std::uint64_t* p) { return *reinterpret_cast<const V8*>(p); }
 
-// The cells layout's geometry as the kernels see it. The planes of a block lie `stride` words
-// apart from plane 0 (packed_engine.cc allocates them so), so that one pointer reaches every
-// plane of a vector of cells; the signal planes, whose pointers the steps swap, are passed to
-// the signaling kernels. (A variant with the geometry compiled in for 5x5x5 and 24x24x24, all
-// displacements constant, measured the same speed: bench/README.md.)
-struct RuntimeCells {
-  const CellGeometry& g;
-  int vectors() const { return g.vectors; }
-  int halo() const { return g.halo; }
-  int stride() const { return g.stride; }
-  int span() const { return g.span(); }
-  int slice() const { return g.x * g.y; }
-  int offset(int d) const { return g.offset[d]; }
-  const std::uint64_t* inside() const { return g.inside.data(); }
-};
+// The planes of a block lie `stride` words apart from plane 0 (packed_engine.cc allocates them
+// so), so that one pointer reaches every plane of a vector of cells; the signal planes, whose
+// pointers the steps swap, are passed to the signaling kernels. (A variant with the geometry
+// compiled in for 5x5x5 and 24x24x24, all displacements constant, measured the same speed:
+// bench/README.md.)
 
 // Growth on the cells layout: GrowthSentVector writes the growth signals each cell sends toward
 // each direction (planes kSentAxon + e, kSentDendrite + e), zero toward the outside of the
 // grid; GrowVectorInPlace reads them at the neighbours and updates the type and gate planes in
 // place. A cell on the grid's edge finds zero for the neighbour it lacks: the cell it reads
 // there (at the other end of a row or slice, or the halo) sends nothing its way.
-template <class G>
-inline void GrowthSentVector(Block& b, const G& g, int v) {
+inline void GrowthSentVector(Block& b, const CellGeometry& g, int v) {
   const int c = 8 * v;
-  std::uint64_t* q = b.plane[0] + g.halo() + c;
-  auto pl = [&](int k) -> V8& { return At(q + k * g.stride()); };
+  std::uint64_t* q = b.plane[0] + g.halo + c;
+  auto pl = [&](int k) -> V8& { return At(q + k * g.stride); };
   const V8 T0 = pl(kT0), T1 = pl(kT1), G1 = pl(kG1), G2 = pl(kG2);
 #pragma GCC unroll 6
   for (int e = 0; e < 6; ++e) {
     V8 a, dd;
     GrowthSent(e, T0, T1, G1, G2, pl(kM0 + e), &a, &dd);
-    const V8 in = LoadU(g.inside() + e * g.span() + c);
+    const V8 in = LoadU(g.inside.data() + e * g.span() + c);
     pl(kSentAxon + e) = a & in;
     pl(kSentDendrite + e) = dd & in;
   }
 }
 
 // ORs the lanes that grew into *grew.
-template <class G>
-inline void GrowVectorInPlace(Block& b, const G& g, int v, V8* grew) {
-  std::uint64_t* q = b.plane[0] + g.halo() + 8 * v;
-  auto pl = [&](int k) -> V8& { return At(q + k * g.stride()); };
+inline void GrowVectorInPlace(Block& b, const CellGeometry& g, int v, V8* grew) {
+  std::uint64_t* q = b.plane[0] + g.halo + 8 * v;
+  auto pl = [&](int k) -> V8& { return At(q + k * g.stride); };
   auto received = [&](int d, V8* a, V8* dd) {
-    *a = LoadU(q + (kSentAxon + (d ^ 1)) * g.stride() + g.offset(d));
-    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * g.stride() + g.offset(d));
+    *a = LoadU(q + (kSentAxon + (d ^ 1)) * g.stride + g.offset[d]);
+    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * g.stride + g.offset[d]);
   };
   *grew |= GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0), &pl(kT1),
                       &pl(kG0), &pl(kG1), &pl(kG2));
 }
 
-template <class G>
-void GrowthSentRange(Block& b, const G& g, int v0, int v1) {
+void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
   for (int v = v0; v < v1; ++v) GrowthSentVector(b, g, v);
 }
 
-template <class G>
-void GrowRange(Block& b, const G& g, int v0, int v1, bool* changed) {
+void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, bool* changed) {
   V8 grew = V8{} ^ V8 {};
   for (int v = v0; v < v1; ++v) GrowVectorInPlace(b, g, v, &grew);
   *changed = Any<8>(grew);
@@ -480,35 +466,33 @@ void GrowRange(Block& b, const G& g, int v0, int v1, bool* changed) {
 // A growth step of the whole block in one pass: the signals of vector v + lag are sent just
 // before vector v receives, lag being more than the farthest neighbour (a slice), so that only
 // a few slices of the sent planes are in use at a time.
-template <class G>
-void GrowBlock(Block& b, const G& g, bool* changed) {
-  const int lag = std::min(g.vectors(), (g.slice() + 7) / 8 + 1);
+void CellGrowBlock(Block& b, const CellGeometry& g, bool* changed) {
+  const int lag = std::min(g.vectors, (g.x * g.y + 7) / 8 + 1);
   for (int v = 0; v < lag; ++v) GrowthSentVector(b, g, v);
   V8 grew = V8{} ^ V8 {};
-  for (int v = 0; v < g.vectors(); ++v) {
-    if (v + lag < g.vectors()) GrowthSentVector(b, g, v + lag);
+  for (int v = 0; v < g.vectors; ++v) {
+    if (v + lag < g.vectors) GrowthSentVector(b, g, v + lag);
     GrowVectorInPlace(b, g, v, &grew);
   }
   *changed = Any<8>(grew);
 }
 
-template <class G>
-void BuildRange(Block& b, const G& g, int v0, int v1) {
+void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
   for (int v = v0; v < v1; ++v) {
     const int c = 8 * v;
-    std::uint64_t* q = b.plane[0] + g.halo() + c;
-    auto pl = [&](int k) { return At(q + k * g.stride()); };
+    std::uint64_t* q = b.plane[0] + g.halo + c;
+    auto pl = [&](int k) { return At(q + k * g.stride); };
     const V8 m[6] = {pl(kM0), pl(kM1), pl(kM2), pl(kM3), pl(kM4), pl(kM5)};
-    auto nb = [&](int d, int k) { return LoadU(q + k * g.stride() + g.offset(d)); };
-    auto inside = [&](int d) { return LoadU(g.inside() + d * g.span() + c); };
+    auto nb = [&](int d, int k) { return LoadU(q + k * g.stride + g.offset[d]); };
+    auto inside = [&](int d) { return LoadU(g.inside.data() + d * g.span() + c); };
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto put = [&](int k, V8 x) { At(r + 8 * k) = x; };
     BuildVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), m, nb, inside, put);
   }
 }
 
-template <bool kOr, class G>
-void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
+template <bool kOr>
+void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v0, int v1,
                  const std::uint64_t* sig, std::uint64_t* out) {
   V8 tb[3];
   ThresholdBits(cfg.threshold, tb);
@@ -517,10 +501,10 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
   // all six with narrower registers (where a shift across them costs more than the unaligned
   // load), are unaligned loads.
 #if defined(__AVX512F__)
-  V8 before = LoadA(sig + g.halo() + 8 * v0 - 8), own = LoadA(sig + g.halo() + 8 * v0);
+  V8 before = LoadA(sig + g.halo + 8 * v0 - 8), own = LoadA(sig + g.halo + 8 * v0);
 #endif
   for (int v = v0; v < v1; ++v) {
-    const int p = g.halo() + 8 * v;
+    const int p = g.halo + 8 * v;
     const std::uint64_t* sp = sig + p;
     V8 s[6];
 #if defined(__AVX512F__)
@@ -534,7 +518,7 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
     s[1] = LoadU(sp - 1);
 #endif
 #pragma GCC unroll 4
-    for (int d = 2; d < 6; ++d) s[d] = LoadU(sp + g.offset(d));
+    for (int d = 2; d < 6; ++d) s[d] = LoadU(sp + g.offset[d]);
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) { return At(r + 8 * k); };
     V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};
@@ -543,11 +527,11 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
   }
   using W = VecOf<1>::type;
   auto mine = [&](int p) {
-    const int v = (p - g.halo()) / 8;
+    const int v = (p - g.halo) / 8;
     return v >= v0 && v < v1;
   };
   auto word = [&](int k, int p) -> W& {
-    const int c = p - g.halo();
+    const int c = p - g.halo;
     return *reinterpret_cast<W*>(b.record + ((c >> 3) * kRecord + k) * 8 + (c & 7));
   };
   FixInjectClamp<W>(
@@ -555,42 +539,22 @@ void SignalRange(Block& b, const G& g, const SignalConfig& cfg, int v0, int v1,
       [&](int p, int k) -> W& { return word(kAcc + k, p); });
 }
 
-template <class G>
-void SignalSteps(Block& b, const G& g, const SignalConfig& c, int steps) {
-  for (int step = 0; step < steps; ++step) {
-    if (c.dendrite_or) {
-      SignalRange<true>(b, g, c, 0, g.vectors(), b.plane[kSig], b.plane[kSigNext]);
-    } else {
-      SignalRange<false>(b, g, c, 0, g.vectors(), b.plane[kSig], b.plane[kSigNext]);
-    }
-    std::swap(b.plane[kSig], b.plane[kSigNext]);
-  }
-}
-
-void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
-  GrowthSentRange(b, RuntimeCells{g}, v0, v1);
-}
-void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, bool* changed) {
-  GrowRange(b, RuntimeCells{g}, v0, v1, changed);
-}
-void CellGrowBlock(Block& b, const CellGeometry& g, bool* changed) {
-  GrowBlock(b, RuntimeCells{g}, changed);
-}
-void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
-  BuildRange(b, RuntimeCells{g}, v0, v1);
-}
 void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
                      const std::uint64_t* sig, std::uint64_t* out) {
   if (c.dendrite_or) {
-    SignalRange<true>(b, RuntimeCells{g}, c, v0, v1, sig, out);
+    CellSignalT<true>(b, g, c, v0, v1, sig, out);
   } else {
-    SignalRange<false>(b, RuntimeCells{g}, c, v0, v1, sig, out);
+    CellSignalT<false>(b, g, c, v0, v1, sig, out);
   }
 }
+
 // steps signaling steps of the whole block, which stays in the first-level cache at the
 // controller's size.
 void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
-  SignalSteps(b, RuntimeCells{g}, c, steps);
+  for (int step = 0; step < steps; ++step) {
+    CellSignalRange(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
+    std::swap(b.plane[kSig], b.plane[kSigNext]);
+  }
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ verilate(codi_sc_model SYSTEMC
   PREFIX Vcodi_sc_5x5x5
   TOP_MODULE codi_machine
   DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sc_model
-  SOURCES ${CODI_RTL_DIR}/codi_machine.v
+  SOURCES ${CODI_RTL_DIR}/codi_machine.v ${CODI_RTL_DIR}/codi_tile.v
   VERILATOR_ARGS -F ${CODI_RTL_DIR}/codi.vc -GX=5 -GY=5 -GZ=5
                  -O3 --x-assign fast --x-initial fast --noassert
                  +define+CODI_RTL_SHA1=${CODI_RTL_SHA1}

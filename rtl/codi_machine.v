@@ -1,19 +1,12 @@
 // codi_machine.v: the CoDi-1Bit machine: an X*Y*Z cell array updated one whole CA step per
 // clock, with the host interface a board's host drives.
 //
-// State layout. Each field of the cell state is a bit plane over the whole array: bit i of a
-// plane is cell i (i = x + X*(y + Y*z), spec section 1), stored as NW 64-bit words. The rule
-// is written once, as bitwise logic over the 64 cells of a word, so it synthesizes to one copy
-// of the cell logic per cell, and a simulator steps 64 cells with a few word operations. The
-// neighbour of every cell in direction d is the cell at a fixed index offset (+-1, +-X, +-X*Y),
-// so the planes a cell's neighbours send are read as the sending plane shifted by that offset;
-// masks cut the +-x and +-y links that would wrap to the next row or slice, and words of zeros
-// beyond both ends of the array stand for the BLANK cells outside the grid.
-//
-// Directions d: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z. tx<c><d> is what each cell sends toward d
-// on channel c; the cell receives from direction d its neighbour's tx toward d ^ 1. Channel a
-// carries axon growth signals in OP_GROW and the neural signal in OP_SIGNAL; channel d carries
-// dendrite growth signals in OP_GROW.
+// Structure. The cells are stored 64 to a word in index order (i = x + X*(y + Y*z), spec
+// section 1), and the words are split into tiles (codi_tile.v) of TileWords words each: a
+// tile holds its cells' registers and the whole cell rule, and reads what the cells beyond
+// its ends send through its halo inputs, wired here from the other tiles (zeros beyond the
+// array's ends). This module holds the command and config registers and the readout's last
+// two stages.
 //
 // Host interface. One command per clock on op_i/addr_i/data_i (codes in codi_defs.vh); a
 // command is registered at a rising edge and executed at the next, so its effect is visible
@@ -41,8 +34,7 @@
 // cell's state from its gene and clears its inject and clamp bits, so the host's sequence after
 // power-up is reset, genes, OP_LOAD; until then the cells hold whatever they powered up with.
 // Resetting 20 flip-flops per cell would add a reset net to every one of them and buy nothing
-// that OP_LOAD does not already do.
-`resetall
+// that OP_LOAD does not already do.`resetall
 `timescale 1ns / 1ps
 `default_nettype none
 
@@ -55,6 +47,13 @@ module codi_machine #(
   parameter integer Threshold = 2,
   // Reset value of the dendrite combine mode: 0 XOR (CoDi-1Bit), 1 OR.
   parameter integer DendriteOr = 0,
+  // Words (of 64 cells) per tile; 0: the whole array is one tile. The behaviour is the same
+  // for every value. One tile is what a simulator runs fastest (its word loops cover the
+  // array). Tiles of one word make a hierarchical design of identical modules (one per
+  // position of the word in the grid's rows and slices): synthesis then builds each once, and
+  // a gate-level netlist stays small enough for a simulator to compile quickly. The halo
+  // wiring grows with the tiles times X*Y/64, so large arrays are best left in one tile.
+  parameter integer TileWords = 0,
   // Width of a cell address (derived; do not override).
   parameter integer AddrW = (X * Y * Z > 1) ? $clog2(X * Y * Z) : 1
 ) (
@@ -69,54 +68,11 @@ module codi_machine #(
 );
 `include "codi_defs.vh"
 
-  localparam integer N = X * Y * Z;       // cells
-  localparam integer NW = (N + 63) / 64;  // words per plane
-  localparam integer XY = X * Y;          // cells per z slice
-  localparam integer PAD = XY / 64 + 2;   // zero words on each side of a sent plane
-  localparam integer NWP = NW + 2 * PAD;  // words per sent plane
-  localparam integer AW = $clog2(NWP);    // width of a word index into a sent plane
-  // Words allocated per state plane (NSA) and per sent plane (NTA). A synthesis tool (which
-  // defines SYNTHESIS, as Yosys does) gets just the words used. A simulator gets
-  // (1 << AW) + 8 words per array: an AW-bit word index then always lies inside the array,
-  // which spares the model a range check on every access, and the 8 spare words keep the same
-  // word of different planes out of the same cache sets. Nothing reads the spare words.
-`ifdef SYNTHESIS
-  localparam integer NSA = NW, NTA = NWP;
-`else
-  localparam integer NSA = (1 << AW) + 8, NTA = NSA;
-`endif
-  // The index of word i (plus offset o) of an array, in the word loops below. A simulator
-  // gets an (AW+1)-bit index, which cannot leave the padded arrays (no range check); a
-  // synthesis tool gets the loop variable itself, which it unrolls to a constant index. (An
-  // index held in a loop variable of its own, assigned inside the loop, reaches Yosys as a
-  // variable address: every array access became a decoder over all the words, and the
-  // synthesis time grew with the square of the words: over 10 minutes at 6x6x6, 52 s without.)
-`ifdef SYNTHESIS
-`define CODI_W(i) (i)
-`define CODI_WO(i, o) ((i) + (o))
-`else
-`define CODI_W(i) {1'b0, i[AW-1:0]}
-`define CODI_WO(i, o) {1'b0, i[AW-1:0] + o}
-`endif
-  // Offset k = 64*q + r (0 <= r < 64) of each neighbour, as word and bit parts.
-  localparam integer QX = 0, RX = 1;
-  localparam integer QMX = -1, RMX = 63;
-  localparam integer QY = X / 64, RY = X % 64;
-  localparam integer QMY = -((X + 63) / 64), RMY = (64 - X % 64) % 64;
-  localparam integer QZ = XY / 64, RZ = XY % 64;
-  localparam integer QMZ = -((XY + 63) / 64), RMZ = (64 - XY % 64) % 64;
-  // Word of a sent plane holding the first and second part of what word w receives from each
-  // direction, as offsets from w (a sent plane starts PAD words before the state planes); and
-  // the first state word and the first zero word after the state words, in a sent plane.
-  localparam integer OXI = PAD + QX, OMXI = PAD + QMX, OYI = PAD + QY, OMYI = PAD + QMY;
-  localparam integer OZI = PAD + QZ, OMZI = PAD + QMZ, OENDI = PAD + NW;
-  localparam integer OX1I = OXI + 1, OMX1I = OMXI + 1, OY1I = OYI + 1, OMY1I = OMYI + 1;
-  localparam integer OZ1I = OZI + 1, OMZ1I = OMZI + 1;
-  localparam [AW-1:0] OX = OXI[AW-1:0], OX1 = OX1I[AW-1:0], OMX = OMXI[AW-1:0];
-  localparam [AW-1:0] OMX1 = OMX1I[AW-1:0], OY = OYI[AW-1:0], OY1 = OY1I[AW-1:0];
-  localparam [AW-1:0] OMY = OMYI[AW-1:0], OMY1 = OMY1I[AW-1:0], OZ = OZI[AW-1:0];
-  localparam [AW-1:0] OZ1 = OZ1I[AW-1:0], OMZ = OMZI[AW-1:0], OMZ1 = OMZ1I[AW-1:0];
-  localparam [AW-1:0] OPAD = PAD[AW-1:0], OEND = OENDI[AW-1:0];
+  localparam integer N = X * Y * Z;                       // cells
+  localparam integer NW = (N + 63) / 64;                  // words per plane
+  localparam integer PAD = X * Y / 64 + 2;                // halo words on each side of a tile
+  localparam integer TW = (TileWords < 1 || TileWords > NW) ? NW : TileWords;  // words per tile
+  localparam integer NT = (NW + TW - 1) / TW;             // tiles
 
 `ifdef VERILATOR
   generate
@@ -129,31 +85,11 @@ module codi_machine #(
     if (DendriteOr < 0 || DendriteOr > 1) begin : g_bad_dendrite
       $error("codi_machine: DendriteOr must be 0 or 1");
     end
+    if (TileWords < 0) begin : g_bad_tile
+      $error("codi_machine: TileWords must be 0 or more");
+    end
   endgenerate
 `endif
-
-  // Cells of word w whose neighbour toward face f (0 +x, 1 -x, 2 +y, 3 -y) is in the grid;
-  // for f = 4, the cells of word w that are in the grid (the last word may be partly used).
-  function [63:0] face_mask(input integer w, input integer f);
-    integer b, i, cx, cy;
-    begin
-      face_mask = 64'd0;
-      for (b = 0; b < 64; b = b + 1) begin
-        i = 64 * w + b;
-        cx = i % X;
-        cy = (i / X) % Y;
-        if (i < N) begin
-          case (f)
-            0: face_mask[b] = (cx != X - 1);
-            1: face_mask[b] = (cx != 0);
-            2: face_mask[b] = (cy != Y - 1);
-            3: face_mask[b] = (cy != 0);
-            default: face_mask[b] = 1'b1;
-          endcase
-        end
-      end
-    end
-  endfunction
 
   ///////////////////////////////
   // Command and config state  //
@@ -164,7 +100,7 @@ module codi_machine #(
   reg [2:0]       threshold_q, threshold_d;
   reg             dendrite_or_q, dendrite_or_d;
   reg             changed_q, changed_d;
-  reg             grew;
+  wire            grew;        // some cell grew (in an OP_GROW)
 
   always @* begin
     op_d = op_i;
@@ -207,506 +143,86 @@ module codi_machine #(
   wire [31:0] op_addr = {{(32 - AddrW) {1'b0}}, addr_q};
   wire [31:0] rd_addr = {{(32 - AddrW) {1'b0}}, rd_addr_i};
 
-  /////////////////////
-  // Cell state      //
-  /////////////////////
-  // type t1:t0 (0 BLANK, 1 NEURON, 2 AXON, 3 DENDRITE), gate g2:g0, sig, acc a3:a0,
-  // gene mask m0..m5, gene seed k1:k0, inject bit inj, clamp bit clamp.
-  reg [63:0] t0_q [0:NSA-1], t1_q [0:NSA-1], g0_q [0:NSA-1], g1_q [0:NSA-1], g2_q [0:NSA-1], sig_q [0:NSA-1], a0_q [0:NSA-1], a1_q [0:NSA-1], a2_q [0:NSA-1], a3_q [0:NSA-1];
-  reg [63:0] m0_q [0:NSA-1], m1_q [0:NSA-1], m2_q [0:NSA-1], m3_q [0:NSA-1], m4_q [0:NSA-1], m5_q [0:NSA-1], k0_q [0:NSA-1], k1_q [0:NSA-1], inj_q [0:NSA-1], clamp_q [0:NSA-1];
-  reg [63:0] t0_d [0:NSA-1], t1_d [0:NSA-1], g0_d [0:NSA-1], g1_d [0:NSA-1], g2_d [0:NSA-1], sig_d [0:NSA-1], a0_d [0:NSA-1], a1_d [0:NSA-1], a2_d [0:NSA-1], a3_d [0:NSA-1];
-  reg [63:0] inj_d [0:NSA-1], clamp_d [0:NSA-1];
-  wire [63:0] mask_px [0:NSA-1];
-  wire [63:0] mask_mx [0:NSA-1];
-  wire [63:0] mask_py [0:NSA-1];
-  wire [63:0] mask_my [0:NSA-1];
-  wire [63:0] mask_in [0:NSA-1];
-
-  // The gene memory: one cell written per OP_GENE. It has no reset: the host writes every
-  // cell's gene before OP_LOAD reads them.
-  wire [AW:0] gene_w = op_addr[AW+6:6];
-  wire [63:0] gene_lane = 64'd1 << op_addr[5:0];
-  always @(posedge clk_i) begin
-    if (op_q == OP_GENE && op_addr < N) begin
-      m0_q[gene_w] <= (m0_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[0]}});
-      m1_q[gene_w] <= (m1_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[1]}});
-      m2_q[gene_w] <= (m2_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[2]}});
-      m3_q[gene_w] <= (m3_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[3]}});
-      m4_q[gene_w] <= (m4_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[4]}});
-      m5_q[gene_w] <= (m5_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[5]}});
-      k0_q[gene_w] <= (k0_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[6]}});
-      k1_q[gene_w] <= (k1_q[gene_w] & ~gene_lane) | (gene_lane & {64{data_q[7]}});
-    end
-  end
-
-
-  ////////////////////////////////////////////
-  // The cell rule's decodes, written once  //
-  ////////////////////////////////////////////
-  // Each works on the 64 cells of a word at once: bit j of the result is cell j's answer.
-  // Type t1:t0: 0 BLANK, 1 NEURON, 2 AXON, 3 DENDRITE.
-  function [63:0] neuron_of(input [63:0] t1, input [63:0] t0);
-    neuron_of = ~t1 & t0;
-  endfunction
-  function [63:0] axon_of(input [63:0] t1, input [63:0] t0);
-    axon_of = t1 & ~t0;
-  endfunction
-  function [63:0] dend_of(input [63:0] t1, input [63:0] t0);
-    dend_of = t1 & t0;
-  endfunction
-  function [63:0] blank_of(input [63:0] t1, input [63:0] t0);
-    blank_of = ~t1 & ~t0;
-  endfunction
-  // The axis of a gate g2:g1:g0 (gate d points toward direction d: x 0/1, y 2/3, z 4/5), and
-  // gate d itself (one-hot).
-  function [63:0] axis_x(input [63:0] g2, input [63:0] g1);
-    axis_x = ~g2 & ~g1;
-  endfunction
-  function [63:0] gate_is(input [63:0] g2, input [63:0] g1, input [63:0] g0, input integer d);
-    gate_is = ((d & 4) != 0 ? g2 : ~g2) & ((d & 2) != 0 ? g1 : ~g1) & ((d & 1) != 0 ? g0 : ~g0);
-  endfunction
-  // What a word's cells receive from one direction: the sent plane's words lo and hi (the
-  // words holding the neighbours of the word's cells) shifted by the offset's bit part r.
-  function [63:0] receive(input [63:0] lo, input [63:0] hi, input integer r);
-    receive = (lo >> r) | (hi << (64 - r));
-  endfunction
-  // Bit-sliced adder parts: sum and carry of three planes.
-  function [63:0] xor3(input [63:0] p, input [63:0] q, input [63:0] r);
-    xor3 = p ^ q ^ r;
-  endfunction
-  function [63:0] maj3(input [63:0] p, input [63:0] q, input [63:0] r);
-    maj3 = (p & q) | (r & (p ^ q));
-  endfunction
-  // Bit-sliced population count of six planes of which at most four are set, as
-  // {ones, twos, fours}: two full adders, a half adder joining their sums and a full adder
-  // joining their carries.
-  function [191:0] count6(input [63:0] p0, input [63:0] p1, input [63:0] p2,
-                          input [63:0] p3, input [63:0] p4, input [63:0] p5);
-    reg [63:0] sa, ca, sb, cb, h;
-    begin
-      sa = xor3(p0, p1, p2);
-      ca = maj3(p0, p1, p2);
-      sb = xor3(p3, p4, p5);
-      cb = maj3(p3, p4, p5);
-      h = sa & sb;
-      count6 = {sa ^ sb, xor3(ca, cb, h), maj3(ca, cb, h)};
-    end
-  endfunction
-
-  // The readout's first stage (below) takes bit rd_bit of every word, one flat vector per
-  // field (bit w: word w), padded with zeros to whole groups of 64 words.
+  /////////////
+  // Tiles   //
+  /////////////
+  // edges[t]: what the cells at tile t's ends send (codi_tile.v's edge_o), from which the
+  // halos of the tiles beside it are wired. rd1_*: the readout's first stage, bit w for word w,
+  // zero past the last word up to whole groups of 64 words.
   localparam integer NG = (NW + 63) / 64;  // groups of 64 words, 1..64
-  wire [5:0] rd_bit = rd_addr[5:0];
-  reg [64*NG-1:0] rd1_t0_q, rd1_t1_q, rd1_g0_q, rd1_g1_q, rd1_g2_q;
-  reg [64*NG-1:0] rd1_sig_q, rd1_a0_q, rd1_a1_q, rd1_a2_q, rd1_a3_q;
-
-  // One register block per word, generated in blocks of 64 words to keep each loop short.
-  genvar gb, gi;
+  wire [64*12*2*PAD-1:0] edges [0:NT-1];
+  wire [NT-1:0] tile_grew;
+  wire [64*NG-1:0] rd1_t0, rd1_t1, rd1_g0, rd1_g1, rd1_g2, rd1_sig, rd1_a0, rd1_a1, rd1_a2, rd1_a3;
+  wire gene_we = op_q == OP_GENE && op_addr < N;
+  assign grew = |tile_grew;
+  genvar gb, gi, gp, gh;
   generate
-    for (gb = 0; gb < (NW + 63) / 64; gb = gb + 1) begin : g_block
-      for (gi = 0; gi < 64; gi = gi + 1) begin : g_word
-        if (gb * 64 + gi < NW) begin : g_used
-          localparam integer W = gb * 64 + gi;
-          // constants, computed once when the design is elaborated
-          localparam [63:0] MaskPx = face_mask(W, 0), MaskMx = face_mask(W, 1);
-          localparam [63:0] MaskPy = face_mask(W, 2), MaskMy = face_mask(W, 3);
-          localparam [63:0] MaskIn = face_mask(W, 4);
-          assign mask_px[W] = MaskPx;
-          assign mask_mx[W] = MaskMx;
-          assign mask_py[W] = MaskPy;
-          assign mask_my[W] = MaskMy;
-          assign mask_in[W] = MaskIn;
-          // the cell registers (no reset: see the reset policy above) and the readout's
-          // first stage
-          always @(posedge clk_i) begin
-            t0_q[W] <= t0_d[W];
-            t1_q[W] <= t1_d[W];
-            g0_q[W] <= g0_d[W];
-            g1_q[W] <= g1_d[W];
-            g2_q[W] <= g2_d[W];
-            sig_q[W] <= sig_d[W];
-            a0_q[W] <= a0_d[W];
-            a1_q[W] <= a1_d[W];
-            a2_q[W] <= a2_d[W];
-            a3_q[W] <= a3_d[W];
-            inj_q[W] <= inj_d[W];
-            clamp_q[W] <= clamp_d[W];
-          end
-          // the readout's first stage samples on clocks where no command executes
-          always @(posedge clk_i) begin
-            if (op_q == OP_NOP) begin
-              rd1_t0_q[W] <= t0_q[W][rd_bit];
-              rd1_t1_q[W] <= t1_q[W][rd_bit];
-              rd1_g0_q[W] <= g0_q[W][rd_bit];
-              rd1_g1_q[W] <= g1_q[W][rd_bit];
-              rd1_g2_q[W] <= g2_q[W][rd_bit];
-              rd1_sig_q[W] <= sig_q[W][rd_bit];
-              rd1_a0_q[W] <= a0_q[W][rd_bit];
-              rd1_a1_q[W] <= a1_q[W][rd_bit];
-              rd1_a2_q[W] <= a2_q[W][rd_bit];
-              rd1_a3_q[W] <= a3_q[W][rd_bit];
+    // the tiles, generated in blocks of 64 to keep each loop short
+    for (gb = 0; gb < (NT + 63) / 64; gb = gb + 1) begin : g_block
+      for (gi = 0; gi < 64; gi = gi + 1) begin : g_tile
+        if (gb * 64 + gi < NT) begin : g_used
+          localparam integer W0 = (gb * 64 + gi) * TW;              // its first word
+          localparam integer K = (NW - W0 < TW) ? NW - W0 : TW;     // its words
+          localparam integer C = (N - 64 * W0 < 64 * K) ? N - 64 * W0 : 64 * K;  // its cells
+          wire [64*12*PAD-1:0] halo_lo, halo_hi;
+          for (gp = 0; gp < 12; gp = gp + 1) begin : g_plane
+            for (gh = 0; gh < PAD; gh = gh + 1) begin : g_halo
+              // the words PAD - gh before the tile and gh after it, zero beyond the array:
+              // word g is word o of tile u, which is at one of u's ends (a tile of fewer than
+              // PAD words lies between the two only when every tile has fewer), its first PAD
+              // words (edge word o) or its last PAD words (edge word o - KU + 2*PAD)
+              localparam integer GL = W0 - PAD + gh, UL = GL / TW, OL = GL - UL * TW;
+              localparam integer KL = (NW - UL * TW < TW) ? NW - UL * TW : TW;
+              localparam integer EL = OL < PAD ? OL : OL - KL + 2 * PAD;
+              localparam integer GH = W0 + K + gh, UH = GH / TW, OH = GH - UH * TW;
+              localparam integer KH = (NW - UH * TW < TW) ? NW - UH * TW : TW;
+              localparam integer EH = OH < PAD ? OH : OH - KH + 2 * PAD;
+              if (GL >= 0) begin : g_lo
+                assign halo_lo[64*(PAD*gp+gh)+:64] = edges[UL][64*(2*PAD*gp+EL)+:64];
+              end else begin : g_lo_zero
+                assign halo_lo[64*(PAD*gp+gh)+:64] = 64'd0;
+              end
+              if (GH < NW) begin : g_hi
+                assign halo_hi[64*(PAD*gp+gh)+:64] = edges[UH][64*(2*PAD*gp+EH)+:64];
+              end else begin : g_hi_zero
+                assign halo_hi[64*(PAD*gp+gh)+:64] = 64'd0;
+              end
             end
           end
-          // the inject bits: written per word, used and cleared by OP_SIGNAL; the clamp bits:
-          // written per word, kept until written again; OP_LOAD clears both
-          always @* begin
-            inj_d[W] = inj_q[W];
-            clamp_d[W] = clamp_q[W];
-            case (op_q)
-              OP_LOAD: begin
-                inj_d[W] = 64'd0;
-                clamp_d[W] = 64'd0;
-              end
-              OP_SIGNAL: inj_d[W] = 64'd0;
-              OP_INJECT: if (op_addr == W) inj_d[W] = data_q;
-              OP_CLAMP: if (op_addr == W) clamp_d[W] = data_q;
-              default: ;
-            endcase
-          end
-        end else begin : g_pad
-          // past the last word, the readout's first stage holds zeros
-          localparam integer W = gb * 64 + gi;
-          always @(posedge clk_i) begin
-            rd1_t0_q[W] <= 1'b0;
-            rd1_t1_q[W] <= 1'b0;
-            rd1_g0_q[W] <= 1'b0;
-            rd1_g1_q[W] <= 1'b0;
-            rd1_g2_q[W] <= 1'b0;
-            rd1_sig_q[W] <= 1'b0;
-            rd1_a0_q[W] <= 1'b0;
-            rd1_a1_q[W] <= 1'b0;
-            rd1_a2_q[W] <= 1'b0;
-            rd1_a3_q[W] <= 1'b0;
-          end
+          codi_tile #(
+            .X(X), .Y(Y), .Words(K), .PhaseX((64 * W0) % X), .PhaseY(((64 * W0) / X) % Y),
+            .Cells(C), .Shared(NT > 1 ? 1 : 0)
+          ) u_tile (
+            .clk_i(clk_i), .op_i(op_q), .addr_i(op_addr), .data_i(data_q), .gene_we_i(gene_we),
+            .word_i(W0), .threshold_i(threshold_q), .dendrite_or_i(dendrite_or_q),
+            .rd_bit_i(rd_addr[5:0]), .halo_lo_i(halo_lo), .halo_hi_i(halo_hi), .edge_o(edges[gb*64+gi]),
+            .grew_o(tile_grew[gb*64+gi]), .rd1_t0_o(rd1_t0[W0+:K]), .rd1_t1_o(rd1_t1[W0+:K]),
+            .rd1_g0_o(rd1_g0[W0+:K]), .rd1_g1_o(rd1_g1[W0+:K]), .rd1_g2_o(rd1_g2[W0+:K]),
+            .rd1_sig_o(rd1_sig[W0+:K]), .rd1_a0_o(rd1_a0[W0+:K]), .rd1_a1_o(rd1_a1[W0+:K]),
+            .rd1_a2_o(rd1_a2[W0+:K]), .rd1_a3_o(rd1_a3[W0+:K])
+          );
         end
       end
     end
+    if (64 * NG > NW) begin : g_rd1_pad
+      localparam integer P = 64 * NG - NW;
+      assign rd1_t0[NW+:P] = {P{1'b0}};
+      assign rd1_t1[NW+:P] = {P{1'b0}};
+      assign rd1_g0[NW+:P] = {P{1'b0}};
+      assign rd1_g1[NW+:P] = {P{1'b0}};
+      assign rd1_g2[NW+:P] = {P{1'b0}};
+      assign rd1_sig[NW+:P] = {P{1'b0}};
+      assign rd1_a0[NW+:P] = {P{1'b0}};
+      assign rd1_a1[NW+:P] = {P{1'b0}};
+      assign rd1_a2[NW+:P] = {P{1'b0}};
+      assign rd1_a3[NW+:P] = {P{1'b0}};
+    end
   endgenerate
-
-  //////////////////////////////////////
-  // What each cell sends, per face   //
-  //////////////////////////////////////
-  // Word w of a state plane is word w + PAD of a sent plane; the PAD words before and after
-  // are zero. Each command has its own loop over the words, so that a simulation model runs
-  // only the logic of the command at hand.
-  reg [63:0] txa0 [0:NTA-1], txa1 [0:NTA-1], txa2 [0:NTA-1], txa3 [0:NTA-1], txa4 [0:NTA-1], txa5 [0:NTA-1];
-  reg [63:0] txd0 [0:NTA-1], txd1 [0:NTA-1], txd2 [0:NTA-1], txd3 [0:NTA-1], txd4 [0:NTA-1], txd5 [0:NTA-1];
-  // Loop scratch values are left out of waveforms: they hold only the last word's value.
-  /* verilator tracing_off */
-  reg [63:0] is_neuron, is_axon, is_dend, ax_x, ax_y, ax_z, sig_x, sig_y, sig_z;
-  reg [63:0] gz_x, gz_y, gz_z;
-  integer w;
-  /* verilator tracing_on */
-  always @* begin
-    for (w = 0; w < PAD; w = w + 1) begin
-      txa0[`CODI_W(w)] = 64'd0;
-      txa1[`CODI_W(w)] = 64'd0;
-      txa2[`CODI_W(w)] = 64'd0;
-      txa3[`CODI_W(w)] = 64'd0;
-      txa4[`CODI_W(w)] = 64'd0;
-      txa5[`CODI_W(w)] = 64'd0;
-      txd0[`CODI_W(w)] = 64'd0;
-      txd1[`CODI_W(w)] = 64'd0;
-      txd2[`CODI_W(w)] = 64'd0;
-      txd3[`CODI_W(w)] = 64'd0;
-      txd4[`CODI_W(w)] = 64'd0;
-      txd5[`CODI_W(w)] = 64'd0;
-      txa0[`CODI_WO(w, OEND)] = 64'd0;
-      txa1[`CODI_WO(w, OEND)] = 64'd0;
-      txa2[`CODI_WO(w, OEND)] = 64'd0;
-      txa3[`CODI_WO(w, OEND)] = 64'd0;
-      txa4[`CODI_WO(w, OEND)] = 64'd0;
-      txa5[`CODI_WO(w, OEND)] = 64'd0;
-      txd0[`CODI_WO(w, OEND)] = 64'd0;
-      txd1[`CODI_WO(w, OEND)] = 64'd0;
-      txd2[`CODI_WO(w, OEND)] = 64'd0;
-      txd3[`CODI_WO(w, OEND)] = 64'd0;
-      txd4[`CODI_WO(w, OEND)] = 64'd0;
-      txd5[`CODI_WO(w, OEND)] = 64'd0;
-    end
-    case (op_q)
-      OP_GROW:
-        for (w = 0; w < NW; w = w + 1) begin
-          is_neuron = neuron_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
-          is_axon = axon_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
-          is_dend = dend_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
-          // a neuron's axon axis is its gate's
-          ax_x = is_neuron & axis_x(g2_q[`CODI_W(w)], g1_q[`CODI_W(w)]);
-          ax_y = is_neuron & g1_q[`CODI_W(w)];
-          ax_z = is_neuron & g2_q[`CODI_W(w)];
-          // an axon grows where its mask allows, a neuron along its axon axis; a dendrite
-          // grows where its mask allows, a neuron on its four other faces
-          txa0[`CODI_WO(w, OPAD)] = (is_axon & m0_q[`CODI_W(w)]) | ax_x;
-          txa1[`CODI_WO(w, OPAD)] = (is_axon & m1_q[`CODI_W(w)]) | ax_x;
-          txa2[`CODI_WO(w, OPAD)] = (is_axon & m2_q[`CODI_W(w)]) | ax_y;
-          txa3[`CODI_WO(w, OPAD)] = (is_axon & m3_q[`CODI_W(w)]) | ax_y;
-          txa4[`CODI_WO(w, OPAD)] = (is_axon & m4_q[`CODI_W(w)]) | ax_z;
-          txa5[`CODI_WO(w, OPAD)] = (is_axon & m5_q[`CODI_W(w)]) | ax_z;
-          txd0[`CODI_WO(w, OPAD)] = (is_dend & m0_q[`CODI_W(w)]) | (is_neuron & ~ax_x);
-          txd1[`CODI_WO(w, OPAD)] = (is_dend & m1_q[`CODI_W(w)]) | (is_neuron & ~ax_x);
-          txd2[`CODI_WO(w, OPAD)] = (is_dend & m2_q[`CODI_W(w)]) | (is_neuron & ~ax_y);
-          txd3[`CODI_WO(w, OPAD)] = (is_dend & m3_q[`CODI_W(w)]) | (is_neuron & ~ax_y);
-          txd4[`CODI_WO(w, OPAD)] = (is_dend & m4_q[`CODI_W(w)]) | (is_neuron & ~ax_z);
-          txd5[`CODI_WO(w, OPAD)] = (is_dend & m5_q[`CODI_W(w)]) | (is_neuron & ~ax_z);
-        end
-      OP_SIGNAL:
-        for (w = 0; w < NW; w = w + 1) begin
-          // an axon sends to all its neighbours, a dendrite to its parent (gate), a neuron
-          // along its axon axis
-          is_neuron = neuron_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
-          is_axon = axon_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
-          is_dend = dend_of(t1_q[`CODI_W(w)], t0_q[`CODI_W(w)]);
-          sig_x = sig_q[`CODI_W(w)] &
-                  (is_axon | (is_neuron & axis_x(g2_q[`CODI_W(w)], g1_q[`CODI_W(w)])));
-          sig_y = sig_q[`CODI_W(w)] & (is_axon | (is_neuron & g1_q[`CODI_W(w)]));
-          sig_z = sig_q[`CODI_W(w)] & (is_axon | (is_neuron & g2_q[`CODI_W(w)]));
-          // a dendrite sending to its parent, by the axis of its gate
-          gz_x = sig_q[`CODI_W(w)] & is_dend & axis_x(g2_q[`CODI_W(w)], g1_q[`CODI_W(w)]);
-          gz_y = sig_q[`CODI_W(w)] & is_dend & ~g2_q[`CODI_W(w)] & g1_q[`CODI_W(w)];
-          gz_z = sig_q[`CODI_W(w)] & is_dend & g2_q[`CODI_W(w)] & ~g1_q[`CODI_W(w)];
-          txa0[`CODI_WO(w, OPAD)] = sig_x | (gz_x & ~g0_q[`CODI_W(w)]);
-          txa1[`CODI_WO(w, OPAD)] = sig_x | (gz_x & g0_q[`CODI_W(w)]);
-          txa2[`CODI_WO(w, OPAD)] = sig_y | (gz_y & ~g0_q[`CODI_W(w)]);
-          txa3[`CODI_WO(w, OPAD)] = sig_y | (gz_y & g0_q[`CODI_W(w)]);
-          txa4[`CODI_WO(w, OPAD)] = sig_z | (gz_z & ~g0_q[`CODI_W(w)]);
-          txa5[`CODI_WO(w, OPAD)] = sig_z | (gz_z & g0_q[`CODI_W(w)]);
-          txd0[`CODI_WO(w, OPAD)] = 64'd0;
-          txd1[`CODI_WO(w, OPAD)] = 64'd0;
-          txd2[`CODI_WO(w, OPAD)] = 64'd0;
-          txd3[`CODI_WO(w, OPAD)] = 64'd0;
-          txd4[`CODI_WO(w, OPAD)] = 64'd0;
-          txd5[`CODI_WO(w, OPAD)] = 64'd0;
-        end
-      default:
-        for (w = 0; w < NW; w = w + 1) begin
-          txa0[`CODI_WO(w, OPAD)] = 64'd0;
-          txa1[`CODI_WO(w, OPAD)] = 64'd0;
-          txa2[`CODI_WO(w, OPAD)] = 64'd0;
-          txa3[`CODI_WO(w, OPAD)] = 64'd0;
-          txa4[`CODI_WO(w, OPAD)] = 64'd0;
-          txa5[`CODI_WO(w, OPAD)] = 64'd0;
-          txd0[`CODI_WO(w, OPAD)] = 64'd0;
-          txd1[`CODI_WO(w, OPAD)] = 64'd0;
-          txd2[`CODI_WO(w, OPAD)] = 64'd0;
-          txd3[`CODI_WO(w, OPAD)] = 64'd0;
-          txd4[`CODI_WO(w, OPAD)] = 64'd0;
-          txd5[`CODI_WO(w, OPAD)] = 64'd0;
-        end
-    endcase
-  end
-
-  //////////////////////////////////////
-  // What each cell receives          //
-  //////////////////////////////////////
-  // rxa<d> / rxd<d>: what each cell receives from direction d on channel a / d, the one place
-  // where the neighbour offsets appear. Growth uses both channels, signaling channel a.
-  reg [63:0] rxa0 [0:NSA-1], rxa1 [0:NSA-1], rxa2 [0:NSA-1], rxa3 [0:NSA-1], rxa4 [0:NSA-1], rxa5 [0:NSA-1];
-  reg [63:0] rxd0 [0:NSA-1], rxd1 [0:NSA-1], rxd2 [0:NSA-1], rxd3 [0:NSA-1], rxd4 [0:NSA-1], rxd5 [0:NSA-1];
-  /* verilator tracing_off */
-  integer r;
-  /* verilator tracing_on */
-  always @* begin
-    for (r = 0; r < NW; r = r + 1) begin
-      rxa0[`CODI_W(r)] = receive(txa1[`CODI_WO(r, OX)], txa1[`CODI_WO(r, OX1)], RX) &
-                         mask_px[`CODI_W(r)];
-      rxa1[`CODI_W(r)] = receive(txa0[`CODI_WO(r, OMX)], txa0[`CODI_WO(r, OMX1)], RMX) &
-                         mask_mx[`CODI_W(r)];
-      rxa2[`CODI_W(r)] = receive(txa3[`CODI_WO(r, OY)], txa3[`CODI_WO(r, OY1)], RY) &
-                         mask_py[`CODI_W(r)];
-      rxa3[`CODI_W(r)] = receive(txa2[`CODI_WO(r, OMY)], txa2[`CODI_WO(r, OMY1)], RMY) &
-                         mask_my[`CODI_W(r)];
-      rxa4[`CODI_W(r)] = receive(txa5[`CODI_WO(r, OZ)], txa5[`CODI_WO(r, OZ1)], RZ);
-      rxa5[`CODI_W(r)] = receive(txa4[`CODI_WO(r, OMZ)], txa4[`CODI_WO(r, OMZ1)], RMZ);
-      rxd0[`CODI_W(r)] = receive(txd1[`CODI_WO(r, OX)], txd1[`CODI_WO(r, OX1)], RX) &
-                         mask_px[`CODI_W(r)];
-      rxd1[`CODI_W(r)] = receive(txd0[`CODI_WO(r, OMX)], txd0[`CODI_WO(r, OMX1)], RMX) &
-                         mask_mx[`CODI_W(r)];
-      rxd2[`CODI_W(r)] = receive(txd3[`CODI_WO(r, OY)], txd3[`CODI_WO(r, OY1)], RY) &
-                         mask_py[`CODI_W(r)];
-      rxd3[`CODI_W(r)] = receive(txd2[`CODI_WO(r, OMY)], txd2[`CODI_WO(r, OMY1)], RMY) &
-                         mask_my[`CODI_W(r)];
-      rxd4[`CODI_W(r)] = receive(txd5[`CODI_WO(r, OZ)], txd5[`CODI_WO(r, OZ1)], RZ);
-      rxd5[`CODI_W(r)] = receive(txd4[`CODI_WO(r, OMZ)], txd4[`CODI_WO(r, OMZ1)], RMZ);
-    end
-  end
-
-  ///////////////////////////////////////////////
-  // Next state: type and gate (load, growth)  //
-  ///////////////////////////////////////////////
-  /* verilator tracing_off */
-  reg [63:0] blank, ga0, ga1, ga2, ga3, ga4, ga5, gd0, gd1, gd2, gd3, gd4, gd5;
-  reg [63:0] any_a, two_a, any_d, two_d, new_a, new_d;
-  integer v;
-  /* verilator tracing_on */
-  always @* begin
-    grew = 1'b0;
-    case (op_q)
-      OP_LOAD:
-        // K != 0: NEURON with gate 2*(K-1); otherwise BLANK with gate 0. The cells past the
-        // grid's end in the last word stay BLANK whatever their (never written) genes hold.
-        for (v = 0; v < NW; v = v + 1) begin
-          t0_d[`CODI_W(v)] = (k0_q[`CODI_W(v)] | k1_q[`CODI_W(v)]) & mask_in[`CODI_W(v)];
-          t1_d[`CODI_W(v)] = 64'd0;
-          g0_d[`CODI_W(v)] = 64'd0;
-          g1_d[`CODI_W(v)] = k1_q[`CODI_W(v)] & ~k0_q[`CODI_W(v)] & mask_in[`CODI_W(v)];
-          g2_d[`CODI_W(v)] = k1_q[`CODI_W(v)] & k0_q[`CODI_W(v)] & mask_in[`CODI_W(v)];
-        end
-      OP_GROW:
-        for (v = 0; v < NW; v = v + 1) begin
-          // cells past the grid's end never grow
-          blank = blank_of(t1_q[`CODI_W(v)], t0_q[`CODI_W(v)]) & mask_in[`CODI_W(v)];
-          ga0 = rxa0[`CODI_W(v)];
-          ga1 = rxa1[`CODI_W(v)];
-          ga2 = rxa2[`CODI_W(v)];
-          ga3 = rxa3[`CODI_W(v)];
-          ga4 = rxa4[`CODI_W(v)];
-          ga5 = rxa5[`CODI_W(v)];
-          gd0 = rxd0[`CODI_W(v)];
-          gd1 = rxd1[`CODI_W(v)];
-          gd2 = rxd2[`CODI_W(v)];
-          gd3 = rxd3[`CODI_W(v)];
-          gd4 = rxd4[`CODI_W(v)];
-          gd5 = rxd5[`CODI_W(v)];
-          // A BLANK cell with exactly one axon signal becomes AXON; with no axon signal and
-          // exactly one dendrite signal, DENDRITE. Its gate is the signal's direction.
-          any_a = ga0 | ga1 | ga2 | ga3 | ga4 | ga5;
-          two_a = (ga0 & ga1) | ((ga0 | ga1) & ga2) | ((ga0 | ga1 | ga2) & ga3) |
-                  ((ga0 | ga1 | ga2 | ga3) & ga4) | ((ga0 | ga1 | ga2 | ga3 | ga4) & ga5);
-          any_d = gd0 | gd1 | gd2 | gd3 | gd4 | gd5;
-          two_d = (gd0 & gd1) | ((gd0 | gd1) & gd2) | ((gd0 | gd1 | gd2) & gd3) |
-                  ((gd0 | gd1 | gd2 | gd3) & gd4) | ((gd0 | gd1 | gd2 | gd3 | gd4) & gd5);
-          new_a = blank & any_a & ~two_a;
-          new_d = blank & ~any_a & any_d & ~two_d;
-          t1_d[`CODI_W(v)] = t1_q[`CODI_W(v)] | new_a | new_d;
-          t0_d[`CODI_W(v)] = t0_q[`CODI_W(v)] | new_d;
-          g0_d[`CODI_W(v)] = g0_q[`CODI_W(v)] | (new_a & (ga1 | ga3 | ga5)) |
-                             (new_d & (gd1 | gd3 | gd5));
-          g1_d[`CODI_W(v)] = g1_q[`CODI_W(v)] | (new_a & (ga2 | ga3)) | (new_d & (gd2 | gd3));
-          g2_d[`CODI_W(v)] = g2_q[`CODI_W(v)] | (new_a & (ga4 | ga5)) | (new_d & (gd4 | gd5));
-          grew = grew | (|(new_a | new_d));
-        end
-      default:
-        for (v = 0; v < NW; v = v + 1) begin
-          t0_d[`CODI_W(v)] = t0_q[`CODI_W(v)];
-          t1_d[`CODI_W(v)] = t1_q[`CODI_W(v)];
-          g0_d[`CODI_W(v)] = g0_q[`CODI_W(v)];
-          g1_d[`CODI_W(v)] = g1_q[`CODI_W(v)];
-          g2_d[`CODI_W(v)] = g2_q[`CODI_W(v)];
-        end
-    endcase
-  end
-
-  //////////////////////////////////////////////////////
-  // Next state: signal and counter (load, signaling) //
-  //////////////////////////////////////////////////////
-  /* verilator tracing_off */
-  reg [63:0] neuron, axon, dend, sa0, sa1, sa2, sa3, sa4, sa5, lat_x, lat_y, lat_z;
-  reg [63:0] from_gate, dend_sig, spike;
-  reg [63:0] e0, e1, e2, e3, e4, e5, i0, i1, i2, i3, i4, i5, pe0, pe1, pe2, pn0, pn1, pn2;
-  reg [63:0] u0, u1, u2, u3, u4, s0, s1, s2, s3, s4, c, gt, fire, sat, keep;
-  integer s;
-  /* verilator tracing_on */
-  always @* begin
-    case (op_q)
-      OP_LOAD:
-        for (s = 0; s < NW; s = s + 1) begin
-          sig_d[`CODI_W(s)] = 64'd0;
-          a0_d[`CODI_W(s)] = 64'd0;
-          a1_d[`CODI_W(s)] = 64'd0;
-          a2_d[`CODI_W(s)] = 64'd0;
-          a3_d[`CODI_W(s)] = 64'd0;
-        end
-      OP_SIGNAL:
-        for (s = 0; s < NW; s = s + 1) begin
-          neuron = neuron_of(t1_q[`CODI_W(s)], t0_q[`CODI_W(s)]);
-          axon = axon_of(t1_q[`CODI_W(s)], t0_q[`CODI_W(s)]);
-          dend = dend_of(t1_q[`CODI_W(s)], t0_q[`CODI_W(s)]);
-          sa0 = rxa0[`CODI_W(s)];
-          sa1 = rxa1[`CODI_W(s)];
-          sa2 = rxa2[`CODI_W(s)];
-          sa3 = rxa3[`CODI_W(s)];
-          sa4 = rxa4[`CODI_W(s)];
-          sa5 = rxa5[`CODI_W(s)];
-          // AXON: its parent's signal. DENDRITE: XOR (or OR) of all inputs but the parent's.
-          from_gate = (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 0) & sa0) |
-                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 1) & sa1) |
-                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 2) & sa2) |
-                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 3) & sa3) |
-                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 4) & sa4) |
-                      (gate_is(g2_q[`CODI_W(s)], g1_q[`CODI_W(s)], g0_q[`CODI_W(s)], 5) & sa5);
-          if (dendrite_or_q) dend_sig = (sa0 | sa1 | sa2 | sa3 | sa4 | sa5) & ~from_gate;
-          else dend_sig = sa0 ^ sa1 ^ sa2 ^ sa3 ^ sa4 ^ sa5 ^ from_gate;
-          // NEURON: s = acc + (excitatory inputs) - (inhibitory inputs) over the four faces
-          // off its axon axis; it fires when s > T and saturates at -8 when s < -8. An inject
-          // bit fires it; a clamp bit silences and resets it, inject or not.
-          lat_x = neuron & (g2_q[`CODI_W(s)] | g1_q[`CODI_W(s)]);
-          lat_y = neuron & ~g1_q[`CODI_W(s)];
-          lat_z = neuron & ~g2_q[`CODI_W(s)];
-          e0 = sa0 & lat_x & m0_q[`CODI_W(s)];
-          e1 = sa1 & lat_x & m1_q[`CODI_W(s)];
-          e2 = sa2 & lat_y & m2_q[`CODI_W(s)];
-          e3 = sa3 & lat_y & m3_q[`CODI_W(s)];
-          e4 = sa4 & lat_z & m4_q[`CODI_W(s)];
-          e5 = sa5 & lat_z & m5_q[`CODI_W(s)];
-          i0 = sa0 & lat_x & ~m0_q[`CODI_W(s)];
-          i1 = sa1 & lat_x & ~m1_q[`CODI_W(s)];
-          i2 = sa2 & lat_y & ~m2_q[`CODI_W(s)];
-          i3 = sa3 & lat_y & ~m3_q[`CODI_W(s)];
-          i4 = sa4 & lat_z & ~m4_q[`CODI_W(s)];
-          i5 = sa5 & lat_z & ~m5_q[`CODI_W(s)];
-          // population counts (at most four are set): pe = #excitatory, pn = #inhibitory
-          {pe0, pe1, pe2} = count6(e0, e1, e2, e3, e4, e5);
-          {pn0, pn1, pn2} = count6(i0, i1, i2, i3, i4, i5);
-          // u = acc (sign-extended to five bits) + pe
-          u0 = a0_q[`CODI_W(s)] ^ pe0;
-          c = a0_q[`CODI_W(s)] & pe0;
-          u1 = xor3(a1_q[`CODI_W(s)], pe1, c);
-          c = maj3(a1_q[`CODI_W(s)], pe1, c);
-          u2 = xor3(a2_q[`CODI_W(s)], pe2, c);
-          c = maj3(a2_q[`CODI_W(s)], pe2, c);
-          u3 = a3_q[`CODI_W(s)] ^ c;
-          c = a3_q[`CODI_W(s)] & c;
-          u4 = a3_q[`CODI_W(s)] ^ c;
-          // s = u - pn = u + ~pn + 1, five bits
-          s0 = u0 ^ pn0;
-          c = u0 | ~pn0;
-          s1 = xor3(u1, ~pn1, c);
-          c = maj3(u1, ~pn1, c);
-          s2 = xor3(u2, ~pn2, c);
-          c = maj3(u2, ~pn2, c);
-          s3 = ~(u3 ^ c);
-          c = u3 | c;
-          s4 = ~(u4 ^ c);
-          // s > T: s is non-negative and its low four bits exceed {0, T}
-          gt = s0 & ~{64{threshold_q[0]}};
-          gt = (s1 & ~{64{threshold_q[1]}}) | (~(s1 ^ {64{threshold_q[1]}}) & gt);
-          gt = (s2 & ~{64{threshold_q[2]}}) | (~(s2 ^ {64{threshold_q[2]}}) & gt);
-          gt = s3 | gt;
-          fire = ~s4 & gt;
-          sat = s4 & ~s3;
-          spike = neuron & ~clamp_q[`CODI_W(s)] & (inj_q[`CODI_W(s)] | fire);
-          keep = neuron & ~clamp_q[`CODI_W(s)] & ~spike;
-          sig_d[`CODI_W(s)] = (axon & from_gate) | (dend & dend_sig) | spike;
-          a0_d[`CODI_W(s)] = keep & ~sat & s0;
-          a1_d[`CODI_W(s)] = keep & ~sat & s1;
-          a2_d[`CODI_W(s)] = keep & ~sat & s2;
-          a3_d[`CODI_W(s)] = keep & (sat | s3);
-        end
-      default:
-        for (s = 0; s < NW; s = s + 1) begin
-          sig_d[`CODI_W(s)] = sig_q[`CODI_W(s)];
-          a0_d[`CODI_W(s)] = a0_q[`CODI_W(s)];
-          a1_d[`CODI_W(s)] = a1_q[`CODI_W(s)];
-          a2_d[`CODI_W(s)] = a2_q[`CODI_W(s)];
-          a3_d[`CODI_W(s)] = a3_q[`CODI_W(s)];
-        end
-    endcase
-  end
 
   //////////////
   // Readout  //
   //////////////
-  // Stage 1 (in the word blocks above): bit rd_addr[5:0] of every word. Stage 2: in every
+  // Stage 1 (in the tiles): bit rd_addr[5:0] of every word. Stage 2: in every
   // group of 64 words, word rd_addr[11:6]. Stage 3: group rd_addr[17:12], or 0 beyond the
   // array. The address parts and the in-array flag travel down the pipeline beside the data.
   reg  [11:0] rd1_sel_q;
@@ -726,11 +242,11 @@ module codi_machine #(
   endfunction
   always @* begin
     for (q = 0; q < NG; q = q + 1) begin
-      rd2_d[q] = {pick(rd1_a3_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_a2_q[64*q+:64], rd1_sel_q[5:0]),
-                  pick(rd1_a1_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_a0_q[64*q+:64], rd1_sel_q[5:0]),
-                  pick(rd1_sig_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_g2_q[64*q+:64], rd1_sel_q[5:0]),
-                  pick(rd1_g1_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_g0_q[64*q+:64], rd1_sel_q[5:0]),
-                  pick(rd1_t1_q[64*q+:64], rd1_sel_q[5:0]), pick(rd1_t0_q[64*q+:64], rd1_sel_q[5:0])};
+      rd2_d[q] = {pick(rd1_a3[64*q+:64], rd1_sel_q[5:0]), pick(rd1_a2[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_a1[64*q+:64], rd1_sel_q[5:0]), pick(rd1_a0[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_sig[64*q+:64], rd1_sel_q[5:0]), pick(rd1_g2[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_g1[64*q+:64], rd1_sel_q[5:0]), pick(rd1_g0[64*q+:64], rd1_sel_q[5:0]),
+                  pick(rd1_t1[64*q+:64], rd1_sel_q[5:0]), pick(rd1_t0[64*q+:64], rd1_sel_q[5:0])};
     end
     for (f = 0; f < 10; f = f + 1) begin
       col = 64'd0;
@@ -755,6 +271,4 @@ module codi_machine #(
 
 endmodule
 
-`undef CODI_W
-`undef CODI_WO
 `resetall

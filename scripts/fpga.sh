@@ -60,7 +60,7 @@ synthesize() {
   read -r x y z <<<"$(dims "$size")"
   [ "$flow" = synth_ice40 ] && extra="-json $out/${flow}_${size}.json"
   local start=$SECONDS
-  if ! yosys -q -l "$out/${flow}_${size}.log" -p "read_verilog -I$root/rtl $root/rtl/codi_machine.v; chparam -set X $x -set Y $y -set Z $z codi_machine; $flow -top codi_machine $extra; check -assert; tee -q -o $out/${flow}_${size}.stat stat" >/dev/null 2>&1; then
+  if ! yosys -q -l "$out/${flow}_${size}.log" -p "read_verilog -I$root/rtl $root/rtl/codi_machine.v $root/rtl/codi_tile.v; chparam -set X $x -set Y $y -set Z $z codi_machine; hierarchy -top codi_machine; flatten; rename -top codi_machine; $flow -top codi_machine $extra; check -assert; tee -q -o $out/${flow}_${size}.stat stat" >/dev/null 2>&1; then
     echo "fpga.sh: yosys $flow failed at $size (log: $out/${flow}_${size}.log)" >&2
     return 1
   fi

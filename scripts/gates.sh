@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Gate-level lock-step at larger sizes: synthesizes the machine with Yosys (generic synth and
-# synth_ice40), writes each netlist, compiles it into rtl/sim/codi_tb.v with Icarus Verilog,
-# and runs gate_test's cases (random genomes, injects and clamps, both dendrite modes,
-# thresholds 0, 2 and 6) against the reference engine at each SIZE (default 8x8x8). The test
-# command does the same at 5x5x5 (about 45 s and 80 s of synthesis on a 2-core machine of this
-# project's kind); at 8x8x8 the generic synthesis takes about 3.5 minutes.
+# Gate-level lock-step at other sizes: synthesizes the machine as one-word tiles with Yosys
+# (generic synth and synth_ice40, kept hierarchical), writes each netlist, compiles it into
+# rtl/sim/codi_tb.v with Icarus Verilog, and runs gate_test's cases (random genomes, injects
+# and clamps, both dendrite modes, thresholds 0, 2 and 6) against the reference engine at each
+# SIZE (default 12x12x12 and 16x16x16). The test command does the same at 5x5x5 and 8x8x8.
 # Usage: scripts/gates.sh [SIZE ...]   (after scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/tests/gate_test ] || scripts/setup.sh >/dev/null
 sizes=("$@")
-[ ${#sizes[@]} -eq 0 ] && sizes=(8x8x8)
+[ ${#sizes[@]} -eq 0 ] && sizes=(12x12x12 16x16x16)
+for size in "${sizes[@]}"; do
+  [[ "$size" =~ ^([1-9][0-9]?)x([1-9][0-9]?)x([1-9][0-9]?)$ ]] &&
+    ((BASH_REMATCH[1] <= 64 && BASH_REMATCH[2] <= 64 && BASH_REMATCH[3] <= 64)) ||
+    { echo "gates.sh: size '$size' is not XxYxZ (each 1..64)" >&2; exit 2; }
+done
 dir=build/tests/gates
 mkdir -p "$dir"
 for size in "${sizes[@]}"; do

@@ -30,19 +30,21 @@ namespace {
 const std::string kDir = testing::TempDir() + "codi-icarus-" + std::to_string(::getpid());
 
 #ifndef CODI_GATE_LEVEL
-// The testbench compiled for a size (once per size).
-std::string Testbench(const Size& s) {
+// The testbench compiled for a size and tiling (once each).
+std::string Testbench(const Size& s, int tile_words) {
   static std::map<std::string, std::string> built;
-  const std::string key = s.str();
+  const std::string key = s.str() + "_t" + std::to_string(tile_words);
   auto it = built.find(key);
   if (it != built.end()) return it->second;
   std::filesystem::create_directories(kDir);
   const std::string out = kDir + "/tb_" + key + ".vvp";
-  const std::string cmd =
-      std::string("'") + CODI_IVERILOG + "' -g2012 -I '" + CODI_RTL_DIR +
-      "' -P codi_tb.X=" + std::to_string(s.x) + " -P codi_tb.Y=" + std::to_string(s.y) +
-      " -P codi_tb.Z=" + std::to_string(s.z) + " -s codi_tb -o '" + out + "' '" + CODI_RTL_DIR +
-      "/sim/codi_tb.v' '" + CODI_RTL_DIR + "/codi_machine.v'";
+  const std::string cmd = std::string("'") + CODI_IVERILOG + "' -g2012 -I '" + CODI_RTL_DIR +
+                          "' -P codi_tb.X=" + std::to_string(s.x) +
+                          " -P codi_tb.Y=" + std::to_string(s.y) +
+                          " -P codi_tb.Z=" + std::to_string(s.z) +
+                          " -P codi_tb.TileWords=" + std::to_string(tile_words) +
+                          " -s codi_tb -o '" + out + "' '" + CODI_RTL_DIR + "/sim/codi_tb.v' '" +
+                          CODI_RTL_DIR + "/codi_machine.v' '" + CODI_RTL_DIR + "/codi_tile.v'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   built[key] = out;
   return out;
@@ -56,6 +58,7 @@ struct Case {
   int threshold;
   std::uint64_t seed;
   int steps;
+  int tile_words = 0;  // the RTL's TileWords (the netlists are built of one-word tiles)
 };
 
 class IcarusTest : public ::testing::TestWithParam<Case> {};
@@ -65,7 +68,7 @@ TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
 #ifdef CODI_GATE_LEVEL
   const std::string vvp = std::string(CODI_GATES_DIR) + "/" + c.flow + "_" + c.size.str() + ".vvp";
 #else
-  const std::string vvp = Testbench(c.size);
+  const std::string vvp = Testbench(c.size, c.tile_words);
 #endif
   SplitMix64 rng(c.seed * 977 + 5);
   const Genome g = RandomGenome(c.size, c.seed, 0.05 + 0.25 * rng.uniform());
@@ -129,22 +132,42 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
 #ifdef CODI_GATE_LEVEL
-  // The size of the netlists: 5x5x5 (the ctest fixture), or CODI_GATE_SIZE (scripts/gates.sh).
-  Size size{5, 5, 5};
+  // The netlists of the ctest fixtures: at 5x5x5 (one tile) both flows run both dendrite modes
+  // and thresholds 0, 2 and 6; at 8x8x8 (eight one-word tiles), where a run costs 15 s (synth)
+  // and 38 s (synth_ice40), each flow runs three of them, together both modes and all three
+  // thresholds on each flow. CODI_GATE_SIZE (scripts/gates.sh): every case at that size.
+  std::vector<Size> sizes = {Size{5, 5, 5}, Size{8, 8, 8}};
+  bool every_case_at_each = false;
   if (const char* env = std::getenv("CODI_GATE_SIZE")) {
     std::istringstream in(env);
     char x1 = 0, x2 = 0;
+    Size size{0, 0, 0};
     in >> size.x >> x1 >> size.y >> x2 >> size.z;
+    sizes = {size};
+    every_case_at_each = true;
   }
-  for (const char* flow : {"synth", "synth_ice40"}) {
-    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      for (int t : {0, 2, 6}) out.push_back({flow, size, d, t, seed++, 24});
+  for (const Size& size : sizes) {
+    const bool every_case = every_case_at_each || size == Size{5, 5, 5};
+    for (const char* flow : {"synth", "synth_ice40"}) {
+      const int parity = std::string(flow) == "synth" ? 0 : 1;
+      int k = 0;
+      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+        for (int t : {0, 2, 6}) {
+          // every other case: Xor T0, Xor T6, Or T2 (synth); Xor T2, Or T0, Or T6 (iCE40)
+          if (every_case || (k + parity) % 2 == 0) out.push_back({flow, size, d, t, seed, 24});
+          ++seed;
+          ++k;
+        }
+      }
     }
   }
 #else
   for (const Size& s : {Size{1, 1, 1}, Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}}) {
     for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      for (int t : {0, 2, 6}) out.push_back({"rtl", s, d, t, seed++, s.cells() > 200 ? 24 : 40});
+      // threshold 2 runs the machine as one-word tiles, the others as one tile
+      for (int t : {0, 2, 6}) {
+        out.push_back({"rtl", s, d, t, seed++, s.cells() > 200 ? 24 : 40, t == 2 ? 1 : 0});
+      }
     }
   }
 #endif
@@ -158,7 +181,7 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
                               : std::string("Ice40")) +
          std::to_string(c.size.x) + "x" + std::to_string(c.size.y) + "x" +
          std::to_string(c.size.z) + (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" +
-         std::to_string(c.threshold);
+         std::to_string(c.threshold) + (c.tile_words != 0 ? "Tiles" : "");
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomCases, IcarusTest, ::testing::ValuesIn(Cases()), CaseName);

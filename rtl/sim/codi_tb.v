@@ -7,8 +7,9 @@
 // be empty), +clamp=FILE (lines "step cell": before signaling step `step` the clamp bits become
 // exactly the cells listed for that step, a cell of -1 listing none; may be empty),
 // +signal=N (signaling steps after growth), +threshold=T, +dendrite=0|1 (XOR|OR),
-// +dump=FILE. Parameters X, Y, Z: the grid, as the genome's size. With CODI_NETLIST defined,
-// the machine is a gate-level netlist of that size (Yosys write_verilog).
+// +dump=FILE. Parameters X, Y, Z: the grid, as the genome's size; TileWords: the machine's
+// tiling. With CODI_NETLIST defined, the machine is a gate-level netlist of that size (Yosys
+// write_verilog).
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none
@@ -16,7 +17,9 @@
 module codi_tb #(
   parameter integer X = 5,
   parameter integer Y = 5,
-  parameter integer Z = 5
+  parameter integer Z = 5,
+  // The machine's TileWords (0: one tile); not used with CODI_NETLIST.
+  parameter integer TileWords = 0
 );
   localparam integer N = X * Y * Z;
   localparam integer NW = (N + 63) / 64;
@@ -36,7 +39,7 @@ module codi_tb #(
 `ifdef CODI_NETLIST
   codi_machine dut (
 `else
-  codi_machine #(.X(X), .Y(Y), .Z(Z)) dut (
+  codi_machine #(.X(X), .Y(Y), .Z(Z), .TileWords(TileWords)) dut (
 `endif
     .clk_i(clk), .rst_i(rst), .op_i(op), .addr_i(addr), .data_i(data),
     .changed_o(changed), .rd_addr_i(rd), .rd_word_o(word)

@@ -34,7 +34,8 @@
 // cell's state from its gene and clears its inject and clamp bits, so the host's sequence after
 // power-up is reset, genes, OP_LOAD; until then the cells hold whatever they powered up with.
 // Resetting 20 flip-flops per cell would add a reset net to every one of them and buy nothing
-// that OP_LOAD does not already do.`resetall
+// that OP_LOAD does not already do.
+`resetall
 `timescale 1ns / 1ps
 `default_nettype none
 

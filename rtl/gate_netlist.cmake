@@ -1,26 +1,33 @@
 # Synthesizes the machine at one size with Yosys (generic `synth`, or `synth_ice40`), writes the
 # gate-level netlist with write_verilog, and compiles it with Icarus Verilog into the testbench
 # rtl/sim/codi_tb.v (CODI_NETLIST; the iCE40 cells from Yosys' own simulation models), for the
-# gate-level lock-step test. The netlist keeps the machine's hierarchy. Built of one-word tiles
-# (TILE_WORDS 1, the default; 0 makes one tile), it is a few distinct tile modules, each
-# synthesized once, and Icarus compiles small modules quickly (a flat 8x8x8 netlist took 196 s
-# of generic synthesis and 172 s to compile, the tiled one 22 s and 16 s; Icarus looks a net
-# up among all the nets of its module, so one large module compiles in time quadratic in its
-# size). Every net is then split into single bits, the tiles' ports too: Icarus passes a change
-# of one bit of a vector to every reader of the vector, and with the tiles' halo and edge ports
-# as vectors of up to 1,536 bits a 5x5x5 case ran for 205 s instead of 3 s. Arguments: YOSYS,
-# IVERILOG, RTL_DIR, FLOW (synth|synth_ice40), X, Y, Z, TILE_WORDS, OUT (the .vvp to write; the
-# netlist goes beside it).
+# gate-level lock-step test. TILE_WORDS 0 makes one tile and a flat netlist. Built of one-word
+# tiles (TILE_WORDS 1, the default), the netlist keeps the machine's hierarchy: a few distinct
+# tile modules, each synthesized once, and Icarus compiles small modules quickly (a flat 8x8x8
+# netlist took 196 s of generic synthesis and 172 s to compile, the tiled one 22 s and 16 s;
+# Icarus looks a net up among all the nets of its module, so one large module compiles in time
+# quadratic in its size). Every net of a tiled netlist is then split into single bits, the
+# tiles' ports too: Icarus passes a change of one bit of a vector to every reader of the
+# vector, and with the tiles' halo and edge ports as vectors of up to 1,536 bits a 5x5x5 case
+# ran for 205 s instead of 3 s (a flat netlist is left as it is: split, its one module would
+# hold many more nets). Arguments: YOSYS, IVERILOG, RTL_DIR, FLOW (synth|synth_ice40), X, Y, Z,
+# TILE_WORDS, OUT (the .vvp to write; the netlist goes beside it).
 if(NOT DEFINED TILE_WORDS)
   set(TILE_WORDS 1)
 endif()
 set(netlist ${OUT}.v)
 set(flow_args "")
-if(FLOW STREQUAL "synth_ice40")
-  set(flow_args "-noflatten")
+if(TILE_WORDS EQUAL 0 AND FLOW STREQUAL "synth")
+  set(flow_args "-flatten")
+elseif(NOT TILE_WORDS EQUAL 0 AND FLOW STREQUAL "synth_ice40")
+  set(flow_args "-noflatten")  # synth_ice40 flattens unless told not to
+endif()
+set(split "")
+if(NOT TILE_WORDS EQUAL 0)
+  set(split "splitnets; splitnets -ports A:top %n;")
 endif()
 execute_process(
-  COMMAND ${YOSYS} -q -p "read_verilog -I${RTL_DIR} ${RTL_DIR}/codi_machine.v ${RTL_DIR}/codi_tile.v; chparam -set X ${X} -set Y ${Y} -set Z ${Z} -set TileWords ${TILE_WORDS} codi_machine; ${FLOW} ${flow_args} -top codi_machine; check -assert; tee -q -o ${OUT}.stat stat; rename -top codi_machine; splitnets; splitnets -ports A:top %n; write_verilog -noattr ${netlist}.tmp"
+  COMMAND ${YOSYS} -q -p "read_verilog -I${RTL_DIR} ${RTL_DIR}/codi_machine.v ${RTL_DIR}/codi_tile.v; chparam -set X ${X} -set Y ${Y} -set Z ${Z} -set TileWords ${TILE_WORDS} codi_machine; ${FLOW} ${flow_args} -top codi_machine; check -assert; tee -q -o ${OUT}.stat stat; rename -top codi_machine; ${split} write_verilog -noattr ${netlist}.tmp"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "yosys ${FLOW} failed (${rc}):\n${out}\n${err}")

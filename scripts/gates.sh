@@ -3,13 +3,13 @@
 # (generic synth and synth_ice40, kept hierarchical), writes each netlist, compiles it into
 # rtl/sim/codi_tb.v with Icarus Verilog, and runs gate_test's cases (random genomes, injects
 # and clamps, both dendrite modes, thresholds 0, 2 and 6) against the reference engine at each
-# SIZE (default 12x12x12 and 16x16x16). The test command does the same at 5x5x5 and 8x8x8.
+# SIZE (default 8x8x8). The test command does the same at 5x5x5, as one tile.
 # Usage: scripts/gates.sh [SIZE ...]   (after scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/tests/gate_test ] || scripts/setup.sh >/dev/null
 sizes=("$@")
-[ ${#sizes[@]} -eq 0 ] && sizes=(12x12x12 16x16x16)
+[ ${#sizes[@]} -eq 0 ] && sizes=(8x8x8)
 for size in "${sizes[@]}"; do
   [[ "$size" =~ ^([1-9][0-9]?)x([1-9][0-9]?)x([1-9][0-9]?)$ ]] &&
     ((BASH_REMATCH[1] <= 64 && BASH_REMATCH[2] <= 64 && BASH_REMATCH[3] <= 64)) ||

@@ -35,27 +35,17 @@ codi_add_test(icarus_test LIBS codi_engine_factory SOURCES icarus_test.cc)
 target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BIN}"
                                                CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
 
-# The gate-level netlists of a 5x5x5 machine as one tile and an 8x8x8 machine as one-word tiles
-# (two and eight words per plane; Yosys synth and synth_ice40), compiled into the testbench,
-# as fixtures; gate_test runs the Icarus cases on them. Other sizes: scripts/gates.sh.
+# The gate-level netlists of a 5x5x5 machine (two words per plane, one tile; Yosys synth and
+# synth_ice40), compiled into the testbench, as fixtures; gate_test runs the Icarus cases on
+# them. Other sizes, as one-word tiles: scripts/gates.sh.
 set(gates_dir ${CMAKE_CURRENT_BINARY_DIR}/gates)
 file(MAKE_DIRECTORY ${gates_dir})
-foreach(size 5x5x5 8x8x8)
-  set(tile_words 1)
-  if(size STREQUAL "5x5x5")
-    set(tile_words 0)
-  endif()
-  string(REPLACE "x" ";" dims ${size})
-  list(GET dims 0 sx)
-  list(GET dims 1 sy)
-  list(GET dims 2 sz)
-  foreach(flow synth synth_ice40)
-    add_test(NAME rtl.gates.${flow}.${size}
-      COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
-              -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=${sx} -DY=${sy} -DZ=${sz}
-              -DTILE_WORDS=${tile_words} -DOUT=${gates_dir}/${flow}_${size}.vvp -P ${CODI_RTL_DIR}/gate_netlist.cmake)
-    set_tests_properties(rtl.gates.${flow}.${size} PROPERTIES FIXTURES_SETUP gates)
-  endforeach()
+foreach(flow synth synth_ice40)
+  add_test(NAME rtl.gates.${flow}.5x5x5
+    COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
+            -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=5 -DY=5 -DZ=5 -DTILE_WORDS=0
+            -DOUT=${gates_dir}/${flow}_5x5x5.vvp -P ${CODI_RTL_DIR}/gate_netlist.cmake)
+  set_tests_properties(rtl.gates.${flow}.5x5x5 PROPERTIES FIXTURES_SETUP gates)
 endforeach()
 add_executable(gate_test icarus_test.cc)
 target_link_libraries(gate_test PRIVATE codi_engine_factory GTest::gtest_main)

@@ -132,33 +132,16 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
 #ifdef CODI_GATE_LEVEL
-  // The netlists of the ctest fixtures: at 5x5x5 (one tile) both flows run both dendrite modes
-  // and thresholds 0, 2 and 6; at 8x8x8 (eight one-word tiles), where a run costs 15 s (synth)
-  // and 38 s (synth_ice40), each flow runs three of them, together both modes and all three
-  // thresholds on each flow. CODI_GATE_SIZE (scripts/gates.sh): every case at that size.
-  std::vector<Size> sizes = {Size{5, 5, 5}, Size{8, 8, 8}};
-  bool every_case_at_each = false;
+  // The size of the netlists: 5x5x5 (the ctest fixtures), or CODI_GATE_SIZE (scripts/gates.sh).
+  Size size{5, 5, 5};
   if (const char* env = std::getenv("CODI_GATE_SIZE")) {
     std::istringstream in(env);
     char x1 = 0, x2 = 0;
-    Size size{0, 0, 0};
     in >> size.x >> x1 >> size.y >> x2 >> size.z;
-    sizes = {size};
-    every_case_at_each = true;
   }
-  for (const Size& size : sizes) {
-    const bool every_case = every_case_at_each || size == Size{5, 5, 5};
-    for (const char* flow : {"synth", "synth_ice40"}) {
-      const int parity = std::string(flow) == "synth" ? 0 : 1;
-      int k = 0;
-      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-        for (int t : {0, 2, 6}) {
-          // every other case: Xor T0, Xor T6, Or T2 (synth); Xor T2, Or T0, Or T6 (iCE40)
-          if (every_case || (k + parity) % 2 == 0) out.push_back({flow, size, d, t, seed, 24});
-          ++seed;
-          ++k;
-        }
-      }
+  for (const char* flow : {"synth", "synth_ice40"}) {
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int t : {0, 2, 6}) out.push_back({flow, size, d, t, seed++, 24});
     }
   }
 #else

@@ -15,7 +15,10 @@ cd "$(dirname "$0")/.."
 which="${1:-all}"
 jobs="$(nproc)"
 sizes="5x5x5"
+# Line tables are all the sanitizers' reports need (file and line of every frame).
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
         -DCODI_WERROR=ON -DCODI_BUILD_BENCH=OFF "-DCODI_VERILATOR_SIZES=$sizes"
         -DCODI_VERILATOR_XINIT_SIZES=5x5x5)
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"

@@ -147,9 +147,11 @@ std::vector<Case> Cases() {
 #else
   for (const Size& s : {Size{1, 1, 1}, Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}}) {
     for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      // threshold 2 runs the machine as one-word tiles, the others as one tile
+      // threshold 2 runs the machine as one-word tiles (where it has more than one word), the
+      // others as one tile
       for (int t : {0, 2, 6}) {
-        out.push_back({"rtl", s, d, t, seed++, s.cells() > 200 ? 24 : 40, t == 2 ? 1 : 0});
+        const int tile_words = t == 2 && s.cells() > 64 ? 1 : 0;
+        out.push_back({"rtl", s, d, t, seed++, s.cells() > 200 ? 24 : 40, tile_words});
       }
     }
   }

@@ -15,6 +15,9 @@ if(CODI_BUILD_TESTS)
               -GX=${sx} -GY=${sy} -GZ=${sz} ${CODI_RTL_DIR}/codi_machine.v
               ${CODI_RTL_DIR}/codi_tile.v)
   endforeach()
+  # The largest size takes a minute of Verilator's time: a long check (scripts/long-checks.sh),
+  # outside the test command, which runs ctest -LE long.
+  set_tests_properties(rtl.lint.64x64x64 PROPERTIES LABELS long)
   # The machine as one-word tiles (the form of the gate-level netlists) and as tiles of three
   # words (a last tile shorter than the others).
   foreach(case 5x5x5:1 8x8x8:1 7x3x5:3 64x2x3:1)

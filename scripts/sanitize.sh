@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The tests under sanitizers (part of scripts/test.sh):
 #   build-asan: clang with AddressSanitizer + UndefinedBehaviorSanitizer and libFuzzer coverage;
-#               runs the unit, lock-step, CLI and regression tests (all but the RTL lint,
-#               synthesis and gate-level runs and the format check, whose C++ the plain
-#               build runs), then each fuzz
-#               harness for CODI_FUZZ_SECONDS (default 5) seconds.
+#               runs the unit, lock-step, CLI and regression tests (all but the RTL lint and
+#               synthesis runs and the format check; the gate-level runs, whose C++ is
+#               icarus_test's, are not built), then each fuzz harness for CODI_FUZZ_SECONDS
+#               (default 5) seconds.
 #   build-tsan: ThreadSanitizer; runs the packed engine's tests, whose worker pool and
 #               row-sharing barrier are the project's only threads.
 # Both build one Verilator model, 5x5x5 (two words; the plain build has the others), and
@@ -29,7 +29,7 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   cmake -S . -B build-asan "${common[@]}" -DCODI_SANITIZE=address,undefined -DCODI_FUZZ=ON \
     -DCODI_FUZZ_SECONDS="${CODI_FUZZ_SECONDS:-5}" >/dev/null
   cmake --build build-asan -j "$jobs"
-  (cd build-asan && ctest -j "$jobs" --output-on-failure -E '^(rtl\.|format\.|RandomCases/IcarusTest\.StateDumpEqualsTheReferenceEngines/(Gates|Ice40))' -LE fuzz)
+  (cd build-asan && ctest -j "$jobs" --output-on-failure -E '^(rtl\.|format\.)' -LE fuzz)
   (cd build-asan && ctest -j "$jobs" --output-on-failure -L fuzz)
 fi
 if [ "$which" = all ] || [ "$which" = tsan ]; then

@@ -8,11 +8,20 @@ namespace codi {
 
 ReferenceEngine::ReferenceEngine(const MachineParams& params) : params_(params) {
   CheckParams(params_);
-  cells_.resize(static_cast<std::size_t>(params_.size.cells()));
+  const int n = params_.size.cells();
+  cells_.resize(static_cast<std::size_t>(n));
   clamped_.assign(cells_.size(), false);
+  neighbours_.resize(cells_.size() * kDirections);
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < kDirections; ++d) {
+      neighbours_[static_cast<std::size_t>(i * kDirections + d)] = NeighbourOf(params_.size, i, d);
+    }
+  }
 }
 
-int ReferenceEngine::Neighbour(int i, int d) const { return NeighbourOf(params_.size, i, d); }
+int ReferenceEngine::Neighbour(int i, int d) const {
+  return neighbours_[static_cast<std::size_t>(i * kDirections + d)];
+}
 
 // Section 4: neurons from seeds, everything else BLANK; signals and counters cleared.
 void ReferenceEngine::Load(const Genome& genome) {
@@ -57,7 +66,8 @@ bool ReferenceEngine::SendsDendriteGrowth(const CellState& n, int e) {
 // Section 5: a BLANK cell takes the single axon signal it receives, else the single dendrite
 // signal; collisions of one kind annihilate. Nothing else changes.
 bool ReferenceEngine::Grow() {
-  std::vector<CellState> next = cells_;
+  next_ = cells_;
+  std::vector<CellState>& next = next_;
   bool changed = false;
   for (int i = 0; i < static_cast<int>(cells_.size()); ++i) {
     if (cells_[static_cast<std::size_t>(i)].type != kBlank) continue;
@@ -110,14 +120,16 @@ int ReferenceEngine::Receive(int i, int d) const {
 
 // Sections 6 and 7.
 void ReferenceEngine::Signal(const std::vector<int>& inject) {
-  std::vector<bool> injected(cells_.size(), false);
+  std::vector<char>& injected = injected_;
+  injected.assign(cells_.size(), 0);
   for (int i : inject) {
     if (i < 0 || i >= static_cast<int>(cells_.size())) {
       throw std::out_of_range("inject cell " + std::to_string(i) + " is outside the grid");
     }
-    injected[static_cast<std::size_t>(i)] = true;
+    injected[static_cast<std::size_t>(i)] = 1;
   }
-  std::vector<CellState> next = cells_;
+  next_ = cells_;
+  std::vector<CellState>& next = next_;
   for (int i = 0; i < static_cast<int>(cells_.size()); ++i) {
     const CellState& c = cells_[static_cast<std::size_t>(i)];
     CellState& out = next[static_cast<std::size_t>(i)];

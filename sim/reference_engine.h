@@ -41,7 +41,11 @@ class ReferenceEngine : public SingleMachineEngine {
 
   MachineParams params_;
   std::vector<CellState> cells_;
-  std::vector<bool> clamped_;  // the clamp bits (section 7), per cell
+  std::vector<bool> clamped_;    // the clamp bits (section 7), per cell
+  std::vector<int> neighbours_;  // NeighbourOf(size, i, d) at [i * kDirections + d]
+  // The next state (double buffering) and a step's inject bits, kept to reuse their storage.
+  std::vector<CellState> next_;
+  std::vector<char> injected_;
 };
 
 }  // namespace codi

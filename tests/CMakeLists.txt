@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test programs are assertions and set-up around the libraries' code, which keeps its own
+# optimization: GCC compiles them at -O1 in 60 % of the time -O3 takes (cli_test.cc 4.9 s
+# against 8.2 s, GCC 12), a third of the tests' build time.
+add_compile_options($<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-O1>)
+
 # codi_add_test(name LIBS libraries... SOURCES sources...): a GoogleTest program, linked with
 # only the libraries it tests, whose cases are each a ctest test.
 function(codi_add_test name)
@@ -37,22 +42,25 @@ target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BI
 
 # The gate-level netlists of a 5x5x5 machine (two words per plane, one tile; Yosys synth and
 # synth_ice40), compiled into the testbench, as fixtures; gate_test runs the Icarus cases on
-# them. Other sizes, as one-word tiles: scripts/gates.sh.
-set(gates_dir ${CMAKE_CURRENT_BINARY_DIR}/gates)
-file(MAKE_DIRECTORY ${gates_dir})
-foreach(flow synth synth_ice40)
-  add_test(NAME rtl.gates.${flow}.5x5x5
-    COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
-            -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=5 -DY=5 -DZ=5 -DTILE_WORDS=0
-            -DOUT=${gates_dir}/${flow}_5x5x5.vvp -P ${CODI_RTL_DIR}/gate_netlist.cmake)
-  set_tests_properties(rtl.gates.${flow}.5x5x5 PROPERTIES FIXTURES_SETUP gates)
-endforeach()
-add_executable(gate_test icarus_test.cc)
-target_link_libraries(gate_test PRIVATE codi_engine_factory GTest::gtest_main)
-target_compile_definitions(gate_test PRIVATE CODI_GATE_LEVEL CODI_GATES_DIR="${gates_dir}"
-                                             CODI_VVP="${CODI_VVP_BIN}")
-codi_set_warnings(gate_test)
-gtest_discover_tests(gate_test DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED gates)
+# them. Other sizes, as one-word tiles: scripts/gates.sh. The sanitizer builds leave them out:
+# their C++ is icarus_test's, which they run.
+if(NOT CODI_SANITIZE)
+  set(gates_dir ${CMAKE_CURRENT_BINARY_DIR}/gates)
+  file(MAKE_DIRECTORY ${gates_dir})
+  foreach(flow synth synth_ice40)
+    add_test(NAME rtl.gates.${flow}.5x5x5
+      COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
+              -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=5 -DY=5 -DZ=5 -DTILE_WORDS=0
+              -DOUT=${gates_dir}/${flow}_5x5x5.vvp -P ${CODI_RTL_DIR}/gate_netlist.cmake)
+    set_tests_properties(rtl.gates.${flow}.5x5x5 PROPERTIES FIXTURES_SETUP gates)
+  endforeach()
+  add_executable(gate_test icarus_test.cc)
+  target_link_libraries(gate_test PRIVATE codi_engine_factory GTest::gtest_main)
+  target_compile_definitions(gate_test PRIVATE CODI_GATE_LEVEL CODI_GATES_DIR="${gates_dir}"
+                                               CODI_VVP="${CODI_VVP_BIN}")
+  codi_set_warnings(gate_test)
+  gtest_discover_tests(gate_test DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED gates)
+endif()
 
 add_subdirectory(fuzz)
 

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "sim/engine.h"
+#include "sim/packed_engine.h"
 
 namespace codi {
 
@@ -19,21 +22,47 @@ inline std::string Describe(CellWord w) {
   return s.str();
 }
 
-// Success when every lane of a and b holds the same state; else names the first differing
-// lane and cell.
+// Every lane's state, cell c of lane l at [c * lanes + l], read the way the engine reads it
+// fastest: a packed engine one cell of 64 lanes at a time (CellInLanes), the others lane by
+// lane (Dump; the Verilator model's readout is pipelined, one cell per clock).
+inline std::vector<CellWord> CellsOfAllLanes(const Engine& e) {
+  const int cells = e.params().size.cells();
+  const auto lanes = static_cast<std::size_t>(e.lanes());
+  std::vector<CellWord> out(static_cast<std::size_t>(cells) * lanes);
+  if (PackedBlockLanes(e) > 0) {
+    std::vector<CellWord> v;
+    for (int c = 0; c < cells; ++c) {
+      e.CellInLanes(c, &v);
+      std::copy(v.begin(), v.end(),
+                out.begin() + static_cast<std::ptrdiff_t>(c) * static_cast<std::ptrdiff_t>(lanes));
+    }
+  } else {
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const std::vector<CellWord> d = e.Dump(static_cast<int>(l));
+      for (std::size_t c = 0; c < d.size(); ++c) out[c * lanes + l] = d[c];
+    }
+  }
+  return out;
+}
+
+// Success when every lane of a and b holds the same state; else names the first cell that
+// differs in some lane, and the first such lane.
 inline ::testing::AssertionResult SameLanes(const Engine& a, const Engine& b,
                                             const std::string& when) {
   const Size& s = a.params().size;
-  for (int lane = 0; lane < a.lanes(); ++lane) {
-    const std::vector<CellWord> da = a.Dump(lane), db = b.Dump(lane);
-    for (std::size_t i = 0; i < da.size(); ++i) {
-      if (da[i] != db[i]) {
-        const int c = static_cast<int>(i);
-        return ::testing::AssertionFailure()
-               << when << ": lane " << lane << ", first difference at cell " << c << " (" << c % s.x
-               << "," << (c / s.x) % s.y << "," << c / (s.x * s.y) << "): " << a.name() << " "
-               << Describe(da[i]) << ", " << b.name() << " " << Describe(db[i]);
-      }
+  if (a.lanes() != b.lanes() || b.params().size.cells() != s.cells()) {
+    return ::testing::AssertionFailure()
+           << when << ": " << a.name() << " and " << b.name() << " differ in lanes or size";
+  }
+  const std::vector<CellWord> va = CellsOfAllLanes(a), vb = CellsOfAllLanes(b);
+  const auto lanes = static_cast<std::size_t>(a.lanes());
+  for (std::size_t k = 0; k < va.size(); ++k) {
+    if (va[k] != vb[k]) {
+      const auto c = static_cast<int>(k / lanes);
+      return ::testing::AssertionFailure()
+             << when << ": lane " << k % lanes << ", first difference at cell " << c << " ("
+             << c % s.x << "," << (c / s.x) % s.y << "," << c / (s.x * s.y) << "): " << a.name()
+             << " " << Describe(va[k]) << ", " << b.name() << " " << Describe(vb[k]);
     }
   }
   return ::testing::AssertionSuccess();

@@ -118,6 +118,11 @@ void RunLockstep(const Case& c, const std::string& oracle) {
       ASSERT_TRUE(SameLanes(*ref, *packed, "after signaling step " + std::to_string(step)));
     }
   }
+  // SameLanes reads a packed engine cell by cell across the lanes; its dumps, lane by lane,
+  // hold the same words.
+  for (int l = 0; l < c.lanes; l += 1 + c.lanes / 7) {
+    ASSERT_EQ(packed->Dump(l), ref->Dump(l)) << "lane " << l;
+  }
 }
 
 class PackedLockstep : public ::testing::TestWithParam<Case> {};

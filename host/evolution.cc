@@ -27,7 +27,8 @@ enum Stream : std::uint64_t {
   kChild = 3,
   kNoise = 4,
   kTrial = 5,
-  kWorld = 6
+  kWorld = 6,
+  kTrialSet = 7
 };
 
 std::uint64_t StreamSeed(std::uint64_t seed, Stream s, std::uint64_t a, std::uint64_t b = 0,
@@ -46,6 +47,14 @@ std::vector<LaneStart> TrialStarts(const robot::World& world, std::uint64_t seed
   for (int t = 0; t < trials; ++t)
     out.push_back({TrialStart(world, seed, t), TrialNoiseSeed(seed, t), &world});
   return out;
+}
+
+int RandomSetOf(const EvolutionParams& p, int generation) {
+  return p.random_every > 0 ? generation / p.random_every : 0;
+}
+
+std::uint64_t TrialSetSeed(std::uint64_t seed, int set) {
+  return set == 0 ? seed : StreamSeed(seed, kTrialSet, static_cast<std::uint64_t>(set));
 }
 
 std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k) {
@@ -116,7 +125,7 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
 
 void Evolution::UseRandomWorlds(int generation) {
   if (params_.random_worlds == 0) return;
-  const int set = params_.random_every > 0 ? generation / params_.random_every : 0;
+  const int set = RandomSetOf(params_, generation);
   if (set == random_set_) return;
   worlds_.erase(worlds_.begin() + static_cast<std::ptrdiff_t>(params_.worlds.size()),
                 worlds_.end());
@@ -167,9 +176,10 @@ void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStar
   UseRandomWorlds(state_.generation);
   const int trials = params_.trials;
   // Lanes: genome-major, then world, then trial; one batch for the whole generation.
+  const std::uint64_t trial_seed =
+      TrialSetSeed(params_.seed, RandomSetOf(params_, state_.generation));
   std::vector<std::vector<LaneStart>> world_starts;
-  for (const robot::World& w : worlds_)
-    world_starts.push_back(TrialStarts(w, params_.seed, trials));
+  for (const robot::World& w : worlds_) world_starts.push_back(TrialStarts(w, trial_seed, trials));
   for (const Genome& g : state_.population) {
     for (std::size_t w = 0; w < worlds_.size(); ++w) {
       for (int t = 0; t < trials; ++t) {

@@ -23,13 +23,20 @@ namespace codi {
 // up to 15 degrees, from the stream (seed, trial), never against a wall.
 robot::Pose TrialStart(const robot::World& world, std::uint64_t seed, int trial);
 // The seed of trial t's sensor and motor noise. It depends on the run's seed and the trial
-// only: every genome of every generation meets the same noisy trials, so fitness values are
-// comparable across generations, the best so far is a fitness that replays exactly, and
-// codi replay reproduces a trial from params.txt alone.
+// only: every genome of every generation of a set (below) meets the same noisy trials, so
+// fitness values are comparable across those generations, and codi replay reproduces a trial
+// of the first set from params.txt alone.
 std::uint64_t TrialNoiseSeed(std::uint64_t seed, int trial);
 // The lane starts of one genome's trials: TrialStart and TrialNoiseSeed of t = 0..trials-1, in
 // world.
 std::vector<LaneStart> TrialStarts(const robot::World& world, std::uint64_t seed, int trials);
+// The set of generation g under --random-every K: g / K (0 for K = 0, one set for the run).
+int RandomSetOf(const EvolutionParams& p, int generation);
+// The seed of the trials (start poses and noise) of set `set`: the run's seed for set 0, so
+// that a run with one set, and the first K generations of a run with new sets, meet the trials
+// codi replay and codi evaluate reproduce; a seed of its own for each later set, so that new
+// sets bring new start poses and new noise as well as new arenas.
+std::uint64_t TrialSetSeed(std::uint64_t seed, int set);
 // The seed of random arena k of set `set` (generations set*K .. of --random-every K).
 std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k);
 // Random arena k of a run's set: shape k mod 4 (rectangle, convex polygon, L, notched

@@ -158,7 +158,9 @@ const std::vector<ParamOption>& Table() {
       }(),
       [] {
         ParamOption o =
-            Int("random-every", "K", "a new set of random arenas every K generations (0: one set)",
+            Int("random-every", "K",
+                "a new set of random arenas, trial start poses and noise every K generations (0: "
+                "one set)",
                 false, 0, 1000000, [](EvolutionParams& p) -> int& { return p.random_every; });
         o.optional = true;
         return o;

@@ -26,7 +26,8 @@ struct EvolutionParams {
   // The worlds every genome is evaluated on (at least one; params.txt: one "world" line each).
   std::vector<std::string> worlds = {kDefaultWorld};
   // Random arenas (robot/random_world.h) added to the worlds, drawn from the seed; a new set
-  // every random_every generations (0: one set for the whole run).
+  // of them, and of the trials' start poses and noise, every random_every generations (0: one
+  // set for the whole run).
   int random_worlds = 0;
   int random_every = 0;
   // The fitness: per world the mean over the trials, then over the worlds their mean (the

@@ -40,26 +40,45 @@ codi_add_test(icarus_test LIBS codi_engine_factory SOURCES icarus_test.cc)
 target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BIN}"
                                                CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
 
-# The gate-level netlists of a 5x5x5 machine (two words per plane, one tile; Yosys synth and
-# synth_ice40), compiled into the testbench, as fixtures; gate_test runs the Icarus cases on
-# them. Other sizes, as one-word tiles: scripts/gates.sh. The sanitizer builds leave them out:
-# their C++ is icarus_test's, which they run.
+# The gate-level netlists, compiled into the testbench, as fixtures: Yosys synth and
+# synth_ice40 of a 5x5x5 machine (two words per plane; one tile, flat netlists) and synth of an
+# 8x8x8 one (eight words; one-word tiles, a netlist that keeps the tiles). gate_test runs the
+# Icarus cases on them (at 8x8x8 two). scripts/gates.sh runs every case of both flows at other
+# sizes: the 8x8x8 iCE40 netlist's fixture and cases took 240 s of the test command's two
+# cores. The sanitizer builds leave them out: their C++ is icarus_test's, which they run.
 if(NOT CODI_SANITIZE)
   set(gates_dir ${CMAKE_CURRENT_BINARY_DIR}/gates)
   file(MAKE_DIRECTORY ${gates_dir})
-  foreach(flow synth synth_ice40)
-    add_test(NAME rtl.gates.${flow}.5x5x5
-      COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
-              -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=5 -DY=5 -DZ=5 -DTILE_WORDS=0
-              -DOUT=${gates_dir}/${flow}_5x5x5.vvp -P ${CODI_RTL_DIR}/gate_netlist.cmake)
-    set_tests_properties(rtl.gates.${flow}.5x5x5 PROPERTIES FIXTURES_SETUP gates)
-  endforeach()
   add_executable(gate_test icarus_test.cc)
   target_link_libraries(gate_test PRIVATE codi_engine_factory GTest::gtest_main)
   target_compile_definitions(gate_test PRIVATE CODI_GATE_LEVEL CODI_GATES_DIR="${gates_dir}"
                                                CODI_VVP="${CODI_VVP_BIN}")
   codi_set_warnings(gate_test)
-  gtest_discover_tests(gate_test DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED gates)
+  foreach(case synth:5x5x5:0 synth_ice40:5x5x5:0 synth:8x8x8:1)
+    string(REPLACE ":" ";" parts ${case})
+    list(GET parts 0 flow)
+    list(GET parts 1 size)
+    list(GET parts 2 tile_words)
+    string(REPLACE "x" ";" dims ${size})
+    list(GET dims 0 sx)
+    list(GET dims 1 sy)
+    list(GET dims 2 sz)
+    add_test(NAME rtl.gates.${flow}.${size}
+      COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DIVERILOG=${CODI_IVERILOG_BIN}
+              -DRTL_DIR=${CODI_RTL_DIR} -DFLOW=${flow} -DX=${sx} -DY=${sy} -DZ=${sz}
+              -DTILE_WORDS=${tile_words} -DOUT=${gates_dir}/${flow}_${size}.vvp
+              -P ${CODI_RTL_DIR}/gate_netlist.cmake)
+    set_tests_properties(rtl.gates.${flow}.${size} PROPERTIES FIXTURES_SETUP gates_${flow}_${size})
+    # Each netlist's cases wait only for it.
+    if(flow STREQUAL "synth")
+      set(prefix Gates)
+    else()
+      set(prefix Ice40)
+    endif()
+    gtest_discover_tests(gate_test DISCOVERY_TIMEOUT 60 TEST_FILTER "*/${prefix}${size}*"
+                         TEST_LIST gate_tests_${flow}_${size}
+                         PROPERTIES FIXTURES_REQUIRED gates_${flow}_${size})
+  endforeach()
 endif()
 
 add_subdirectory(fuzz)

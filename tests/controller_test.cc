@@ -511,6 +511,43 @@ TEST(Evolution, SeveralNoisyWorldsAreDeterministicAndResume) {
   EXPECT_THROW(other.Restore(first.Checkpoint(), "checkpoint"), std::invalid_argument);
 }
 
+// A new set (--random-every) brings new trials: start poses and noise from TrialSetSeed, the
+// run's own seed in the first set only.
+TEST(Evolution, NewSetsBringNewStartPosesAndNoise) {
+  EvolutionParams p = SeveralWorlds();
+  p.random_every = 2;
+  EXPECT_EQ(TrialSetSeed(p.seed, 0), p.seed);
+  EXPECT_NE(TrialSetSeed(p.seed, 1), p.seed);
+  EXPECT_NE(TrialSetSeed(p.seed, 1), TrialSetSeed(p.seed, 2));
+  Evolution ev(p);
+  ev.Start();
+  std::vector<std::vector<LaneStart>> seen;
+  for (int g = 0; g < 3; ++g) {
+    std::vector<Genome> lanes;
+    std::vector<LaneStart> starts;
+    ev.GenerationLanes(&lanes, &starts);
+    ASSERT_EQ(starts.size(), static_cast<std::size_t>(p.population * 3 * p.trials));
+    const std::uint64_t seed = TrialSetSeed(p.seed, RandomSetOf(p, g));
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const int t = static_cast<int>(k % static_cast<std::size_t>(p.trials));
+      ASSERT_EQ(starts[k].noise_seed, TrialNoiseSeed(seed, t)) << "generation " << g;
+      if (k / static_cast<std::size_t>(p.trials) % 3 == 0) {  // world 0: default.world
+        const robot::Pose want = TrialStart(*starts[k].world, seed, t);
+        ASSERT_EQ(starts[k].pose.p.x(), want.p.x());
+        ASSERT_EQ(starts[k].pose.heading, want.heading);
+      }
+    }
+    seen.push_back(starts);
+    EngineOptions o;
+    o.lanes = static_cast<int>(lanes.size());
+    auto engine = MakeEngine("packed", ControllerMachine(p), o);
+    ev.Consume(RunEpisodes(*engine, lanes, *starts[0].world, starts, p.episode, nullptr));
+  }
+  EXPECT_EQ(seen[0][1].noise_seed, seen[1][1].noise_seed);  // generations 0 and 1: set 0
+  EXPECT_NE(seen[1][1].noise_seed, seen[2][1].noise_seed);  // generation 2: set 1
+  EXPECT_NE(seen[1][1].pose.p.x(), seen[2][1].pose.p.x());  // trial 1 jitters its start
+}
+
 TEST(Evolution, BadWorldSetsAreRejected) {
   EvolutionParams p = Small("packed");
   p.worlds = {kWorldFile, std::string(CODI_SOURCE_DIR) + "/worlds/../worlds/default.world"};

@@ -9,12 +9,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/files.h"
@@ -114,7 +117,8 @@ TEST_P(IcarusTest, StateDumpEqualsTheReferenceEngines) {
   const std::string want = FormatStateDump({c.size, ref->Dump()});
 
   std::filesystem::create_directories(kDir);
-  const std::string base = kDir + "/case" + std::to_string(c.seed);
+  const std::string base =
+      kDir + "/case" + std::to_string(c.seed) + "_" + c.flow + "_" + c.size.str();
   WriteFileAtomic(base + ".genome", FormatGenome(g));
   WriteFileAtomic(base + ".pairs", pairs);
   WriteFileAtomic(base + ".clamps", clamp_lines);
@@ -132,16 +136,36 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
 #ifdef CODI_GATE_LEVEL
-  // The size of the netlists: 5x5x5 (the ctest fixtures), or CODI_GATE_SIZE (scripts/gates.sh).
-  Size size{5, 5, 5};
+  // The netlists' sizes: the ctest fixtures', 5x5x5 (every case, both flows) and 8x8x8 (the
+  // generic netlist, both dendrite modes and two thresholds); or CODI_GATE_SIZE
+  // (scripts/gates.sh, every case, both flows). A case has the same seed at every size, so
+  // ctest's 8x8x8 cases are the script's.
+  struct Pick {
+    const char* flow;
+    Dendrite dendrite;
+    int threshold;
+  };
+  const Pick picks[] = {{"synth", Dendrite::kXor, 0}, {"synth", Dendrite::kOr, 6}};
+  std::vector<std::pair<Size, bool>> sizes = {{Size{5, 5, 5}, true}, {Size{8, 8, 8}, false}};
   if (const char* env = std::getenv("CODI_GATE_SIZE")) {
+    Size size;
     std::istringstream in(env);
     char x1 = 0, x2 = 0;
     in >> size.x >> x1 >> size.y >> x2 >> size.z;
+    sizes = {{size, true}};
   }
-  for (const char* flow : {"synth", "synth_ice40"}) {
-    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      for (int t : {0, 2, 6}) out.push_back({flow, size, d, t, seed++, 24});
+  for (const auto& [size, every] : sizes) {
+    seed = 1;
+    for (const char* flow : {"synth", "synth_ice40"}) {
+      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+        for (int t : {0, 2, 6}) {
+          const bool picked = std::any_of(std::begin(picks), std::end(picks), [&](const Pick& p) {
+            return std::string(p.flow) == flow && p.dendrite == d && p.threshold == t;
+          });
+          if (every || picked) out.push_back({flow, size, d, t, seed, 24});
+          ++seed;
+        }
+      }
     }
   }
 #else

@@ -154,26 +154,32 @@ RandomArena RandomWorld(std::uint64_t seed, const RandomWorldOptions& options) {
   // The outer wall's bounding box is the size drawn; the centre line's is w smaller.
   const double a = Uniform(rng, options.size_lo, options.size_hi) - w;
   const double b = Uniform(rng, options.size_lo, options.size_hi) - w;
+  // An outline whose walls cannot be offset by half the width (a polygon side or a notch
+  // shorter than the corridor is wide) is drawn again, from the same stream.
   Outline outline;
-  switch (arena.shape) {
-    case ArenaShape::kPolygon:
-      // An ellipse's inscribed polygon is smaller than its box: scaled up to reach it.
-      outline = ConvexPolygon(rng, a * 1.1, b * 1.1);
-      break;
-    case ArenaShape::kLShape:
-      outline = LShape(rng, a, b, w);
-      break;
-    case ArenaShape::kNotch:
-      outline = Notch(rng, a, b, w);
-      break;
-    default:
-      outline = Rect(a, b);
-      break;
+  double turn = 0;
+  Polygon outer, inner;
+  for (int attempt = 0; outer.empty() || inner.empty(); ++attempt) {
+    if (attempt == 1000) throw std::logic_error("random world: no outline could be offset");
+    switch (arena.shape) {
+      case ArenaShape::kPolygon:
+        // An ellipse's inscribed polygon is smaller than its box: scaled up to reach it.
+        outline = ConvexPolygon(rng, a * 1.1, b * 1.1);
+        break;
+      case ArenaShape::kLShape:
+        outline = LShape(rng, a, b, w);
+        break;
+      case ArenaShape::kNotch:
+        outline = Notch(rng, a, b, w);
+        break;
+      default:
+        outline = Rect(a, b);
+        break;
+    }
+    turn = Uniform(rng, 0, 2 * M_PI);
+    outer = Offset(outline.centre_line, w / 2);
+    inner = Offset(outline.centre_line, -w / 2);
   }
-  const double turn = Uniform(rng, 0, 2 * M_PI);
-  Polygon outer = Offset(outline.centre_line, w / 2);
-  Polygon inner = Offset(outline.centre_line, -w / 2);
-  if (outer.empty() || inner.empty()) throw std::logic_error("random world: offset failed");
   // Turned, then moved so that the outer wall keeps a margin to the world's border.
   const Eigen::Rotation2Dd rot(turn);
   auto turned = [&](Polygon p) {

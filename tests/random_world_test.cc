@@ -85,6 +85,28 @@ TEST(RandomWorld, EveryShapeParsesIsALoopAndAWallFollowerLapsIt) {
   EXPECT_GE(shapes_seen[static_cast<int>(ArenaShape::kNotch)], 8);
 }
 
+// Every seed makes an arena: an outline whose walls cannot be offset (a polygon side shorter
+// than the corridor is wide) is drawn again, so no draw fails, even with the widest corridors.
+TEST(RandomWorld, EverySeedOfEveryShapeMakesAnArena) {
+  for (int shape = 1; shape <= 4; ++shape) {
+    for (double width_lo : {180.0, 300.0}) {
+      RandomWorldOptions o;
+      o.shape = static_cast<ArenaShape>(shape);
+      o.width_lo = width_lo;
+      for (std::uint64_t seed = 0; seed < 500; ++seed) {
+        SCOPED_TRACE(std::string(ArenaShapeName(o.shape)) + " seed " + std::to_string(seed));
+        RandomArena arena;
+        ASSERT_NO_THROW(arena = RandomWorld(seed, o));
+        EXPECT_EQ(arena.shape, o.shape);
+        const World world = ParseWorld(arena.text, "random");
+        if (seed % 50 == 0) {
+          EXPECT_TRUE(HasLoop(world));
+        }
+      }
+    }
+  }
+}
+
 TEST(RandomWorld, WidthAndSizeRangesAreKept) {
   RandomWorldOptions o;
   o.width_lo = o.width_hi = 200;

@@ -167,8 +167,9 @@ tmp="$doc.tmp.$$"
   echo "Written by \`scripts/fpga.sh\` on $(date -u +%Y-%m-%d) ($cpu; Yosys $yosys_version, $nextpnr_version)."
   echo "Every figure below is from that run; rerun the script to bring them up to date."
   echo
-  echo "The design is \`rtl/codi_machine.v\` as the simulators run it: one CA step of the whole"
-  echo "array per clock, the host interface of \`rtl/README.md\` (one command per clock, a"
+  echo "The design is \`rtl/codi_machine.v\` with its tiles (\`rtl/codi_tile.v\`, flattened) as the"
+  echo "simulators run it: one CA step of the whole array per clock, the host interface of"
+  echo "\`rtl/README.md\` (one command per clock, a"
   echo "three-stage registered readout), no reset on the cell registers. Cell updates per second"
   echo "are cells x Fmax: a signaling step per clock, as the host issues them back to back."
   echo

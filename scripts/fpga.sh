@@ -4,7 +4,7 @@
 # fits, with nextpnr's Fmax and a bitstream for each; synthesizes it with Yosys synth_xilinx at
 # 4x4x4, 5x5x5 and 8x8x8 and fits LUTs and flip-flops per cell; writes docs/fpga.md.
 #
-#   scripts/fpga.sh                 the whole study (about 20 minutes on 2 cores)
+#   scripts/fpga.sh                 the whole study (about 6 minutes on 2 cores)
 #   scripts/fpga.sh --check SIZE    one iCE40 build at SIZE (e.g. 2x2x2), no report: checks that
 #                                   the flow works (the test command runs it)
 #   options: --out DIR (build files; default build/fpga), --doc FILE (default docs/fpga.md),

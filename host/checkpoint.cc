@@ -1,5 +1,6 @@
 #include "host/checkpoint.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/tokenizer.h"
@@ -49,6 +50,9 @@ std::string FormatCheckpoint(const RunState& s) {
            FormatReal(e.mean) + " " + FormatReal(e.spread) + " " + FormatReal(e.best_so_far) + " " +
            FormatReal(e.elapsed) + " " + FormatReal(e.evaluations_per_second);
     for (double w : e.worlds) out += " " + FormatReal(w);
+    if (e.best_validation >= 0) {
+      out += " " + FormatReal(e.validation) + " " + FormatReal(e.best_validation);
+    }
     out += "\n";
   }
   for (const Genome& g : s.population) out += "genome " + Hex(g) + "\n";
@@ -56,8 +60,9 @@ std::string FormatCheckpoint(const RunState& s) {
 }
 
 RunState ParseCheckpoint(const std::string& text, const std::string& name, int population,
-                         int worlds) {
+                         int worlds, bool validation) {
   const std::size_t per_world = worlds > 1 ? static_cast<std::size_t>(worlds) : 0;
+  const std::size_t extra = validation ? 2 : 0;
   const Tokenizer tz(text, name);
   const std::vector<Line>& lines = tz.lines();
   if (lines.empty() || lines[0].tokens.size() != 2 ||
@@ -87,7 +92,7 @@ RunState ParseCheckpoint(const std::string& text, const std::string& name, int p
   const Line& best = entry(3, kHead[2], 1);
   std::size_t k = 4;
   for (int g = 0; g < s.generation; ++g, ++k) {
-    const Line& l = entry(k, "log", 7 + per_world);
+    const Line& l = entry(k, "log", 7 + per_world + extra);
     GenerationLog e;
     e.generation = static_cast<int>(tz.Integer(l.tokens[1], g, g, "the log entry's generation"));
     e.best = tz.Real(l.tokens[2], 0, 1, "a fitness");
@@ -102,6 +107,12 @@ RunState ParseCheckpoint(const std::string& text, const std::string& name, int p
         tz.Real(l.tokens[7], 0, kMaxEvaluationsPerSecond, "evaluations per second");
     for (std::size_t w = 0; w < per_world; ++w) {
       e.worlds.push_back(tz.Real(l.tokens[8 + w], 0, 1, "a fitness on one world"));
+    }
+    if (validation) {
+      e.validation = tz.Real(l.tokens[8 + per_world], 0, 1, "a validation fitness");
+      const double v = std::max(s.log.empty() ? 0 : s.log.back().best_validation, e.validation);
+      e.best_validation = tz.Real(l.tokens[9 + per_world], v, v,
+                                  "the best validation so far, max of the validations");
     }
     s.log.push_back(e);
   }

@@ -18,6 +18,9 @@ struct GenerationLog {
   double evaluations_per_second = 0;
   // With several worlds: the generation's best genome's fitness on each (the run's world order).
   std::vector<double> worlds;
+  // With a validation set: the best validation fitness of the genomes validated in this
+  // generation (its elite), and the running maximum of that; -1 without one.
+  double validation = -1, best_validation = -1;
 };
 
 // The bounds a checkpoint's timing values must keep (a run of 30 years at most, and no more
@@ -26,9 +29,10 @@ inline constexpr double kMaxElapsed = 1e9;
 inline constexpr double kMaxEvaluationsPerSecond = 1e12;
 
 struct RunState {
-  int generation = 0;              // the next generation to evaluate
-  double best_fitness = -1;        // -1 before the first generation
-  Genome best;                     // the best genome so far (I/O neurons forced); no genes before
+  int generation = 0;        // the next generation to evaluate
+  double best_fitness = -1;  // -1 before the first generation
+  Genome best;  // the best genome so far (I/O neurons forced; by validation fitness with a
+                // validation set); no genes before the first generation
   std::vector<GenerationLog> log;  // one entry per generation evaluated
   std::vector<Genome> population;  // the generation to evaluate next
 };
@@ -41,9 +45,10 @@ std::string FormatCheckpoint(const RunState& state);
 // the running maximum of best, elapsed times finite and non-decreasing, best-fitness equal to
 // the last best_so_far, a best genome exactly when a generation has run, and `population`
 // genomes of the controller's size. A log line carries a fitness per world after its 7 values
-// when the run has worlds > 1 (none for one world).
+// when the run has worlds > 1 (none for one world), and then, for a run with a validation set,
+// the generation's validation fitness and its running maximum (in 0..1).
 RunState ParseCheckpoint(const std::string& text, const std::string& name, int population,
-                         int worlds = 1);
+                         int worlds = 1, bool validation = false);
 
 }  // namespace codi
 

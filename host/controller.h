@@ -36,7 +36,8 @@ Genome ForceIoNeurons(const Genome& genome);
 // Wheel speed from an output neuron's counter: +5 if > 0, -5 if < 0, 0 if 0.
 int MotorSpeed(CellWord output);
 
-enum class EpisodeEnd { kCrash, kLap, kSampleLimit };
+// kStall: EpisodeParams::stall_samples samples without a new furthest point round the loop.
+enum class EpisodeEnd { kCrash, kLap, kSampleLimit, kStall };
 const char* EpisodeEndName(EpisodeEnd end);
 
 // How a scaled sensor value s (1 near .. 32 far) becomes inject bits on its input face:
@@ -51,6 +52,11 @@ struct EpisodeParams {
   bool noise = false;       // sensor and motor noise
   InputCoding coding = InputCoding::kRange;
   int binary_threshold = 16;  // kBinary: inject when s > this
+  // When > 0: an episode also ends (EpisodeEnd::kStall, with the fitness it has) once its
+  // robot has gone this many samples without getting further clockwise round the loop than
+  // ever before (LapFitness::angle). It keeps a robot that circles in place or dithers from
+  // holding a batch until max_samples; a robot that still gains any angle runs on.
+  int stall_samples = 0;
 };
 
 struct LaneStart {

@@ -28,7 +28,9 @@ enum Stream : std::uint64_t {
   kNoise = 4,
   kTrial = 5,
   kWorld = 6,
-  kTrialSet = 7
+  kTrialSet = 7,
+  kValidationWorld = 8,
+  kValidationTrial = 9
 };
 
 std::uint64_t StreamSeed(std::uint64_t seed, Stream s, std::uint64_t a, std::uint64_t b = 0,
@@ -61,10 +63,27 @@ std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k) {
   return StreamSeed(seed, kWorld, static_cast<std::uint64_t>(set), static_cast<std::uint64_t>(k));
 }
 
-robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name) {
+namespace {
+
+// Arena k of a set: shape k mod 4, the default widths and sizes, from `arena_seed`.
+robot::World ArenaOfSet(std::uint64_t arena_seed, int k, const std::string& name) {
   robot::RandomWorldOptions options;
   options.shape = static_cast<robot::ArenaShape>(1 + k % 4);
-  return robot::ParseWorld(robot::RandomWorld(RandomWorldSeed(seed, set, k), options).text, name);
+  return robot::ParseWorld(robot::RandomWorld(arena_seed, options).text, name);
+}
+
+}  // namespace
+
+robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name) {
+  return ArenaOfSet(RandomWorldSeed(seed, set, k), k, name);
+}
+
+robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name) {
+  return ArenaOfSet(StreamSeed(seed, kValidationWorld, static_cast<std::uint64_t>(k)), k, name);
+}
+
+std::uint64_t ValidationTrialSeed(std::uint64_t seed) {
+  return StreamSeed(seed, kValidationTrial, 0);
 }
 
 robot::World ReadRunWorld(const std::string& path) {
@@ -117,8 +136,16 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
     world_names_.push_back("random" + std::to_string(k + 1));
   }
   UseRandomWorlds(0);
+  if (params_.validation_worlds > 0) {
+    validation_worlds_.assign(worlds_.begin(),
+                              worlds_.begin() + static_cast<std::ptrdiff_t>(params_.worlds.size()));
+    for (int k = 0; k < params_.validation_worlds; ++k) {
+      validation_worlds_.push_back(
+          ValidationWorld(params_.seed, k, "validation" + std::to_string(k + 1)));
+    }
+  }
   EngineOptions o;
-  o.lanes = params_.population * params_.trials * WorldCount(params_);
+  o.lanes = static_cast<int>(GenerationLaneCount(params_));
   o.threads = params_.threads;
   engine_ = MakeEngine(params_.engine, ControllerMachine(params_), o);
 }
@@ -145,8 +172,8 @@ void Evolution::Start() {
 }
 
 bool Evolution::Done() const {
-  return state_.generation >= params_.generations ||
-         (!params_.keep_going && state_.best_fitness >= 1.0);
+  const double score = params_.validation_worlds > 0 ? best_validation() : state_.best_fitness;
+  return state_.generation >= params_.generations || (!params_.keep_going && score >= 1.0);
 }
 
 Genome Evolution::Mutated(Genome g, SplitMix64& rng) const {
@@ -188,7 +215,51 @@ void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStar
       }
     }
   }
+  // Validation: the elite (the first genomes of the population), every validation world and
+  // trial, after the population's lanes.
+  if (validation_worlds_.empty()) return;
+  std::vector<std::vector<LaneStart>> validation_starts;
+  for (const robot::World& w : validation_worlds_) {
+    validation_starts.push_back(TrialStarts(w, ValidationTrialSeed(params_.seed), trials));
+  }
+  for (int e = 0; e < params_.elite; ++e) {
+    for (const std::vector<LaneStart>& ws : validation_starts) {
+      for (const LaneStart& s : ws) {
+        lanes->push_back(state_.population[static_cast<std::size_t>(e)]);
+        starts->push_back(s);
+      }
+    }
+  }
 }
+
+namespace {
+
+// The fitness of `genomes` genomes on `worlds` worlds from their results (genome-major, then
+// world, then trial): per world the mean over the trials, then the aggregate; per_world gets
+// each genome's per-world values.
+std::vector<double> Fitness(const EpisodeResult* results, int genomes, std::size_t worlds,
+                            int trials, Aggregate aggregate,
+                            std::vector<std::vector<double>>* per_world) {
+  std::vector<double> fit(static_cast<std::size_t>(genomes), 0.0);
+  per_world->assign(static_cast<std::size_t>(genomes), {});
+  for (int i = 0; i < genomes; ++i) {
+    std::vector<double>& pw = (*per_world)[static_cast<std::size_t>(i)];
+    for (std::size_t w = 0; w < worlds; ++w) {
+      double sum = 0;
+      for (int t = 0; t < trials; ++t) {
+        sum +=
+            results[(static_cast<std::size_t>(i) * worlds + w) * static_cast<std::size_t>(trials) +
+                    static_cast<std::size_t>(t)]
+                .fitness;
+      }
+      pw.push_back(sum / trials);
+    }
+    fit[static_cast<std::size_t>(i)] = AggregateFitness(pw, aggregate);
+  }
+  return fit;
+}
+
+}  // namespace
 
 const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& results) {
   const double elapsed_before = state_.log.empty() ? 0 : state_.log.back().elapsed;
@@ -196,24 +267,12 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
   const std::vector<Genome>& population = state_.population;
   const int generation = state_.generation;
   const std::size_t nw = worlds_.size();
-  if (results.size() != static_cast<std::size_t>(pop) * nw * static_cast<std::size_t>(trials)) {
+  if (results.size() != static_cast<std::size_t>(GenerationLaneCount(params_))) {
     throw std::invalid_argument("Evolution::Consume: one result per lane of GenerationLanes");
   }
-  std::vector<double> fit(static_cast<std::size_t>(pop), 0.0);
-  std::vector<std::vector<double>> per_world(static_cast<std::size_t>(pop));
-  for (int i = 0; i < pop; ++i) {
-    std::vector<double>& pw = per_world[static_cast<std::size_t>(i)];
-    for (std::size_t w = 0; w < nw; ++w) {
-      double sum = 0;
-      for (int t = 0; t < trials; ++t) {
-        sum += results[(static_cast<std::size_t>(i) * nw + w) * static_cast<std::size_t>(trials) +
-                       static_cast<std::size_t>(t)]
-                   .fitness;
-      }
-      pw.push_back(sum / trials);
-    }
-    fit[static_cast<std::size_t>(i)] = AggregateFitness(pw, params_.aggregate);
-  }
+  std::vector<std::vector<double>> per_world;
+  const std::vector<double> fit =
+      Fitness(results.data(), pop, nw, trials, params_.aggregate, &per_world);
   // Rank: best first, ties by index.
   std::vector<int> order(static_cast<std::size_t>(pop));
   std::iota(order.begin(), order.end(), 0);
@@ -228,11 +287,25 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
   double var = 0;
   for (double f : fit) var += (f - entry.mean) * (f - entry.mean);
   entry.spread = std::sqrt(var / pop);
-  if (entry.best > state_.best_fitness) {
-    state_.best_fitness = entry.best;
+  const bool validating = !validation_worlds_.empty();
+  if (entry.best > state_.best_fitness && !validating) {
     state_.best = ForceIoNeurons(population[static_cast<std::size_t>(order[0])]);
   }
+  state_.best_fitness = std::max(state_.best_fitness, entry.best);
   entry.best_so_far = state_.best_fitness;
+  if (validating) {
+    // The elite's validation fitness; the best genome is the first to raise the best of it.
+    std::vector<std::vector<double>> validation_per_world;
+    const std::vector<double> validation = Fitness(
+        results.data() + static_cast<std::size_t>(pop) * nw * static_cast<std::size_t>(trials),
+        params_.elite, validation_worlds_.size(), trials, params_.aggregate, &validation_per_world);
+    const double before = state_.log.empty() ? -1 : state_.log.back().best_validation;
+    const std::size_t top = static_cast<std::size_t>(
+        std::max_element(validation.begin(), validation.end()) - validation.begin());
+    entry.validation = validation[top];
+    entry.best_validation = std::max(before, entry.validation);
+    if (entry.validation > before) state_.best = ForceIoNeurons(population[top]);
+  }
 
   // The next generation: the elite unchanged, then children of tournament winners.
   std::vector<Genome> next;
@@ -270,7 +343,7 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
       std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
   entry.elapsed = elapsed_before + dt;
   entry.evaluations_per_second =
-      dt > 0 ? static_cast<double>(pop) * trials * static_cast<double>(nw) / dt : 0;
+      dt > 0 ? static_cast<double>(GenerationLaneCount(params_)) / dt : 0;
   state_.log.push_back(entry);
   return state_.log.back();
 }
@@ -278,7 +351,8 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
 std::string Evolution::Checkpoint() const { return FormatCheckpoint(state_); }
 
 void Evolution::Restore(const std::string& text, const std::string& name) {
-  state_ = ParseCheckpoint(text, name, params_.population, WorldCount(params_));
+  state_ = ParseCheckpoint(text, name, params_.population, WorldCount(params_),
+                           params_.validation_worlds > 0);
 }
 
 }  // namespace codi

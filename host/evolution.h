@@ -43,6 +43,12 @@ std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k);
 // rectangle, so that every set of four or more holds non-convex loops), the default widths
 // and sizes, from RandomWorldSeed.
 robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name);
+// The validation set's arena k (--validation-worlds): shape k mod 4 as above, from a stream of
+// its own, so that it is none of the training arenas.
+robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name);
+// The seed of the validation trials' start poses and noise (TrialStarts), none of the
+// training sets' (TrialSetSeed).
+std::uint64_t ValidationTrialSeed(std::uint64_t seed);
 // A world file of a run: read, and checked to hold a loop round its centre (robot::HasLoop);
 // an InputError "PATH: ..." otherwise.
 robot::World ReadRunWorld(const std::string& path);
@@ -60,8 +66,9 @@ class Evolution {
   // Evaluates the current population, logs it, keeps the best and breeds the next one.
   const GenerationLog& Step();
   // Step in two halves, so that several evolutions can share one batch (RunSweep): the lanes
-  // of the current generation (genomes and starts, each start naming its world), then the
-  // episode results of exactly those lanes, in that order.
+  // of the current generation (genomes and starts, each start naming its world; the
+  // population's, then the elite's validation lanes), then the episode results of exactly
+  // those lanes, in that order.
   void GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStart>* starts);
   const GenerationLog& Consume(const std::vector<EpisodeResult>& results);
   bool Done() const;
@@ -69,12 +76,18 @@ class Evolution {
   int generation() const { return state_.generation; }  // the next to evaluate
   const std::vector<GenerationLog>& log() const { return state_.log; }
   const Genome& best() const { return state_.best; }
-  double best_fitness() const { return state_.best_fitness; }
+  double best_fitness() const { return state_.best_fitness; }  // training fitness, best so far
+  // The best genome's validation fitness (-1 without a validation set or before generation 0).
+  double best_validation() const {
+    return state_.log.empty() ? -1 : state_.log.back().best_validation;
+  }
   const EvolutionParams& params() const { return params_; }
   // The worlds of the next generation: the files, then the random arenas of its set.
   const std::vector<robot::World>& worlds() const { return worlds_; }
   // Their names in the log: the files' stems, then random1, random2, ...
   const std::vector<std::string>& world_names() const { return world_names_; }
+  // The validation set: the files, then validation1, validation2, ... (empty without one).
+  const std::vector<robot::World>& validation_worlds() const { return validation_worlds_; }
 
   // The checkpoint (checkpoint.h): everything needed to continue exactly where the run
   // stopped. Restore throws InputError naming the file and line of anything inconsistent.
@@ -89,6 +102,7 @@ class Evolution {
   EvolutionParams params_;
   std::vector<robot::World> worlds_;
   std::vector<std::string> world_names_;
+  std::vector<robot::World> validation_worlds_;
   int random_set_ = -1;  // the set of random arenas in worlds_
   std::unique_ptr<Engine> engine_;
   RunState state_;

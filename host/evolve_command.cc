@@ -33,7 +33,11 @@ and fitness is the clockwise lap fraction reached before a crash (1.0 = a full l
 the mean over the trials. With several worlds (--world repeated, --worlds DIR or
 --random-worlds N) every genome meets each of them, and the fitness is the mean (or
 with --aggregate min the minimum) of its per-world fitness values; log.csv shows the
-generation best's fitness on every world. Each generation is evaluated as one batch,
+generation best's fitness on every world. With --validation-worlds N the elite is
+also run, every generation, on a validation set (the world files and N random arenas
+never trained on, new start poses and noise); best.genome is then the genome of the
+best validation fitness, and the run stops when one laps every validation episode.
+Each generation is evaluated as one batch,
 one engine lane per genome, world and trial. Every random number comes from the seed, so a run is
 reproduced exactly, on any engine; trial t's start pose and noise depend only on
 the seed and t. DIR holds params.txt, a checkpoint from the start, and after every
@@ -63,28 +67,36 @@ std::string Column(const std::string& name) {
   return out;
 }
 
-std::string Csv(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds) {
+std::string Csv(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds,
+                bool validation) {
   std::string s = "generation,best,mean,spread,best_so_far,elapsed_s,evaluations_per_s";
   if (worlds.size() > 1) {
     for (const std::string& w : worlds) s += "," + Column(w);
   }
+  if (validation) s += ",validation,best_validation";
   s += "\n";
   for (const GenerationLog& e : log) {
     s += Printf("%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.1f", e.generation, e.best, e.mean, e.spread,
                 e.best_so_far, e.elapsed, e.evaluations_per_second);
     for (double w : e.worlds) s += Printf(",%.6f", w);
+    if (validation) s += Printf(",%.6f,%.6f", e.validation, e.best_validation);
     s += "\n";
   }
   return s;
 }
 
-std::string Json(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds) {
+std::string Json(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds,
+                 bool validation) {
   std::string s = "[\n";
   for (std::size_t i = 0; i < log.size(); ++i) {
     const GenerationLog& e = log[i];
     std::string per_world;
     for (std::size_t w = 0; w < e.worlds.size() && w < worlds.size(); ++w) {
       per_world += Printf("%s\"%s\": %.6f", w ? ", " : "", Column(worlds[w]).c_str(), e.worlds[w]);
+    }
+    if (validation) {
+      per_world += Printf("%s\"validation\": %.6f, \"best_validation\": %.6f",
+                          per_world.empty() ? "" : ", ", e.validation, e.best_validation);
     }
     s += Printf(
         "  {\"generation\": %d, \"best\": %.6f, \"mean\": %.6f, \"spread\": %.6f, "
@@ -126,9 +138,11 @@ void Progress(const Evolution& ev, bool tty) {
   const int filled = width * std::min(done, total) / total;
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(static_cast<std::size_t>(width), '.');
+  const std::string validation =
+      e.best_validation >= 0 ? Printf("  validation %.3f", e.best_validation) : "";
   const std::string line =
-      Printf("[%s] gen %d/%d  best %.3f  mean %.3f  %.0f evals/s  left %s", bar.c_str(), done,
-             total, e.best_so_far, e.mean, e.evaluations_per_second,
+      Printf("[%s] gen %d/%d  best %.3f  mean %.3f%s  %.0f evals/s  left %s", bar.c_str(), done,
+             total, e.best_so_far, e.mean, validation.c_str(), e.evaluations_per_second,
              Clock(per_gen * std::max(0, total - done)).c_str());
   if (tty) {
     std::cerr << "\r" << line << "\x1b[K" << std::flush;
@@ -217,12 +231,16 @@ int EvolveCommand(const std::vector<std::string>& words) {
             << (WorldCount(p) == 1 ? "world " + p.worlds[0]
                                    : std::to_string(WorldCount(p)) + " worlds (" +
                                          (p.aggregate == Aggregate::kMin ? "min" : "mean") + ")")
+            << (p.validation_worlds > 0
+                    ? ", validation on " + std::to_string(ValidationWorldCount(p)) + " worlds"
+                    : "")
             << (resume ? ", resumed at generation " + std::to_string(ev.generation()) : "")
             << (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") << "\n";
   while (!ev.Done()) {
     ev.Step();
-    WriteFileAtomic(dir + "/log.csv", Csv(ev.log(), ev.world_names()));
-    WriteFileAtomic(dir + "/log.json", Json(ev.log(), ev.world_names()));
+    const bool validation = p.validation_worlds > 0;
+    WriteFileAtomic(dir + "/log.csv", Csv(ev.log(), ev.world_names(), validation));
+    WriteFileAtomic(dir + "/log.json", Json(ev.log(), ev.world_names(), validation));
     WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));
     WriteFileAtomic(dir + "/fitness.svg", FitnessSvg(ev.log()));
     WriteFileAtomic(checkpoint, ev.Checkpoint());
@@ -235,8 +253,11 @@ int EvolveCommand(const std::vector<std::string>& words) {
     return 0;
   }
   const GenerationLog& last = ev.log().back();
-  std::printf("best fitness %.4f after %d generations (%.1f s); results in %s/\n",
-              ev.best_fitness(), last.generation + 1, last.elapsed, dir.c_str());
+  const std::string validation =
+      p.validation_worlds > 0 ? Printf(", best validation %.4f", ev.best_validation()) : "";
+  std::printf("best fitness %.4f%s after %d generations (%.1f s); results in %s/\n",
+              ev.best_fitness(), validation.c_str(), last.generation + 1, last.elapsed,
+              dir.c_str());
   return 0;
 }
 

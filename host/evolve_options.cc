@@ -104,6 +104,15 @@ const std::vector<ParamOption>& Table() {
           [](EvolutionParams& p) -> int& { return p.episode.settle; }),
       Int("max-samples", "N", "sensor samples (robot steps) per episode", true, 1, 10000000,
           [](EvolutionParams& p) -> int& { return p.episode.max_samples; }),
+      [] {
+        ParamOption o = Int("stall", "K",
+                            "end an episode after K samples without getting further round the "
+                            "loop (0: never)",
+                            true, 0, 10000000,
+                            [](EvolutionParams& p) -> int& { return p.episode.stall_samples; });
+        o.optional = true;
+        return o;
+      }(),
       {"noise", "on|off", "sensor and motor noise", true,
        [](const EvolutionParams& p) { return OnOff(p.episode.noise); },
        [](EvolutionParams& p, const std::string& text) {
@@ -165,6 +174,16 @@ const std::vector<ParamOption>& Table() {
         o.optional = true;
         return o;
       }(),
+      [] {
+        ParamOption o =
+            Int("validation-worlds", "N",
+                "a validation set: the world files and N random arenas of its own; "
+                "the elite is validated every generation, the best genome and the "
+                "stop go by it (0: none)",
+                false, 0, 64, [](EvolutionParams& p) -> int& { return p.validation_worlds; });
+        o.optional = true;
+        return o;
+      }(),
       {"aggregate", "mean|min", "fitness over the worlds: their mean or their minimum", false,
        [](const EvolutionParams& p) {
          return std::string(p.aggregate == Aggregate::kMin ? "min" : "mean");
@@ -197,6 +216,15 @@ std::vector<std::string> OptionValues(const ParamOption& o, const EvolutionParam
 
 int WorldCount(const EvolutionParams& p) {
   return static_cast<int>(p.worlds.size()) + p.random_worlds;
+}
+
+int ValidationWorldCount(const EvolutionParams& p) {
+  return p.validation_worlds > 0 ? static_cast<int>(p.worlds.size()) + p.validation_worlds : 0;
+}
+
+long GenerationLaneCount(const EvolutionParams& p) {
+  return static_cast<long>(p.trials) * (static_cast<long>(p.population) * WorldCount(p) +
+                                        static_cast<long>(p.elite) * ValidationWorldCount(p));
 }
 
 std::string FormatParams(const EvolutionParams& p) {
@@ -280,10 +308,17 @@ void CheckParams(const EvolutionParams& p) {
     throw std::invalid_argument("elite " + std::to_string(p.elite) +
                                 " is not less than the population " + std::to_string(p.population));
   }
-  const long lanes = static_cast<long>(p.population) * p.trials * WorldCount(p);
+  if (p.validation_worlds > 0 && p.elite == 0) {
+    throw std::invalid_argument(
+        "validation-worlds: the elite is what is validated, so it needs "
+        "elite 1 or more");
+  }
+  const long lanes = GenerationLaneCount(p);
   if (lanes > kMaxLanes) {
-    throw std::invalid_argument("population x trials x worlds (" + std::to_string(lanes) +
-                                " lanes) is more than " + std::to_string(kMaxLanes));
+    throw std::invalid_argument(
+        std::string(p.validation_worlds > 0 ? "population x trials x worlds and validation ("
+                                            : "population x trials x worlds (") +
+        std::to_string(lanes) + " lanes) is more than " + std::to_string(kMaxLanes));
   }
 }
 

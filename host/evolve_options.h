@@ -30,6 +30,13 @@ struct EvolutionParams {
   // set for the whole run).
   int random_worlds = 0;
   int random_every = 0;
+  // A validation set (0: none): the world files and this many random arenas of their own,
+  // drawn once from the seed and never trained on, `trials` trials each with start poses and
+  // noise of their own. Each generation then also runs its elite (the previous generation's
+  // best `elite` genomes, carried unchanged) on the validation set in the same batch; the
+  // run's best genome is the one with the highest validation fitness (same aggregate), and
+  // the run stops when one laps every validation episode, not at training fitness 1.0.
+  int validation_worlds = 0;
   // The fitness: per world the mean over the trials, then over the worlds their mean (the
   // default: every world counts, and a genome improves by lapping one more world) or their
   // minimum (only the worst world counts).
@@ -79,6 +86,11 @@ const std::vector<ParamOption>& ParamOptions();
 std::vector<std::string> OptionValues(const ParamOption& o, const EvolutionParams& p);
 // The number of worlds a genome meets in a generation: the files and the random arenas.
 int WorldCount(const EvolutionParams& p);
+// The validation set's worlds: the files and the validation arenas (0 without validation).
+int ValidationWorldCount(const EvolutionParams& p);
+// The lanes of one generation's batch: population x trials x worlds, then elite x trials x
+// validation worlds.
+long GenerationLaneCount(const EvolutionParams& p);
 
 // params.txt: "codi-evolve 1", then one "key value" line per option (strings quoted).
 std::string FormatParams(const EvolutionParams& p);

@@ -14,7 +14,7 @@ std::vector<SweepRun> RunSweep(const EvolutionParams& params,
                                const std::vector<std::uint64_t>& seeds,
                                const std::function<void(int generation, int running)>& progress) {
   if (seeds.empty()) throw std::invalid_argument("RunSweep: no seeds");
-  const long per_run = static_cast<long>(params.population) * params.trials * WorldCount(params);
+  const long per_run = GenerationLaneCount(params);
   if (per_run * static_cast<long>(seeds.size()) > kMaxLanes) {
     throw std::invalid_argument(std::to_string(seeds.size()) + " runs of " +
                                 std::to_string(per_run) + " lanes are more than " +
@@ -63,9 +63,10 @@ std::vector<SweepRun> RunSweep(const EvolutionParams& params,
     s.seed = seeds[i];
     s.log = runs[i]->log();
     s.best = runs[i]->best();
-    s.best_fitness = runs[i]->best_fitness();
+    s.best_fitness =
+        params.validation_worlds > 0 ? runs[i]->best_validation() : runs[i]->best_fitness();
     for (const GenerationLog& g : s.log) {
-      if (g.best_so_far >= 1.0) {
+      if ((params.validation_worlds > 0 ? g.best_validation : g.best_so_far) >= 1.0) {
         s.lap_generation = g.generation + 1;
         break;
       }

@@ -20,8 +20,9 @@ struct SweepRun {
   std::uint64_t seed = 0;
   std::vector<GenerationLog> log;  // as codi evolve logs it (elapsed: the sweep's time)
   Genome best;
-  double best_fitness = 0;
-  // Generations evaluated when the best first reached fitness 1.0 (a full lap); 0: never.
+  double best_fitness = 0;  // with a validation set, the best's validation fitness
+  // Generations evaluated when the best first reached fitness 1.0 (a full lap; with a
+  // validation set, every validation episode lapped); 0: never.
   int lap_generation = 0;
 };
 

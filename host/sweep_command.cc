@@ -78,8 +78,7 @@ SweepOptions ParseSweep(const std::vector<std::string>& words) {
   const std::vector<std::string> worlds = WorldFlags(args, true);
   if (!worlds.empty()) o.params.worlds = worlds;
   CheckParams(o.params);
-  const long lanes = static_cast<long>(o.params.population) * o.params.trials *
-                     WorldCount(o.params) * static_cast<long>(o.seeds.size());
+  const long lanes = GenerationLaneCount(o.params) * static_cast<long>(o.seeds.size());
   if (lanes > kMaxLanes) {
     throw UsageError("--seeds: " + std::to_string(o.seeds.size()) + " runs of population x " +
                      "trials x worlds lanes are " + std::to_string(lanes) + " lanes, more than " +
@@ -104,9 +103,7 @@ int SweepCommand(const std::vector<std::string>& words) {
   std::cerr << "codi sweep: " << o.seeds.size() << " runs (seeds " << o.seeds.front() << "-"
             << o.seeds.back() << "), " << p.engine << " engine, population " << p.population
             << " x " << p.trials << " trial(s), "
-            << static_cast<long>(p.population) * p.trials * WorldCount(p) *
-                   static_cast<long>(o.seeds.size())
-            << " lanes\n";
+            << GenerationLaneCount(p) * static_cast<long>(o.seeds.size()) << " lanes\n";
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<SweepRun> runs = RunSweep(p, o.seeds, [&](int generation, int running) {
     if (!tty) return;

@@ -681,6 +681,17 @@ TEST(Cli, EvolveOnSeveralWorldsLogsEachWorldAndEvaluateAgrees) {
         1);
     EXPECT_NEAR(mean, on[k], 6e-5) << lines[static_cast<std::size_t>(k)];
   }
+  // With a validation set: two more columns, and the best genome's validation in the summary.
+  const std::string validated = TempDir() + "/validated";
+  Result va = RunCodi("evolve --world " + kWorld + " --validation-worlds 1 --population 8 " +
+                      "--generations 2 --max-samples 300 --seed 9 --out " + validated);
+  ASSERT_EQ(va.status, 0) << va.err;
+  EXPECT_NE(va.err.find("validation on 2 worlds"), std::string::npos) << va.err;
+  EXPECT_NE(va.out.find(", best validation 0."), std::string::npos) << va.out;
+  const std::vector<std::string> vlog = Lines(Slurp(validated + "/log.csv"));
+  ASSERT_EQ(vlog.size(), 3u);
+  EXPECT_NE(vlog[0].find(",evaluations_per_s,validation,best_validation"), std::string::npos)
+      << vlog[0];
   // Bad world sets: each a one-line error, and nothing written.
   const std::string blocked = TempDir() + "/blocked.world";
   Write(blocked,
@@ -701,6 +712,8 @@ TEST(Cli, EvolveOnSeveralWorldsLogsEachWorldAndEvaluateAgrees) {
       {"evolve --worlds " + empty + never, 2, "no *.world file"},
       {"evolve --aggregate max" + never, 2, "--aggregate"},
       {"evolve --random-worlds 65" + never, 2, "--random-worlds"},
+      {"evolve --validation-worlds 65" + never, 2, "--validation-worlds"},
+      {"evolve --validation-worlds 1 --elite 0" + never, 1, "elite 1 or more"},
       {"evolve --resume " + dir + " --world " + kWorld, 2, "--world cannot be combined"},
       {"evolve --resume " + dir + " --worlds " + empty, 2, "--worlds cannot be combined"},
       {"evaluate --genome " + dir + "/best.genome --world " + blocked, 1, "no loop"},

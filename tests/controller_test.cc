@@ -13,6 +13,7 @@
 #include <string>
 
 #include "format/random_genome.h"
+#include "format/text_format.h"
 #include "host/evolution.h"
 #include "host/sweep.h"
 #include "robot/random_world.h"
@@ -234,24 +235,34 @@ TEST(Episode, ExactEarlyEndGivesTheResultsOfTheFullRun) {
     EngineOptions o;
     o.lanes = lanes;
     auto e = MakeEngine(name, m, o);
-    EpisodeExtras full;
-    full.early_end = false;
-    const std::vector<EpisodeResult> want = RunEpisodes(*e, genomes, w, starts, p, full);
+    // Without and with the stall end (an early-ended lane may stall before the sample limit).
+    for (int stall : {0, packed ? 700 : 300}) {
+      p.stall_samples = stall;
+      EpisodeExtras full;
+      full.early_end = false;
+      const std::vector<EpisodeResult> want = RunEpisodes(*e, genomes, w, starts, p, full);
+      int early = 0;
+      EpisodeExtras fast;
+      fast.early_ends = &early;
+      const std::vector<EpisodeResult> got = RunEpisodes(*e, genomes, w, starts, p, fast);
+      int limit = 0, stalled = 0;
+      for (int l = 0; l < lanes; ++l) {
+        const EpisodeResult& a = want[static_cast<std::size_t>(l)];
+        const EpisodeResult& b = got[static_cast<std::size_t>(l)];
+        EXPECT_EQ(b.fitness, a.fitness) << name << " lane " << l;
+        EXPECT_EQ(b.end, a.end) << name << " lane " << l;
+        EXPECT_EQ(b.samples, a.samples) << name << " lane " << l;
+        limit += a.end == EpisodeEnd::kSampleLimit || a.end == EpisodeEnd::kStall;
+        stalled += a.end == EpisodeEnd::kStall;
+      }
+      EXPECT_GE(early, 5) << name;  // the early end was taken
+      EXPECT_LE(early, limit) << name;
+      EXPECT_EQ(stalled > 0, stall > 0) << name;
+    }
+    p.stall_samples = 0;
     int early = 0;
     EpisodeExtras fast;
     fast.early_ends = &early;
-    const std::vector<EpisodeResult> got = RunEpisodes(*e, genomes, w, starts, p, fast);
-    int limit = 0;
-    for (int l = 0; l < lanes; ++l) {
-      const EpisodeResult& a = want[static_cast<std::size_t>(l)];
-      const EpisodeResult& b = got[static_cast<std::size_t>(l)];
-      EXPECT_EQ(b.fitness, a.fitness) << name << " lane " << l;
-      EXPECT_EQ(b.end, a.end) << name << " lane " << l;
-      EXPECT_EQ(b.samples, a.samples) << name << " lane " << l;
-      limit += a.end == EpisodeEnd::kSampleLimit;
-    }
-    EXPECT_GE(early, 5) << name;  // the early end was taken
-    EXPECT_LE(early, limit) << name;
     // Noise on: no early end.
     early = 0;
     EpisodeParams noisy = p;
@@ -282,8 +293,9 @@ std::string Results(const Evolution& ev) {
     s += std::to_string(e.generation) + " " + std::to_string(e.best) + " " +
          std::to_string(e.mean) + " " + std::to_string(e.spread);
     for (double w : e.worlds) s += " " + std::to_string(w);
-    s += "\n";
+    s += " " + std::to_string(e.validation) + " " + std::to_string(e.best_validation) + "\n";
   }
+  s += "best " + FormatGenome(ev.best()) + "\n";
   const std::string cp = ev.Checkpoint();
   for (std::size_t at = cp.find("genome "); at != std::string::npos;
        at = cp.find("genome ", at + 1)) {
@@ -297,6 +309,68 @@ std::string RunAll(const EvolutionParams& p) {
   ev.Start();
   while (!ev.Done()) ev.Step();
   return Results(ev);
+}
+
+// The stall end: a lane ends (kStall) at the first sample that is stall_samples after the one
+// where it got furthest round the loop, with the fitness it has there; until then it is the
+// run without the stall end, and lanes that keep getting further, crash or lap run as there.
+TEST(Episode, StallEndsOnlyEpisodesThatStopGettingFurther) {
+  EXPECT_STREQ(EpisodeEndName(EpisodeEnd::kStall), "stall");
+  const robot::World w = robot::ReadWorldFile(kWorldFile);
+  MachineParams m;
+  m.size = k5;
+  const int lanes = 120;
+  std::vector<Genome> genomes;
+  std::vector<LaneStart> starts;
+  for (int l = 0; l < lanes; ++l) {
+    genomes.push_back(RandomGenome(k5, 9100 + static_cast<std::uint64_t>(l), 0.02 + 0.002 * l));
+    starts.push_back({TrialStart(w, 3, l % 4), 50 + static_cast<std::uint64_t>(l)});
+  }
+  EngineOptions o;
+  o.lanes = lanes;
+  auto e = MakeEngine("packed", m, o);
+  EpisodeParams p;
+  p.max_samples = 1500;
+  p.noise = true;
+  std::vector<std::vector<TrackPoint>> tracks;
+  EpisodeExtras full;
+  full.tracks = &tracks;
+  const std::vector<EpisodeResult> want = RunEpisodes(*e, genomes, w, starts, p, full);
+  p.stall_samples = 200;
+  const std::vector<EpisodeResult> got = RunEpisodes(*e, genomes, w, starts, p, nullptr);
+  int stalled = 0, long_runs = 0;
+  for (int l = 0; l < lanes; ++l) {
+    const EpisodeResult& a = want[static_cast<std::size_t>(l)];
+    const EpisodeResult& b = got[static_cast<std::size_t>(l)];
+    const std::vector<TrackPoint>& track = tracks[static_cast<std::size_t>(l)];
+    // The full run's angle round the loop after each sample but its last (the pose before the
+    // next sample); the sample of the stall end by the rule.
+    robot::LapFitness f(w.centre(), starts[static_cast<std::size_t>(l)].pose.p);
+    double furthest = 0;
+    int furthest_at = 0, stall_at = 0;
+    for (int s = 1; s < a.samples && !stall_at; ++s) {
+      f.Update(track[static_cast<std::size_t>(s)].pose.p);
+      if (f.angle() > furthest) {
+        furthest = f.angle();
+        furthest_at = s;
+      } else if (s - furthest_at >= p.stall_samples) {
+        stall_at = s;
+      }
+    }
+    if (stall_at) {
+      ++stalled;
+      EXPECT_EQ(b.end, EpisodeEnd::kStall) << "lane " << l;
+      EXPECT_EQ(b.samples, stall_at) << "lane " << l;
+      EXPECT_EQ(b.fitness, f.fitness()) << "lane " << l;
+    } else {
+      long_runs += a.samples > 2 * p.stall_samples;
+      EXPECT_EQ(b.end, a.end) << "lane " << l;
+      EXPECT_EQ(b.samples, a.samples) << "lane " << l;
+      EXPECT_EQ(b.fitness, a.fitness) << "lane " << l;
+    }
+  }
+  EXPECT_GE(stalled, 5);
+  EXPECT_GE(long_runs, 1);
 }
 
 TEST(Evolution, SameSeedSameRunDifferentSeedDifferentRun) {
@@ -427,14 +501,16 @@ TEST(Evolution, TrialStartsAreSeededAndClearOfWalls) {
   }
 }
 
-// A genome's mean fitness over the trials of one world, run alone (its own batch).
-double AloneOnWorld(const EvolutionParams& p, const Genome& g, const robot::World& world) {
+// A genome's mean fitness over the trials of one world, run alone (its own batch), with the
+// trials of `trial_seed` (the run's seed unless given).
+double AloneOnWorld(const EvolutionParams& p, const Genome& g, const robot::World& world,
+                    std::uint64_t trial_seed = 0) {
   EngineOptions o;
   o.lanes = p.trials;
   auto engine = MakeEngine("reference", ControllerMachine(p), o);
-  const std::vector<EpisodeResult> r =
-      RunEpisodes(*engine, std::vector<Genome>(static_cast<std::size_t>(p.trials), g), world,
-                  TrialStarts(world, p.seed, p.trials), p.episode, nullptr);
+  const std::vector<EpisodeResult> r = RunEpisodes(
+      *engine, std::vector<Genome>(static_cast<std::size_t>(p.trials), g), world,
+      TrialStarts(world, trial_seed ? trial_seed : p.seed, p.trials), p.episode, nullptr);
   double sum = 0;
   for (const EpisodeResult& e : r) sum += e.fitness;
   return sum / p.trials;
@@ -546,6 +622,96 @@ TEST(Evolution, NewSetsBringNewStartPosesAndNoise) {
   EXPECT_EQ(seen[0][1].noise_seed, seen[1][1].noise_seed);  // generations 0 and 1: set 0
   EXPECT_NE(seen[1][1].noise_seed, seen[2][1].noise_seed);  // generation 2: set 1
   EXPECT_NE(seen[1][1].pose.p.x(), seen[2][1].pose.p.x());  // trial 1 jitters its start
+}
+
+EvolutionParams Validated() {
+  EvolutionParams p = Small("packed");
+  p.population = 30;
+  p.generations = 14;
+  p.episode.max_samples = 3000;
+  p.mutation = 0.02;
+  p.seed = 1;
+  p.validation_worlds = 1;
+  return p;
+}
+
+// With a validation set the best genome is the elite genome of the best validation fitness,
+// which is the aggregate of what it scores alone on the files and the validation arena with
+// the validation trials; and the run stops at validation 1.0, not training 1.0: seed 1 laps
+// the training world at generation 6 and stops after 7 generations without validation, and
+// its lapping genome is validated (with 1.0) as generation 7's elite.
+TEST(Evolution, ValidationChoosesTheBestGenomeAndTheStop) {
+  const EvolutionParams p = Validated();
+  Evolution ev(p);
+  ev.Start();
+  while (!ev.Done()) ev.Step();
+  const std::vector<GenerationLog>& log = ev.log();
+  ASSERT_EQ(log.size(), 8u);
+  EXPECT_EQ(log[6].best_so_far, 1.0);
+  EXPECT_LT(log[6].best_validation, 1.0);
+  EXPECT_EQ(ev.best_validation(), 1.0);
+  double running = -1;
+  for (const GenerationLog& e : log) {
+    EXPECT_GE(e.validation, 0);
+    running = std::max(running, e.validation);
+    EXPECT_EQ(e.best_validation, running);
+  }
+  EvolutionParams plain = p;
+  plain.validation_worlds = 0;
+  Evolution without(plain);
+  without.Start();
+  while (!without.Done()) without.Step();
+  EXPECT_EQ(without.log().size(), 7u);
+  EXPECT_EQ(without.log().back().best_validation, -1);
+
+  // Generation 3's best validation (below 1) is what its best genome scores alone.
+  Evolution three(p);
+  three.Start();
+  for (int g = 0; g < 4; ++g) three.Step();
+  ASSERT_EQ(three.validation_worlds().size(), 2u);
+  const robot::World arena = ValidationWorld(p.seed, 0, "validation1");
+  // Not the run's first training arena (the same shape, a rectangle).
+  const robot::World training = RunRandomWorld(p.seed, 0, 0, "random1");
+  EXPECT_FALSE(arena.walls().size() == training.walls().size() &&
+               arena.start().p == training.start().p);
+  const std::vector<robot::World> worlds = {robot::ReadWorldFile(kWorldFile), arena};
+  std::vector<double> alone;
+  for (const robot::World& w : worlds) {
+    alone.push_back(AloneOnWorld(p, three.best(), w, ValidationTrialSeed(p.seed)));
+  }
+  EXPECT_GT(three.best_validation(), 0.01);
+  EXPECT_LT(three.best_validation(), 1.0);
+  EXPECT_EQ(three.best_validation(), AggregateFitness(alone, p.aggregate));
+}
+
+// Validation with noise, two trials and new training sets every generation: the same run on
+// any number of threads, after a resume, and in a sweep; a validating run's checkpoint does
+// not restore into a run without validation.
+TEST(Evolution, ValidatedNoisyRunsAreDeterministicAndResume) {
+  EvolutionParams p = SeveralWorlds();
+  p.validation_worlds = 2;
+  const std::string straight = RunAll(p);
+  EvolutionParams one = p;
+  one.threads = 1;
+  EXPECT_EQ(RunAll(one), straight);
+  Evolution first(p);
+  first.Start();
+  first.Step();
+  Evolution second(p);
+  second.Restore(first.Checkpoint(), "checkpoint");
+  while (!second.Done()) second.Step();
+  EXPECT_EQ(Results(second), straight);
+  EvolutionParams plain = p;
+  plain.validation_worlds = 0;
+  Evolution other(plain);
+  EXPECT_THROW(other.Restore(first.Checkpoint(), "checkpoint"), std::invalid_argument);
+  const std::vector<SweepRun> sweep = RunSweep(p, {p.seed});
+  ASSERT_EQ(sweep.size(), 1u);
+  EXPECT_EQ(sweep[0].best.genes, second.best().genes);
+  EXPECT_EQ(sweep[0].best_fitness, second.best_validation());
+  // The elite is what is validated: none, no validation.
+  p.elite = 0;
+  EXPECT_THROW(CheckParams(p), std::invalid_argument);
 }
 
 TEST(Evolution, BadWorldSetsAreRejected) {

@@ -149,6 +149,32 @@ TEST(Checkpoint, InconsistentFilesAreRejected) {
             std::string::npos);
 }
 
+// A validating run's checkpoint keeps the validation and its running maximum on every log line.
+TEST(Checkpoint, ValidationRoundTripsAndMustBeTheRunningMaximum) {
+  EvolutionParams p = Small();
+  p.validation_worlds = 1;
+  Evolution ev(p);
+  ev.Start();
+  for (int g = 0; g < 2; ++g) ev.Step();
+  const std::string cp = ev.Checkpoint();
+  const RunState s = ParseCheckpoint(cp, "cp", 4, 1, true);
+  EXPECT_EQ(FormatCheckpoint(s), cp);
+  ASSERT_EQ(s.log.size(), 2u);
+  EXPECT_GE(s.log[1].best_validation, s.log[1].validation);
+  EXPECT_NE(ErrorOf([&] { ParseCheckpoint(cp, "cp", 4); }).find("'log' takes 7 values"),
+            std::string::npos);
+  // Generation 0's best validation above its validation.
+  const std::size_t at = cp.find("log 0 ");
+  const std::size_t end = cp.find('\n', at);
+  std::string bad = cp;
+  bad.replace(bad.rfind(' ', end) + 1, end - bad.rfind(' ', end) - 1, "1");
+  EXPECT_NE(ErrorOf([&] {
+              ParseCheckpoint(bad, "cp", 4, 1, true);
+            }).find("cp:5: expected the best validation so far"),
+            std::string::npos)
+      << ErrorOf([&] { ParseCheckpoint(bad, "cp", 4, 1, true); });
+}
+
 TEST(Evolution, NoisyTrialsAreTheSameEveryGenerationAndReplayExactly) {
   EvolutionParams p = Small();
   p.episode.noise = true;

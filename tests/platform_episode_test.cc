@@ -63,6 +63,7 @@ TEST(PlatformEpisode, RandomGenomesAndOtherRulesDriveAsInReplay) {
               0);
     ExpectSameEpisode(g, "--max-samples 300 --noise on --seed 2 --settle 3 --threshold 1");
     ExpectSameEpisode(g, "--max-samples 300 --dendrite or --input-coding binary");
+    ExpectSameEpisode(g, "--max-samples 600 --noise on --seed 4 --stall 40");
   }
 }
 

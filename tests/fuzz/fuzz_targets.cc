@@ -89,11 +89,17 @@ void FuzzParams(const std::uint8_t* data, std::size_t size) {
 }
 
 void FuzzCheckpoint(const std::uint8_t* data, std::size_t size) {
-  try {
-    const RunState s = ParseCheckpoint(Text(data, size), "fuzz", 2);
-    const std::string text = FormatCheckpoint(s);
-    Require(FormatCheckpoint(ParseCheckpoint(text, "again", 2)) == text, "checkpoint round trip");
-  } catch (const InputError&) {
+  // Every shape of log line: one world or three, without and with a validation set.
+  for (int worlds : {1, 3}) {
+    for (bool validation : {false, true}) {
+      try {
+        const RunState s = ParseCheckpoint(Text(data, size), "fuzz", 2, worlds, validation);
+        const std::string text = FormatCheckpoint(s);
+        Require(FormatCheckpoint(ParseCheckpoint(text, "again", 2, worlds, validation)) == text,
+                "checkpoint round trip");
+      } catch (const InputError&) {
+      }
+    }
   }
 }
 

@@ -65,21 +65,25 @@ std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k) {
 
 namespace {
 
-// Arena k of a set: shape k mod 4, the default widths and sizes, from `arena_seed`.
-robot::World ArenaOfSet(std::uint64_t arena_seed, int k, const std::string& name) {
-  robot::RandomWorldOptions options;
+// Arena k of a set: shape k mod 4, the given widths and sizes, from `arena_seed`.
+robot::World ArenaOfSet(std::uint64_t arena_seed, int k, const robot::RandomWorldOptions& arenas,
+                        const std::string& name) {
+  robot::RandomWorldOptions options = arenas;
   options.shape = static_cast<robot::ArenaShape>(1 + k % 4);
   return robot::ParseWorld(robot::RandomWorld(arena_seed, options).text, name);
 }
 
 }  // namespace
 
-robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name) {
-  return ArenaOfSet(RandomWorldSeed(seed, set, k), k, name);
+robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name,
+                            const robot::RandomWorldOptions& arenas) {
+  return ArenaOfSet(RandomWorldSeed(seed, set, k), k, arenas, name);
 }
 
-robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name) {
-  return ArenaOfSet(StreamSeed(seed, kValidationWorld, static_cast<std::uint64_t>(k)), k, name);
+robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name,
+                             const robot::RandomWorldOptions& arenas) {
+  return ArenaOfSet(StreamSeed(seed, kValidationWorld, static_cast<std::uint64_t>(k)), k, arenas,
+                    name);
 }
 
 std::uint64_t ValidationTrialSeed(std::uint64_t seed) {
@@ -141,7 +145,7 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
                               worlds_.begin() + static_cast<std::ptrdiff_t>(params_.worlds.size()));
     for (int k = 0; k < params_.validation_worlds; ++k) {
       validation_worlds_.push_back(
-          ValidationWorld(params_.seed, k, "validation" + std::to_string(k + 1)));
+          ValidationWorld(params_.seed, k, "validation" + std::to_string(k + 1), params_.arenas));
     }
   }
   EngineOptions o;
@@ -157,7 +161,8 @@ void Evolution::UseRandomWorlds(int generation) {
   worlds_.erase(worlds_.begin() + static_cast<std::ptrdiff_t>(params_.worlds.size()),
                 worlds_.end());
   for (int k = 0; k < params_.random_worlds; ++k) {
-    worlds_.push_back(RunRandomWorld(params_.seed, set, k, world_names_[worlds_.size()]));
+    worlds_.push_back(
+        RunRandomWorld(params_.seed, set, k, world_names_[worlds_.size()], params_.arenas));
   }
   random_set_ = set;
 }

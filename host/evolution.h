@@ -40,12 +40,14 @@ std::uint64_t TrialSetSeed(std::uint64_t seed, int set);
 // The seed of random arena k of set `set` (generations set*K .. of --random-every K).
 std::uint64_t RandomWorldSeed(std::uint64_t seed, int set, int k);
 // Random arena k of a run's set: shape k mod 4 (rectangle, convex polygon, L, notched
-// rectangle, so that every set of four or more holds non-convex loops), the default widths
-// and sizes, from RandomWorldSeed.
-robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name);
-// The validation set's arena k (--validation-worlds): shape k mod 4 as above, from a stream of
-// its own, so that it is none of the training arenas.
-robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name);
+// rectangle, so that every set of four or more holds non-convex loops), the widths and sizes
+// of `arenas` (--random-width-range, --random-size-range), from RandomWorldSeed.
+robot::World RunRandomWorld(std::uint64_t seed, int set, int k, const std::string& name,
+                            const robot::RandomWorldOptions& arenas = {});
+// The validation set's arena k (--validation-worlds): shape k mod 4 and sizes as above, from a
+// stream of its own, so that it is none of the training arenas.
+robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name,
+                             const robot::RandomWorldOptions& arenas = {});
 // The seed of the validation trials' start poses and noise (TrialStarts), none of the
 // training sets' (TrialSetSeed).
 std::uint64_t ValidationTrialSeed(std::uint64_t seed);

@@ -56,6 +56,35 @@ ParamOption Real(const char* name, const char* value, const std::string& help, d
           }};
 }
 
+// A range of the random arenas, "LO:HI" in mm.
+ParamOption ArenaRange(const char* name, const std::string& help, double lo, double hi,
+                       double robot::RandomWorldOptions::*low,
+                       double robot::RandomWorldOptions::*high) {
+  ParamOption o{
+      name,
+      "LO:HI",
+      help + ", " + FormatReal(lo) + ".." + FormatReal(hi) + " mm",
+      false,
+      [low, high](const EvolutionParams& p) {
+        return FormatReal(p.arenas.*low) + ":" + FormatReal(p.arenas.*high);
+      },
+      [low, high, lo, hi](EvolutionParams& p, const std::string& text) {
+        const std::size_t colon = text.find(':');
+        if (colon == std::string::npos) {
+          throw InputError("expected LO:HI, found '" + text.substr(0, 40) + "'");
+        }
+        const double a = ToReal(text.substr(0, colon), lo, hi, "a length");
+        const double b = ToReal(text.substr(colon + 1), lo, hi, "a length");
+        if (a > b) {
+          throw InputError("expected LO:HI with LO <= HI, found '" + text.substr(0, 40) + "'");
+        }
+        p.arenas.*low = a;
+        p.arenas.*high = b;
+      }};
+  o.optional = true;
+  return o;
+}
+
 const std::vector<ParamOption>& Table() {
   static const std::vector<ParamOption> kTable = {
       [] {
@@ -174,6 +203,12 @@ const std::vector<ParamOption>& Table() {
         o.optional = true;
         return o;
       }(),
+      ArenaRange("random-width-range", "corridor widths of the random arenas", 80, 1000,
+                 &robot::RandomWorldOptions::width_lo, &robot::RandomWorldOptions::width_hi),
+      ArenaRange("random-size-range",
+                 "sides of the random arenas' outer boxes (LO at least 2.5 x the widest corridor)",
+                 300, 10000, &robot::RandomWorldOptions::size_lo,
+                 &robot::RandomWorldOptions::size_hi),
       [] {
         ParamOption o =
             Int("validation-worlds", "N",
@@ -307,6 +342,11 @@ void CheckParams(const EvolutionParams& p) {
   if (p.elite >= p.population) {
     throw std::invalid_argument("elite " + std::to_string(p.elite) +
                                 " is not less than the population " + std::to_string(p.population));
+  }
+  try {
+    robot::CheckRandomWorldOptions(p.arenas);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("random-size-range: ") + e.what());
   }
   if (p.validation_worlds > 0 && p.elite == 0) {
     throw std::invalid_argument(

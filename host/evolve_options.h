@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "host/controller.h"
+#include "robot/random_world.h"
 #include "sim/engine_types.h"
 
 namespace codi {
@@ -30,6 +31,9 @@ struct EvolutionParams {
   // set for the whole run).
   int random_worlds = 0;
   int random_every = 0;
+  // The corridor widths and sizes of the random arenas, training and validation (the shape is
+  // arena k's, k mod 4).
+  robot::RandomWorldOptions arenas;
   // A validation set (0: none): the world files and this many random arenas of their own,
   // drawn once from the seed and never trained on, `trials` trials each with start poses and
   // noise of their own. Each generation then also runs its elite (the previous generation's

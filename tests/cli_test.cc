@@ -713,6 +713,8 @@ TEST(Cli, EvolveOnSeveralWorldsLogsEachWorldAndEvaluateAgrees) {
       {"evolve --aggregate max" + never, 2, "--aggregate"},
       {"evolve --random-worlds 65" + never, 2, "--random-worlds"},
       {"evolve --validation-worlds 65" + never, 2, "--validation-worlds"},
+      {"evolve --random-size-range 900:800" + never, 2, "LO <= HI"},
+      {"evolve --random-size-range 600:1500" + never, 1, "2.5 x the widest corridor"},
       {"evolve --validation-worlds 1 --elite 0" + never, 1, "elite 1 or more"},
       {"evolve --resume " + dir + " --world " + kWorld, 2, "--world cannot be combined"},
       {"evolve --resume " + dir + " --worlds " + empty, 2, "--worlds cannot be combined"},

@@ -684,6 +684,36 @@ TEST(Evolution, ValidationChoosesTheBestGenomeAndTheStop) {
   EXPECT_EQ(three.best_validation(), AggregateFitness(alone, p.aggregate));
 }
 
+// --random-width-range and --random-size-range draw the training and the validation arenas.
+TEST(Evolution, ArenaRangesDrawTheTrainingAndValidationArenas) {
+  EvolutionParams p = Small("packed");
+  p.random_worlds = 2;
+  p.validation_worlds = 2;
+  p.arenas.width_lo = 150;
+  p.arenas.width_hi = 160;
+  p.arenas.size_lo = 500;
+  p.arenas.size_hi = 520;
+  const Evolution ev(p);
+  ASSERT_EQ(ev.worlds().size(), 3u);
+  ASSERT_EQ(ev.validation_worlds().size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    const robot::World& training = ev.worlds()[static_cast<std::size_t>(1 + k)];
+    const robot::World& validation = ev.validation_worlds()[static_cast<std::size_t>(1 + k)];
+    const robot::World want = RunRandomWorld(p.seed, 0, k, "random", p.arenas);
+    const robot::World want_validation = ValidationWorld(p.seed, k, "validation", p.arenas);
+    const robot::World wide = RunRandomWorld(p.seed, 0, k, "random");
+    EXPECT_EQ(training.start().p, want.start().p) << k;
+    EXPECT_EQ(validation.start().p, want_validation.start().p) << k;
+    EXPECT_NE(training.start().p, wide.start().p) << k;
+    // A loop of at most 520 mm a side, turned: within its diagonal, 736 mm.
+    for (const robot::World* w : {&training, &validation}) {
+      for (const robot::Segment& s : w->walls()) {
+        EXPECT_LE((s.a - s.b).norm(), 736) << k;
+      }
+    }
+  }
+}
+
 // Validation with noise, two trials and new training sets every generation: the same run on
 // any number of threads, after a resume, and in a sweep; a validating run's checkpoint does
 // not restore into a run without validation.

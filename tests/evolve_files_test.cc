@@ -76,6 +76,12 @@ TEST(Params, MalformedFilesNameTheLineAndKey) {
       {Replace(good, "tournament 3", "tournament 9"),
        "tournament 9 is larger than the population 4"},
       {std::string("codi-evolve 1\nworld a\0b\n", 22), "control byte 0x00"},
+      {Replace(good, "random-size-range 800:1500", "random-size-range 1500:800"),
+       "'random-size-range': expected LO:HI with LO <= HI, found '1500:800'"},
+      {Replace(good, "random-width-range 180:300", "random-width-range 180"),
+       "'random-width-range': expected LO:HI, found '180'"},
+      {Replace(good, "random-size-range 800:1500", "random-size-range 700:1500"),
+       "the smallest size must be at least 2.5 x the widest corridor (750)"},
   };
   for (const auto& c : cases) {
     const std::string &text = c.first, &message = c.second;

@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # Evolves a general controller per seed and evaluates it on the held-out worlds, noise on.
 #
-# Training (codi evolve): the five bundled worlds (worlds/*.world) plus four random arenas drawn
-# from the run's seed, 3 noisy trials per world (27 episodes per genome, 2700 lanes per
-# generation), fitness the mean over the worlds, episodes of at most 5000 samples, population
-# 100, until a genome laps in every episode (fitness 1.0) or 200 generations.
+# Training (codi evolve): the five bundled worlds (worlds/*.world) plus four random arenas (one
+# of each shape, outer sides 700 to 1500 mm, corridors 180 to 280 mm), redrawn with new start
+# poses and noise every 10 generations; 3 noisy trials per world (27 episodes per genome, 2700
+# lanes per generation), fitness the mean over the worlds, episodes of at most 5000 samples
+# that end after 500 samples without getting further round the loop, population 100.
+# Validation: the bundled worlds and eight random arenas of their own, 3 noisy trials each,
+# run by the elite every generation; the best genome is the best on them, and the run stops
+# when one laps all 39 validation episodes, or after 220 generations.
 # Held-out evaluation (codi evaluate): worlds/held-out/, which no evolution run reads, 5 noisy
-# trials per world from evaluation seed 1000 (not the run's seed), full 30000-sample episodes;
-# then 64 trials per world, a closer estimate.
+# trials per world from evaluation seed 1000 (not the run's seed), full 30000-sample episodes
+# without the stall end; then 64 trials per world, a closer estimate.
 #
 # Usage: scripts/general.sh [SEED ...]   (default 1 2 3 4 5; after scripts/setup.sh)
 # Writes out/general/seed-S/ (the run; an interrupted run resumes), out/general/seed-S/held-out.txt
@@ -19,7 +23,7 @@ codi=build/host/codi
 [ -x "$codi" ] || scripts/setup.sh >/dev/null
 seeds=("$@")
 [ ${#seeds[@]} -eq 0 ] && seeds=(1 2 3 4 5)
-generations=${GENERATIONS:-200}
+generations=${GENERATIONS:-220}
 out=out/general
 mkdir -p "$out"
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
@@ -29,18 +33,19 @@ for seed in "${seeds[@]}"; do
   if [ -f "$dir/checkpoint" ]; then
     "$codi" evolve --resume "$dir" --generations "$generations"
   else
-    "$codi" evolve --worlds worlds --random-worlds 4 --trials 3 --noise on --aggregate mean \
-      --max-samples 5000 --population 100 --generations "$generations" --seed "$seed" \
-      --out "$dir"
+    "$codi" evolve --worlds worlds --random-worlds 4 --random-every 10 \
+      --random-size-range 700:1500 --random-width-range 180:280 --validation-worlds 8 \
+      --trials 3 --noise on --aggregate mean --max-samples 5000 --stall 500 --population 100 \
+      --generations "$generations" --seed "$seed" --out "$dir"
   fi
   end=$(date +%s.%N)
   "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
-    --worlds worlds/held-out --trials 5 --noise on --max-samples 30000 --seed 1000 \
+    --worlds worlds/held-out --trials 5 --noise on --max-samples 30000 --stall 0 --seed 1000 \
     >"$dir/held-out.txt.tmp"
   mv "$dir/held-out.txt.tmp" "$dir/held-out.txt"
   # The same with 64 trials per world: 5 trials are a small sample of the noise.
   "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
-    --worlds worlds/held-out --trials 64 --noise on --max-samples 30000 --seed 1000 \
+    --worlds worlds/held-out --trials 64 --noise on --max-samples 30000 --stall 0 --seed 1000 \
     >"$dir/held-out-64.txt.tmp"
   mv "$dir/held-out-64.txt.tmp" "$dir/held-out-64.txt"
   # The evolution's own clock (summed over resumed sessions), from the last log line.

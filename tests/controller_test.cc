@@ -373,6 +373,19 @@ TEST(Episode, StallEndsOnlyEpisodesThatStopGettingFurther) {
   EXPECT_GE(long_runs, 1);
 }
 
+// A run stopped after `steps` generations and resumed from its checkpoint (kept in *checkpoint)
+// in a new Evolution: its results at the end.
+std::string Resumed(const EvolutionParams& p, int steps, std::string* checkpoint) {
+  Evolution first(p);
+  first.Start();
+  for (int g = 0; g < steps; ++g) first.Step();
+  *checkpoint = first.Checkpoint();
+  Evolution second(p);
+  second.Restore(*checkpoint, "checkpoint");
+  while (!second.Done()) second.Step();
+  return Results(second);
+}
+
 TEST(Evolution, SameSeedSameRunDifferentSeedDifferentRun) {
   Evolution ev(Small("packed"));
   ev.Start();
@@ -572,19 +585,13 @@ TEST(Evolution, SeveralNoisyWorldsAreDeterministicAndResume) {
   EvolutionParams fixed = p;
   fixed.random_every = 0;  // one random arena for the whole run: another run
   EXPECT_NE(RunAll(fixed), straight);
-  Evolution first(p);
-  first.Start();
-  first.Step();
-  first.Step();
-  Evolution second(p);
-  second.Restore(first.Checkpoint(), "checkpoint");
-  while (!second.Done()) second.Step();
-  EXPECT_EQ(Results(second), straight);
+  std::string checkpoint;
+  EXPECT_EQ(Resumed(p, 2, &checkpoint), straight);
   // The checkpoint of a run of three worlds keeps three values per log line.
   EvolutionParams two = p;
   two.random_worlds = 0;
   Evolution other(two);
-  EXPECT_THROW(other.Restore(first.Checkpoint(), "checkpoint"), std::invalid_argument);
+  EXPECT_THROW(other.Restore(checkpoint, "checkpoint"), std::invalid_argument);
 }
 
 // A new set (--random-every) brings new trials: start poses and noise from TrialSetSeed, the
@@ -724,21 +731,19 @@ TEST(Evolution, ValidatedNoisyRunsAreDeterministicAndResume) {
   EvolutionParams one = p;
   one.threads = 1;
   EXPECT_EQ(RunAll(one), straight);
-  Evolution first(p);
-  first.Start();
-  first.Step();
-  Evolution second(p);
-  second.Restore(first.Checkpoint(), "checkpoint");
-  while (!second.Done()) second.Step();
-  EXPECT_EQ(Results(second), straight);
+  std::string checkpoint;
+  EXPECT_EQ(Resumed(p, 1, &checkpoint), straight);
   EvolutionParams plain = p;
   plain.validation_worlds = 0;
   Evolution other(plain);
-  EXPECT_THROW(other.Restore(first.Checkpoint(), "checkpoint"), std::invalid_argument);
+  EXPECT_THROW(other.Restore(checkpoint, "checkpoint"), std::invalid_argument);
+  Evolution whole(p);
+  whole.Start();
+  while (!whole.Done()) whole.Step();
   const std::vector<SweepRun> sweep = RunSweep(p, {p.seed});
   ASSERT_EQ(sweep.size(), 1u);
-  EXPECT_EQ(sweep[0].best.genes, second.best().genes);
-  EXPECT_EQ(sweep[0].best_fitness, second.best_validation());
+  EXPECT_EQ(sweep[0].best.genes, whole.best().genes);
+  EXPECT_EQ(sweep[0].best_fitness, whole.best_validation());
   // The elite is what is validated: none, no validation.
   p.elite = 0;
   EXPECT_THROW(CheckParams(p), std::invalid_argument);

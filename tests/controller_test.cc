@@ -235,8 +235,9 @@ TEST(Episode, ExactEarlyEndGivesTheResultsOfTheFullRun) {
     EngineOptions o;
     o.lanes = lanes;
     auto e = MakeEngine(name, m, o);
-    // Without and with the stall end (an early-ended lane may stall before the sample limit).
-    for (int stall : {0, packed ? 700 : 300}) {
+    // Without and with the stall end (an early-ended lane may stall before the sample limit;
+    // on the packed engine, the faster one: the end is the host's, the same for every engine).
+    for (int stall : packed ? std::vector<int>{0, 700} : std::vector<int>{0}) {
       p.stall_samples = stall;
       EpisodeExtras full;
       full.early_end = false;

@@ -154,9 +154,7 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   const bool early_end = extras.early_end && !params.noise && !observer && !extras.tracks;
   constexpr int kMaxPeriod = 64;
   std::vector<int> still(n, 0), check_at(n, 2), compare_left(n, 0);
-  // The stall end: each lane's furthest angle round the loop and the sample it was reached.
-  std::vector<double> furthest(n, 0.0);
-  std::vector<int> furthest_at(n, 0);
+  std::vector<StallWatch> stall(n);
   std::vector<std::vector<CellWord>> kept(n);
   std::size_t running = n;
   const InputCells& in = Inputs();
@@ -226,14 +224,9 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
         r.end = EpisodeEnd::kSampleLimit;
         done = true;
       }
-      if (!done && params.stall_samples > 0) {
-        if (fitness[l].angle() > furthest[l]) {
-          furthest[l] = fitness[l].angle();
-          furthest_at[l] = r.samples;
-        } else if (r.samples - furthest_at[l] >= params.stall_samples) {
-          r.end = EpisodeEnd::kStall;
-          done = true;
-        }
+      if (!done && stall[l].Stalls(params.stall_samples, fitness[l].angle(), r.samples)) {
+        r.end = EpisodeEnd::kStall;
+        done = true;
       }
       if (!done && early_end) {
         const bool stands = MotorSpeed(left[l]) == 0 && MotorSpeed(right[l]) == 0;
@@ -247,9 +240,10 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
           if (engine.Dump(static_cast<int>(l)) == kept[l]) {
             // It never gets further round the loop again: it ends at the sample limit, or
             // stalls first.
-            const long stall_at = params.stall_samples > 0
-                                      ? static_cast<long>(furthest_at[l]) + params.stall_samples
-                                      : static_cast<long>(params.max_samples);
+            const long stall_at =
+                params.stall_samples > 0
+                    ? static_cast<long>(stall[l].furthest_at()) + params.stall_samples
+                    : static_cast<long>(params.max_samples);
             r.samples = static_cast<int>(std::min<long>(stall_at, params.max_samples));
             r.end = stall_at < params.max_samples ? EpisodeEnd::kStall : EpisodeEnd::kSampleLimit;
             done = true;

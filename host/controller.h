@@ -59,6 +59,28 @@ struct EpisodeParams {
   int stall_samples = 0;
 };
 
+// The stall end's bookkeeping for one episode: the furthest angle round the loop so far and
+// the sample that reached it.
+class StallWatch {
+ public:
+  // After sample `samples`, with the robot at `angle` round the loop: whether the episode ends
+  // there, stall_samples samples after its furthest point (never for stall_samples 0).
+  bool Stalls(int stall_samples, double angle, int samples) {
+    if (stall_samples <= 0) return false;
+    if (angle > furthest_) {
+      furthest_ = angle;
+      furthest_at_ = samples;
+      return false;
+    }
+    return samples - furthest_at_ >= stall_samples;
+  }
+  int furthest_at() const { return furthest_at_; }
+
+ private:
+  double furthest_ = 0;
+  int furthest_at_ = 0;
+};
+
 struct LaneStart {
   robot::Pose pose;
   std::uint64_t noise_seed = 0;

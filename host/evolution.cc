@@ -147,6 +147,10 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
       validation_worlds_.push_back(
           ValidationWorld(params_.seed, k, "validation" + std::to_string(k + 1), params_.arenas));
     }
+    for (const robot::World& w : validation_worlds_) {
+      for (const LaneStart& s : TrialStarts(w, ValidationTrialSeed(params_.seed), params_.trials))
+        validation_starts_.push_back(s);
+    }
   }
   EngineOptions o;
   o.lanes = static_cast<int>(GenerationLaneCount(params_));
@@ -222,17 +226,10 @@ void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStar
   }
   // Validation: the elite (the first genomes of the population), every validation world and
   // trial, after the population's lanes.
-  if (validation_worlds_.empty()) return;
-  std::vector<std::vector<LaneStart>> validation_starts;
-  for (const robot::World& w : validation_worlds_) {
-    validation_starts.push_back(TrialStarts(w, ValidationTrialSeed(params_.seed), trials));
-  }
-  for (int e = 0; e < params_.elite; ++e) {
-    for (const std::vector<LaneStart>& ws : validation_starts) {
-      for (const LaneStart& s : ws) {
-        lanes->push_back(state_.population[static_cast<std::size_t>(e)]);
-        starts->push_back(s);
-      }
+  for (int e = 0; e < params_.elite && !validation_starts_.empty(); ++e) {
+    for (const LaneStart& s : validation_starts_) {
+      lanes->push_back(state_.population[static_cast<std::size_t>(e)]);
+      starts->push_back(s);
     }
   }
 }
@@ -240,15 +237,16 @@ void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStar
 namespace {
 
 // The fitness of `genomes` genomes on `worlds` worlds from their results (genome-major, then
-// world, then trial): per world the mean over the trials, then the aggregate; per_world gets
-// each genome's per-world values.
+// world, then trial): per world the mean over the trials, then the aggregate; per_world, when
+// not null, gets each genome's per-world values.
 std::vector<double> Fitness(const EpisodeResult* results, int genomes, std::size_t worlds,
                             int trials, Aggregate aggregate,
                             std::vector<std::vector<double>>* per_world) {
   std::vector<double> fit(static_cast<std::size_t>(genomes), 0.0);
-  per_world->assign(static_cast<std::size_t>(genomes), {});
+  if (per_world) per_world->clear();
+  std::vector<double> pw;
   for (int i = 0; i < genomes; ++i) {
-    std::vector<double>& pw = (*per_world)[static_cast<std::size_t>(i)];
+    pw.clear();
     for (std::size_t w = 0; w < worlds; ++w) {
       double sum = 0;
       for (int t = 0; t < trials; ++t) {
@@ -260,6 +258,7 @@ std::vector<double> Fitness(const EpisodeResult* results, int genomes, std::size
       pw.push_back(sum / trials);
     }
     fit[static_cast<std::size_t>(i)] = AggregateFitness(pw, aggregate);
+    if (per_world) per_world->push_back(pw);
   }
   return fit;
 }
@@ -300,10 +299,9 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
   entry.best_so_far = state_.best_fitness;
   if (validating) {
     // The elite's validation fitness; the best genome is the first to raise the best of it.
-    std::vector<std::vector<double>> validation_per_world;
     const std::vector<double> validation = Fitness(
         results.data() + static_cast<std::size_t>(pop) * nw * static_cast<std::size_t>(trials),
-        params_.elite, validation_worlds_.size(), trials, params_.aggregate, &validation_per_world);
+        params_.elite, validation_worlds_.size(), trials, params_.aggregate, nullptr);
     const double before = state_.log.empty() ? -1 : state_.log.back().best_validation;
     const std::size_t top = static_cast<std::size_t>(
         std::max_element(validation.begin(), validation.end()) - validation.begin());

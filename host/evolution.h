@@ -105,7 +105,8 @@ class Evolution {
   std::vector<robot::World> worlds_;
   std::vector<std::string> world_names_;
   std::vector<robot::World> validation_worlds_;
-  int random_set_ = -1;  // the set of random arenas in worlds_
+  std::vector<LaneStart> validation_starts_;  // every validation world's trials, in order
+  int random_set_ = -1;                       // the set of random arenas in worlds_
   std::unique_ptr<Engine> engine_;
   RunState state_;
   std::chrono::steady_clock::time_point step_start_;

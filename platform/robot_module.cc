@@ -37,14 +37,9 @@ bool RobotModule::Drive(int left, int right) {
     result_.end = EpisodeEnd::kSampleLimit;
     done = true;
   }
-  if (!done && params_.stall_samples > 0) {
-    if (fitness_.angle() > furthest_) {
-      furthest_ = fitness_.angle();
-      furthest_at_ = result_.samples;
-    } else if (result_.samples - furthest_at_ >= params_.stall_samples) {
-      result_.end = EpisodeEnd::kStall;
-      done = true;
-    }
+  if (!done && stall_.Stalls(params_.stall_samples, fitness_.angle(), result_.samples)) {
+    result_.end = EpisodeEnd::kStall;
+    done = true;
   }
   return done;
 }

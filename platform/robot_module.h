@@ -42,8 +42,7 @@ class RobotModule : public sc_core::sc_module, public RobotIf {
   robot::LapFitness fitness_;
   SplitMix64 noise_;
   EpisodeResult result_;
-  double furthest_ = 0;  // the stall end (EpisodeParams::stall_samples): the furthest angle
-  int furthest_at_ = 0;  // round the loop, and the sample it was reached
+  StallWatch stall_;  // the stall end (EpisodeParams::stall_samples)
 };
 
 }  // namespace codi::platform

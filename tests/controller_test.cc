@@ -387,6 +387,19 @@ std::string Resumed(const EvolutionParams& p, int steps, std::string* checkpoint
   return Results(second);
 }
 
+// p's run is the same on one thread and after a resume at generation `steps`, and its
+// checkpoint does not restore into a run of `other`.
+void ExpectRepeatsAndResumes(const EvolutionParams& p, int steps, const EvolutionParams& other) {
+  const std::string straight = RunAll(p);
+  EvolutionParams one = p;
+  one.threads = 1;
+  EXPECT_EQ(RunAll(one), straight);
+  std::string checkpoint;
+  EXPECT_EQ(Resumed(p, steps, &checkpoint), straight);
+  Evolution differs(other);
+  EXPECT_THROW(differs.Restore(checkpoint, "checkpoint"), std::invalid_argument);
+}
+
 TEST(Evolution, SameSeedSameRunDifferentSeedDifferentRun) {
   Evolution ev(Small("packed"));
   ev.Start();
@@ -580,19 +593,13 @@ TEST(Evolution, SeveralNoisyWorldsAreDeterministicAndResume) {
   const EvolutionParams p = SeveralWorlds();
   const std::string straight = RunAll(p);
   EXPECT_EQ(RunAll(p), straight);
-  EvolutionParams one = p;
-  one.threads = 1;
-  EXPECT_EQ(RunAll(one), straight);
   EvolutionParams fixed = p;
   fixed.random_every = 0;  // one random arena for the whole run: another run
   EXPECT_NE(RunAll(fixed), straight);
-  std::string checkpoint;
-  EXPECT_EQ(Resumed(p, 2, &checkpoint), straight);
   // The checkpoint of a run of three worlds keeps three values per log line.
   EvolutionParams two = p;
   two.random_worlds = 0;
-  Evolution other(two);
-  EXPECT_THROW(other.Restore(checkpoint, "checkpoint"), std::invalid_argument);
+  ExpectRepeatsAndResumes(p, 2, two);
 }
 
 // A new set (--random-every) brings new trials: start poses and noise from TrialSetSeed, the
@@ -728,16 +735,9 @@ TEST(Evolution, ArenaRangesDrawTheTrainingAndValidationArenas) {
 TEST(Evolution, ValidatedNoisyRunsAreDeterministicAndResume) {
   EvolutionParams p = SeveralWorlds();
   p.validation_worlds = 2;
-  const std::string straight = RunAll(p);
-  EvolutionParams one = p;
-  one.threads = 1;
-  EXPECT_EQ(RunAll(one), straight);
-  std::string checkpoint;
-  EXPECT_EQ(Resumed(p, 1, &checkpoint), straight);
   EvolutionParams plain = p;
   plain.validation_worlds = 0;
-  Evolution other(plain);
-  EXPECT_THROW(other.Restore(checkpoint, "checkpoint"), std::invalid_argument);
+  ExpectRepeatsAndResumes(p, 1, plain);
   Evolution whole(p);
   whole.Start();
   while (!whole.Done()) whole.Step();

@@ -1,6 +1,7 @@
 #include "host/controller.h"
 
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -8,7 +9,8 @@ namespace codi {
 
 namespace {
 
-constexpr int kC = 2;  // face centre coordinate
+constexpr int kC = 2;                       // face centre coordinate
+constexpr std::size_t kInputCells = 4 * 9;  // 3 x 3 cells of each input face
 
 // Cell of the input face of slot at in-face offsets (u, v) from its centre.
 int FaceCell(int slot, int u, int v) {
@@ -33,7 +35,7 @@ struct InputCells {
     for (int slot = 0; slot < 4; ++slot) {
       for (int u = -1; u <= 1; ++u) {
         for (int v = -1; v <= 1; ++v) {
-          const int k = static_cast<int>(cells.size());
+          const int k = static_cast<int>(cells.size());  // < kInputCells
           cells.push_back(FaceCell(slot, u, v));
           const int dist = (u != 0) + (v != 0);
           for (int level = 1; level <= 3; ++level) {
@@ -168,25 +170,121 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
     }
     observer->Grown(neurons);
   }
-  SampleRecord record;
-  while (running > 0) {
-    plan.masks.assign(in.cells.size() * words, 0);
-    std::array<int, 4> scaled0{};
-    for (std::size_t l = 0; l < n; ++l) {
-      if (!active[l]) continue;
-      int v[4];
-      robot::ReadSensors(*lane_world[l], pose[l], kInputSensors.data(), 4, v,
-                         params.noise ? &noise[l] : nullptr);
-      for (int slot = 0; slot < 4; ++slot) {
-        const int s = ScaleSensor(v[slot]);
-        if (l == 0) scaled0[static_cast<std::size_t>(slot)] = s;
-        if (params.coding == InputCoding::kBinary && s <= params.binary_threshold) continue;
-        const int level = params.coding == InputCoding::kBinary ? 1 : RegionLevel(s);
-        for (int k : in.region[slot][level]) {
-          plan.masks[static_cast<std::size_t>(k) * words + l / 64] |= std::uint64_t{1} << (l % 64);
-        }
+  // One lane's sensors read into the inject masks of this sample.
+  std::array<int, 4> scaled0{};
+  // mask[k]: the word of the lane's 64 in the masks of input cell k.
+  auto sense = [&](std::size_t l, std::uint64_t* mask) {
+    int v[4];
+    robot::ReadSensors(*lane_world[l], pose[l], kInputSensors.data(), 4, v,
+                       params.noise ? &noise[l] : nullptr);
+    for (int slot = 0; slot < 4; ++slot) {
+      const int s = ScaleSensor(v[slot]);
+      if (l == 0) scaled0[static_cast<std::size_t>(slot)] = s;
+      if (params.coding == InputCoding::kBinary && s <= params.binary_threshold) continue;
+      const int level = params.coding == InputCoding::kBinary ? 1 : RegionLevel(s);
+      for (int k : in.region[slot][level]) {
+        mask[k] |= std::uint64_t{1} << (l % 64);
       }
     }
+  };
+  // One lane's move by the wheel speeds of this sample's outputs; true when its episode ends.
+  auto move = [&](std::size_t l, int* early) {
+    EpisodeResult& r = result[l];
+    ++r.samples;
+    if (extras.tracks) {
+      (*extras.tracks)[l].push_back({pose[l], {MotorSpeed(left[l]), MotorSpeed(right[l])}});
+    }
+    const bool crashed = robot::Move(*lane_world[l], &pose[l], MotorSpeed(left[l]),
+                                     MotorSpeed(right[l]), params.noise ? &noise[l] : nullptr);
+    bool done = false;
+    if (crashed) {
+      r.end = EpisodeEnd::kCrash;
+      done = true;
+    } else {
+      fitness[l].Update(pose[l].p);
+      if (fitness[l].fitness() >= 1.0) {
+        r.end = EpisodeEnd::kLap;
+        done = true;
+      }
+    }
+    r.fitness = fitness[l].fitness();
+    if (!done && r.samples >= params.max_samples) {
+      r.end = EpisodeEnd::kSampleLimit;
+      done = true;
+    }
+    if (!done && stall[l].Stalls(params.stall_samples, fitness[l].angle(), r.samples)) {
+      r.end = EpisodeEnd::kStall;
+      done = true;
+    }
+    if (!done && early_end) {
+      const bool stands = MotorSpeed(left[l]) == 0 && MotorSpeed(right[l]) == 0;
+      still[l] = stands ? still[l] + 1 : 0;
+      if (!stands) {
+        if (!kept[l].empty()) {  // moved before a cycle showed: look again later
+          kept[l].clear();
+          check_at[l] = 2 * r.samples;
+        }
+      } else if (!kept[l].empty()) {
+        if (engine.Dump(static_cast<int>(l)) == kept[l]) {
+          // It never gets further round the loop again: it ends at the sample limit, or
+          // stalls first.
+          const long stall_at =
+              params.stall_samples > 0
+                  ? static_cast<long>(stall[l].furthest_at()) + params.stall_samples
+                  : static_cast<long>(params.max_samples);
+          r.samples = static_cast<int>(std::min<long>(stall_at, params.max_samples));
+          r.end = stall_at < params.max_samples ? EpisodeEnd::kStall : EpisodeEnd::kSampleLimit;
+          done = true;
+          ++*early;
+        } else if (--compare_left[l] == 0) {  // no short cycle yet: look again later
+          kept[l].clear();
+          check_at[l] = 2 * r.samples;
+        }
+      } else if (still[l] >= 2 && r.samples >= check_at[l]) {
+        kept[l] = engine.Dump(static_cast<int>(l));
+        compare_left[l] = kMaxPeriod;
+      }
+    }
+    return done;
+  };
+  // The lanes are independent (each its own robot, world and noise stream), so the lanes of
+  // each 64-lane word of the inject masks are one task on the engine's threads: moved by the
+  // last sample's outputs (after the first sample), then their sensors read for the next.
+  std::vector<int> ended(words), early(words);
+  std::vector<std::exception_ptr> error(words);
+  bool moving = false;
+  auto advance = [&](int w) {
+    const std::size_t wi = static_cast<std::size_t>(w);
+    try {
+      // The word's masks are gathered here and stored once: words of neighbouring tasks share
+      // cache lines.
+      std::array<std::uint64_t, kInputCells> mask{};
+      const std::size_t end = std::min(n, 64 * (wi + 1));
+      for (std::size_t l = 64 * wi; l < end; ++l) {
+        if (!active[l]) continue;
+        if (moving && move(l, &early[wi])) {
+          active[l] = 0;
+          ++ended[wi];
+          continue;
+        }
+        sense(l, mask.data());
+      }
+      for (std::size_t k = 0; k < kInputCells; ++k) plan.masks[k * words + wi] = mask[k];
+    } catch (...) {
+      error[wi] = std::current_exception();
+    }
+  };
+  plan.masks.assign(in.cells.size() * words, 0);
+  SampleRecord record;
+  for (;;) {
+    engine.RunTasks(static_cast<int>(words), advance);
+    for (std::size_t w = 0; w < words; ++w) {
+      if (error[w]) std::rethrow_exception(error[w]);
+      running -= static_cast<std::size_t>(ended[w]);
+      if (extras.early_ends) *extras.early_ends += early[w];
+      ended[w] = early[w] = 0;
+    }
+    if (running == 0) break;
     engine.SignalMasked(plan, params.settle);
     engine.CellInLanes(LeftOutput(), &left);
     engine.CellInLanes(RightOutput(), &right);
@@ -199,69 +297,7 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       record.speeds = {MotorSpeed(left[0]), MotorSpeed(right[0])};
       observer->Sample(record);
     }
-    for (std::size_t l = 0; l < n; ++l) {
-      if (!active[l]) continue;
-      EpisodeResult& r = result[l];
-      ++r.samples;
-      if (extras.tracks) {
-        (*extras.tracks)[l].push_back({pose[l], {MotorSpeed(left[l]), MotorSpeed(right[l])}});
-      }
-      const bool crashed = robot::Move(*lane_world[l], &pose[l], MotorSpeed(left[l]),
-                                       MotorSpeed(right[l]), params.noise ? &noise[l] : nullptr);
-      bool done = false;
-      if (crashed) {
-        r.end = EpisodeEnd::kCrash;
-        done = true;
-      } else {
-        fitness[l].Update(pose[l].p);
-        if (fitness[l].fitness() >= 1.0) {
-          r.end = EpisodeEnd::kLap;
-          done = true;
-        }
-      }
-      r.fitness = fitness[l].fitness();
-      if (!done && r.samples >= params.max_samples) {
-        r.end = EpisodeEnd::kSampleLimit;
-        done = true;
-      }
-      if (!done && stall[l].Stalls(params.stall_samples, fitness[l].angle(), r.samples)) {
-        r.end = EpisodeEnd::kStall;
-        done = true;
-      }
-      if (!done && early_end) {
-        const bool stands = MotorSpeed(left[l]) == 0 && MotorSpeed(right[l]) == 0;
-        still[l] = stands ? still[l] + 1 : 0;
-        if (!stands) {
-          if (!kept[l].empty()) {  // moved before a cycle showed: look again later
-            kept[l].clear();
-            check_at[l] = 2 * r.samples;
-          }
-        } else if (!kept[l].empty()) {
-          if (engine.Dump(static_cast<int>(l)) == kept[l]) {
-            // It never gets further round the loop again: it ends at the sample limit, or
-            // stalls first.
-            const long stall_at =
-                params.stall_samples > 0
-                    ? static_cast<long>(stall[l].furthest_at()) + params.stall_samples
-                    : static_cast<long>(params.max_samples);
-            r.samples = static_cast<int>(std::min<long>(stall_at, params.max_samples));
-            r.end = stall_at < params.max_samples ? EpisodeEnd::kStall : EpisodeEnd::kSampleLimit;
-            done = true;
-            if (extras.early_ends) ++*extras.early_ends;
-          } else if (--compare_left[l] == 0) {  // no short cycle yet: look again later
-            kept[l].clear();
-            check_at[l] = 2 * r.samples;
-          }
-        } else if (still[l] >= 2 && r.samples >= check_at[l]) {
-          kept[l] = engine.Dump(static_cast<int>(l));
-          compare_left[l] = kMaxPeriod;
-        }
-      }
-      if (done) {
-        active[l] = 0;
-        --running;
-      }
-    }
+    moving = true;
   }
   if (observer) observer->Ended(pose[0]);
   return result;

@@ -36,6 +36,10 @@ std::vector<CellWord> Engine::Dump(int lane) const {
   return out;
 }
 
+void Engine::RunTasks(int tasks, const std::function<void(int)>& task) {
+  for (int i = 0; i < tasks; ++i) task(i);
+}
+
 void Engine::StartTrace(const std::string& /*path*/) {
   throw std::invalid_argument("the " + name() +
                               " engine cannot write waveforms (use --engine verilator)");

@@ -12,6 +12,7 @@
 #define CODI_SIM_ENGINE_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,12 @@ class Engine {
   virtual void CellInLanes(int index, std::vector<CellWord>* out) const;
   // Every cell's word of a lane, in index order.
   virtual std::vector<CellWord> Dump(int lane = 0) const;
+
+  // Runs task(i) for i in 0..tasks-1 on the engine's threads and returns when all are done:
+  // host work between the engine's steps (the robots of a batch) shares the cores the engine
+  // steps on. Tasks may run at the same time, must not call the engine's non-const members and
+  // must not throw. The default (an engine of one thread) runs them in order on this thread.
+  virtual void RunTasks(int tasks, const std::function<void(int)>& task);
 
   // Writes a VCD waveform of everything the engine does from now on to path. Engines without
   // signals to trace throw std::invalid_argument.

@@ -1,6 +1,7 @@
 #include "sim/packed_engine.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
@@ -226,6 +227,18 @@ class PackedEngine : public Engine {
   }
 
   void SignalSteps(int n) override { Step(n); }
+
+  // Each thread takes the next task not yet taken: tasks of uneven length (robots whose
+  // episodes have ended take none) keep both threads busy.
+  void RunTasks(int tasks, const std::function<void(int)>& task) override {
+    std::atomic<int> next{0};
+    pool_.Run(std::min(tasks, pool_.threads()), [&](int) {
+      for (int i = next.fetch_add(1, std::memory_order_relaxed); i < tasks;
+           i = next.fetch_add(1, std::memory_order_relaxed)) {
+        task(i);
+      }
+    });
+  }
 
   void SetClamp(const std::vector<int>& cells) override {
     for (int i : cells) CheckCell(i, params_.size.cells());

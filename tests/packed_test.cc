@@ -3,6 +3,7 @@
 // lane compared after every growth and signaling step, for each kernel this CPU runs.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -339,6 +340,43 @@ TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
     OneAndTwoThreadsAgree(layout, {5, 5, 5}, 512, 64);
     OneAndTwoThreadsAgree(layout, {8, 8, 8}, 130, 40);
   }
+}
+
+// RunTasks (host work on the engine's threads) runs every task exactly once, however many
+// tasks and threads, and tasks run on both threads: one task waits until another has started.
+TEST(PackedEngine, RunTasksRunsEveryTaskOnceOnTheEngineThreads) {
+  MachineParams m;
+  m.size = {5, 5, 5};
+  for (int threads : {1, 2}) {
+    EngineOptions o;
+    o.threads = threads;
+    auto e = MakePackedEngine(m, o);
+    for (int tasks : {0, 1, 2, 3, 1000}) {
+      std::vector<std::atomic<int>> runs(static_cast<std::size_t>(tasks));
+      e->RunTasks(tasks, [&](int i) { runs[static_cast<std::size_t>(i)].fetch_add(1); });
+      for (int i = 0; i < tasks; ++i) {
+        EXPECT_EQ(runs[static_cast<std::size_t>(i)].load(), 1)
+            << threads << " threads, " << tasks << " tasks, task " << i;
+      }
+    }
+  }
+  EngineOptions o;
+  o.threads = 2;
+  auto e = MakePackedEngine(m, o);
+  std::atomic<bool> started{false};
+  std::atomic<int> waited{0};
+  e->RunTasks(2, [&](int i) {
+    if (i == 1) {
+      started = true;
+    } else {
+      // Task 0 ends only once task 1 has started: on one thread this would never end, so it
+      // gives up after a while and the test fails.
+      for (long spin = 0; !started && spin < 2000000000L; ++spin) {
+      }
+      waited = started ? 1 : -1;
+    }
+  });
+  EXPECT_EQ(waited.load(), 1);
 }
 
 }  // namespace

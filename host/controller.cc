@@ -170,9 +170,9 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
     }
     observer->Grown(neurons);
   }
-  // One lane's sensors read into the inject masks of this sample.
-  std::array<int, 4> scaled0{};
-  // mask[k]: the word of the lane's 64 in the masks of input cell k.
+  std::array<int, 4> scaled0{};  // lane 0's scaled inputs (for the observer)
+  // One lane's sensors read into the inject masks of this sample: mask[k] is the word of the
+  // lane's 64 lanes in the masks of input cell k.
   auto sense = [&](std::size_t l, std::uint64_t* mask) {
     int v[4];
     robot::ReadSensors(*lane_world[l], pose[l], kInputSensors.data(), 4, v,

@@ -136,19 +136,16 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
 #ifdef CODI_GATE_LEVEL
-  // The netlists' sizes: the ctest fixtures', 5x5x5 (every case) and 8x8x8 (two cases per flow,
-  // both dendrite modes and two thresholds in each); or CODI_GATE_SIZE (scripts/gates.sh,
-  // every case). A case has the same seed at every size, so ctest's 8x8x8 cases are the
-  // script's.
+  // The netlists' sizes: the ctest fixtures', 5x5x5 (every case of both flows) and 8x8x8 (two
+  // cases of the generic flow, both dendrite modes and two thresholds); or CODI_GATE_SIZE
+  // (scripts/gates.sh, every case of both flows). A case has the same seed at every size, so
+  // ctest's 8x8x8 cases are the script's.
   struct Pick {
     const char* flow;
     Dendrite dendrite;
     int threshold;
   };
-  const Pick picks[] = {{"synth", Dendrite::kXor, 0},
-                        {"synth", Dendrite::kOr, 6},
-                        {"synth_ice40", Dendrite::kOr, 2},
-                        {"synth_ice40", Dendrite::kXor, 6}};
+  const Pick picks[] = {{"synth", Dendrite::kXor, 0}, {"synth", Dendrite::kOr, 6}};
   std::vector<std::pair<Size, bool>> sizes = {{Size{5, 5, 5}, true}, {Size{8, 8, 8}, false}};
   if (const char* env = std::getenv("CODI_GATE_SIZE")) {
     Size size;

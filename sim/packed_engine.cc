@@ -271,8 +271,7 @@ class PackedEngine : public Engine {
     for (int l0 = 0; l0 < lanes_; l0 += 64) {
       std::uint64_t words[10];
       Gather(p, l0 / 64, words);
-      const int n = std::min(64, lanes_ - l0);
-      for (int j = 0; j < n; ++j) (*out)[static_cast<std::size_t>(l0 + j)] = WordOfLane(words, j);
+      WordsOfLanes(words, std::min(64, lanes_ - l0), out->data() + l0);
     }
   }
 
@@ -305,6 +304,31 @@ class PackedEngine : public Engine {
     int v = 0;
     for (int k = 0; k < 10; ++k) v |= static_cast<int>((words[k] >> j) & 1) << k;
     return static_cast<CellWord>(v);
+  }
+  // Lanes 0..n-1's canonical cell words from Gather's planes, eight lanes at a time: a byte
+  // of each plane (eight lanes' bits) spread to bit 0 of eight bytes, shifted to the plane's
+  // bit of the word, gives eight lanes' words at once (bits 0-7 in lo, 8-9 in hi).
+  static void WordsOfLanes(const std::uint64_t words[10], int n, CellWord* out) {
+    constexpr std::uint64_t kOnes = 0x0101010101010101, kDiagonal = 0x8040201008040201,
+                            kLow7 = 0x7F7F7F7F7F7F7F7F;
+    for (int j0 = 0; j0 < n; j0 += 8) {
+      std::uint64_t lo = 0, hi = 0;
+      for (int k = 0; k < 10; ++k) {
+        // Byte i of the product holds the byte; the mask keeps its bit i there; adding 0x7F
+        // carries a set bit to bit 7 of its byte (never beyond), which the shift takes to bit 0.
+        const std::uint64_t byte = (words[k] >> j0) & 0xFF;
+        const std::uint64_t spread = ((((byte * kOnes) & kDiagonal) + kLow7) >> 7) & kOnes;
+        if (k < 8) {
+          lo |= spread << k;
+        } else {
+          hi |= spread << (k - 8);
+        }
+      }
+      const int m = std::min(8, n - j0);
+      for (int i = 0; i < m; ++i) {
+        out[j0 + i] = static_cast<CellWord>(((lo >> (8 * i)) & 0xFF) | ((hi >> (8 * i)) & 3) << 8);
+      }
+    }
   }
   // Word w of padded cell p in a plane.
   std::size_t Index(int p, int w) const {

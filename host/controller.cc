@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -27,7 +28,7 @@ int FaceCell(int slot, int u, int v) {
   }
 }
 
-// The 36 input cells: slot * 9 + (u + 1) * 3 + (v + 1).
+// The kInputCells input cells: slot * 9 + (u + 1) * 3 + (v + 1).
 struct InputCells {
   std::vector<int> cells;
   std::vector<int> region[4][4];  // [slot][level]: indices into cells
@@ -35,7 +36,7 @@ struct InputCells {
     for (int slot = 0; slot < 4; ++slot) {
       for (int u = -1; u <= 1; ++u) {
         for (int v = -1; v <= 1; ++v) {
-          const int k = static_cast<int>(cells.size());  // < kInputCells
+          const int k = static_cast<int>(cells.size());
           cells.push_back(FaceCell(slot, u, v));
           const int dist = (u != 0) + (v != 0);
           for (int level = 1; level <= 3; ++level) {
@@ -274,10 +275,11 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       error[wi] = std::current_exception();
     }
   };
-  plan.masks.assign(in.cells.size() * words, 0);
+  const std::function<void(int)> advance_task = advance;  // built once, not every sample
+  plan.masks.assign(kInputCells * words, 0);
   SampleRecord record;
   for (;;) {
-    engine.RunTasks(static_cast<int>(words), advance);
+    engine.RunTasks(static_cast<int>(words), advance_task);
     for (std::size_t w = 0; w < words; ++w) {
       if (error[w]) std::rethrow_exception(error[w]);
       running -= static_cast<std::size_t>(ended[w]);

@@ -231,11 +231,16 @@ class PackedEngine : public Engine {
   // Each thread takes the next task not yet taken: tasks of uneven length (robots whose
   // episodes have ended take none) keep both threads busy.
   void RunTasks(int tasks, const std::function<void(int)>& task) override {
-    std::atomic<int> next{0};
-    pool_.Run(std::min(tasks, pool_.threads()), [&](int) {
-      for (int i = next.fetch_add(1, std::memory_order_relaxed); i < tasks;
-           i = next.fetch_add(1, std::memory_order_relaxed)) {
-        task(i);
+    struct Job {
+      std::atomic<int> next{0};
+      int tasks;
+      const std::function<void(int)>& task;
+    } job{{0}, tasks, task};
+    // One captured pointer, so that the pool's std::function needs no allocation.
+    pool_.Run(std::min(tasks, pool_.threads()), [j = &job](int) {
+      for (int i = j->next.fetch_add(1, std::memory_order_relaxed); i < j->tasks;
+           i = j->next.fetch_add(1, std::memory_order_relaxed)) {
+        j->task(i);
       }
     });
   }

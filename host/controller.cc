@@ -172,9 +172,10 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
     observer->Grown(neurons);
   }
   std::array<int, 4> scaled0{};  // lane 0's scaled inputs (for the observer)
-  // One lane's sensors read into the inject masks of this sample: mask[k] is the word of the
-  // lane's 64 lanes in the masks of input cell k.
-  auto sense = [&](std::size_t l, std::uint64_t* mask) {
+  // One lane's sensors read into the inject masks of this sample: regions[slot][level] is the
+  // word of the lane's 64 lanes whose input slot injects the region of that level.
+  using RegionMasks = std::array<std::array<std::uint64_t, 4>, 4>;
+  auto sense = [&](std::size_t l, RegionMasks* regions) {
     int v[4];
     robot::ReadSensors(*lane_world[l], pose[l], kInputSensors.data(), 4, v,
                        params.noise ? &noise[l] : nullptr);
@@ -183,9 +184,8 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       if (l == 0) scaled0[static_cast<std::size_t>(slot)] = s;
       if (params.coding == InputCoding::kBinary && s <= params.binary_threshold) continue;
       const int level = params.coding == InputCoding::kBinary ? 1 : RegionLevel(s);
-      for (int k : in.region[slot][level]) {
-        mask[k] |= std::uint64_t{1} << (l % 64);
-      }
+      (*regions)[static_cast<std::size_t>(slot)][static_cast<std::size_t>(level)] |=
+          std::uint64_t{1} << (l % 64);
     }
   };
   // One lane's move by the wheel speeds of this sample's outputs; true when its episode ends.
@@ -257,9 +257,9 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   auto advance = [&](int w) {
     const std::size_t wi = static_cast<std::size_t>(w);
     try {
-      // The word's masks are gathered here and stored once: words of neighbouring tasks share
-      // cache lines.
-      std::array<std::uint64_t, kInputCells> mask{};
+      // The word's masks are gathered here, a word per region (not per cell) and lane, and
+      // stored once: words of neighbouring tasks share cache lines.
+      RegionMasks regions{};
       const std::size_t end = std::min(n, 64 * (wi + 1));
       for (std::size_t l = 64 * wi; l < end; ++l) {
         if (!active[l]) continue;
@@ -268,7 +268,15 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
           ++ended[wi];
           continue;
         }
-        sense(l, mask.data());
+        sense(l, &regions);
+      }
+      std::array<std::uint64_t, kInputCells> mask{};
+      for (int slot = 0; slot < 4; ++slot) {
+        for (int level = 1; level <= 3; ++level) {
+          const std::uint64_t in_region =
+              regions[static_cast<std::size_t>(slot)][static_cast<std::size_t>(level)];
+          for (int k : in.region[slot][level]) mask[static_cast<std::size_t>(k)] |= in_region;
+        }
       }
       for (std::size_t k = 0; k < kInputCells; ++k) plan.masks[k * words + wi] = mask[k];
     } catch (...) {

@@ -188,15 +188,44 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
           std::uint64_t{1} << (l % 64);
     }
   };
+  // The exact early end's check after a sample of lane l whose robot stands (or not): true when
+  // the lane repeats a state it had while standing, so its result is known (set in r).
+  auto repeats = [&](std::size_t l, bool stands, EpisodeResult& r) {
+    still[l] = stands ? still[l] + 1 : 0;
+    if (!stands) {
+      if (!kept[l].empty()) {  // moved before a cycle showed: look again later
+        kept[l].clear();
+        check_at[l] = 2 * r.samples;
+      }
+    } else if (!kept[l].empty()) {
+      if (engine.Dump(static_cast<int>(l)) == kept[l]) {
+        // It never gets further round the loop again: it ends at the sample limit, or stalls
+        // first.
+        const long stall_at = params.stall_samples > 0
+                                  ? static_cast<long>(stall[l].furthest_at()) + params.stall_samples
+                                  : static_cast<long>(params.max_samples);
+        r.samples = static_cast<int>(std::min<long>(stall_at, params.max_samples));
+        r.end = stall_at < params.max_samples ? EpisodeEnd::kStall : EpisodeEnd::kSampleLimit;
+        return true;
+      }
+      if (--compare_left[l] == 0) {  // no short cycle yet: look again later
+        kept[l].clear();
+        check_at[l] = 2 * r.samples;
+      }
+    } else if (still[l] >= 2 && r.samples >= check_at[l]) {
+      kept[l] = engine.Dump(static_cast<int>(l));
+      compare_left[l] = kMaxPeriod;
+    }
+    return false;
+  };
   // One lane's move by the wheel speeds of this sample's outputs; true when its episode ends.
   auto move = [&](std::size_t l, int* early) {
     EpisodeResult& r = result[l];
     ++r.samples;
-    if (extras.tracks) {
-      (*extras.tracks)[l].push_back({pose[l], {MotorSpeed(left[l]), MotorSpeed(right[l])}});
-    }
-    const bool crashed = robot::Move(*lane_world[l], &pose[l], MotorSpeed(left[l]),
-                                     MotorSpeed(right[l]), params.noise ? &noise[l] : nullptr);
+    const int speed_left = MotorSpeed(left[l]), speed_right = MotorSpeed(right[l]);
+    if (extras.tracks) (*extras.tracks)[l].push_back({pose[l], {speed_left, speed_right}});
+    const bool crashed = robot::Move(*lane_world[l], &pose[l], speed_left, speed_right,
+                                     params.noise ? &noise[l] : nullptr);
     bool done = false;
     if (crashed) {
       r.end = EpisodeEnd::kCrash;
@@ -217,34 +246,9 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       r.end = EpisodeEnd::kStall;
       done = true;
     }
-    if (!done && early_end) {
-      const bool stands = MotorSpeed(left[l]) == 0 && MotorSpeed(right[l]) == 0;
-      still[l] = stands ? still[l] + 1 : 0;
-      if (!stands) {
-        if (!kept[l].empty()) {  // moved before a cycle showed: look again later
-          kept[l].clear();
-          check_at[l] = 2 * r.samples;
-        }
-      } else if (!kept[l].empty()) {
-        if (engine.Dump(static_cast<int>(l)) == kept[l]) {
-          // It never gets further round the loop again: it ends at the sample limit, or
-          // stalls first.
-          const long stall_at =
-              params.stall_samples > 0
-                  ? static_cast<long>(stall[l].furthest_at()) + params.stall_samples
-                  : static_cast<long>(params.max_samples);
-          r.samples = static_cast<int>(std::min<long>(stall_at, params.max_samples));
-          r.end = stall_at < params.max_samples ? EpisodeEnd::kStall : EpisodeEnd::kSampleLimit;
-          done = true;
-          ++*early;
-        } else if (--compare_left[l] == 0) {  // no short cycle yet: look again later
-          kept[l].clear();
-          check_at[l] = 2 * r.samples;
-        }
-      } else if (still[l] >= 2 && r.samples >= check_at[l]) {
-        kept[l] = engine.Dump(static_cast<int>(l));
-        compare_left[l] = kMaxPeriod;
-      }
+    if (!done && early_end && repeats(l, speed_left == 0 && speed_right == 0, r)) {
+      done = true;
+      ++*early;
     }
     return done;
   };

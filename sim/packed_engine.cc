@@ -124,11 +124,13 @@ class PackedEngine : public Engine {
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
+    config_.tree = options.signaling == "tree";
   }
 
   const MachineParams& params() const override { return params_; }
   std::string name() const override { return "packed"; }
   std::string layout() const { return cells_ ? "cells" : "planes"; }
+  std::string signaling() const { return config_.tree ? "tree" : "adders"; }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
   int block_lanes() const { return 64 * words_; }
@@ -588,6 +590,10 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
     throw std::invalid_argument("unknown layout '" + options.layout +
                                 "' (expected cells or planes)");
   }
+  if (options.signaling != "tree" && options.signaling != "adders") {
+    throw std::invalid_argument("unknown signaling logic '" + options.signaling +
+                                "' (expected tree or adders)");
+  }
   return std::make_unique<PackedEngine>(params, options, Kernels(isa));
 }
 
@@ -599,6 +605,11 @@ std::string PackedIsaOf(const Engine& engine) {
 std::string PackedLayoutOf(const Engine& engine) {
   const auto* p = dynamic_cast<const PackedEngine*>(&engine);
   return p ? p->layout() : std::string();
+}
+
+std::string PackedSignalingOf(const Engine& engine) {
+  const auto* p = dynamic_cast<const PackedEngine*>(&engine);
+  return p ? p->signaling() : std::string();
 }
 
 int PackedBlockLanes(const Engine& engine) {

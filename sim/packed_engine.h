@@ -17,13 +17,16 @@ namespace codi {
 // The kernels this machine can run, best first ("avx512", "avx2", "generic").
 std::vector<std::string> PackedIsas();
 
-// Throws std::invalid_argument when options.isa is unknown or this CPU cannot run it.
+// Throws std::invalid_argument when options.isa, layout or signaling is unknown or this CPU
+// cannot run the kernel.
 std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params, const EngineOptions& options);
 
 // The kernel a packed engine runs ("avx512", ...); "" for other engines.
 std::string PackedIsaOf(const Engine& engine);
 // The layout a packed engine's blocks use ("cells" or "planes"); "" for other engines.
 std::string PackedLayoutOf(const Engine& engine);
+// The signaling logic of a packed engine ("tree" or "adders"); "" for other engines.
+std::string PackedSignalingOf(const Engine& engine);
 // The lanes of one of a packed engine's blocks (64, 128, 256 or 512); 0 for other engines.
 int PackedBlockLanes(const Engine& engine);
 

@@ -3,7 +3,9 @@
 // packed_kernel_<isa>.cc, each of which defines CODI_KERNEL_NS and CODI_KERNEL_ISA first. Only
 // bitwise logic is used, so every instruction set gives the same bits.
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #if defined(__AVX512F__)
@@ -125,6 +127,43 @@ template <class V>
 inline V Xnor(V a, V b) {
   V r;
   return TernOp<0xC3>(a, b, b, &r) ? r : ~(a ^ b);
+}
+
+// a | (b & c), a & b & c, a & (b ^ c), a & (~b | c)
+template <class V>
+inline V OrAnd(V a, V b, V c) {
+  V r;
+  return TernOp<0xF8>(a, b, c, &r) ? r : a | (b & c);
+}
+template <class V>
+inline V And3(V a, V b, V c) {
+  V r;
+  return TernOp<0x80>(a, b, c, &r) ? r : a & b & c;
+}
+template <class V>
+inline V AndXor(V a, V b, V c) {
+  V r;
+  return TernOp<0x60>(a, b, c, &r) ? r : a & (b ^ c);
+}
+template <class V>
+inline V AndOrNot(V a, V b, V c) {
+  V r;
+  return TernOp<0xB0>(a, b, c, &r) ? r : a & (~b | c);
+}
+
+// The majority of a, ~b, ~c.
+template <class V>
+inline V MajNot2(V a, V b, V c) {
+  V r;
+  return TernOp<0x71>(a, b, c, &r) ? r : ~Maj3(~a, b, c);
+}
+// The sum and carry of a + b + c. The carry is the majority of a, b and the sum's complement
+// (when a and b differ it is c, which is then ~sum), computed after the sum so that c, then a,
+// can be overwritten.
+template <class V>
+inline void FullAdd(V a, V b, V c, V* sum, V* carry) {
+  *sum = Xor3(c, a, b);
+  *carry = MajNot(a, *sum, b);
 }
 
 // The lanes whose gate (g2 g1 g0) equals the constant direction e.
@@ -278,6 +317,137 @@ inline V SignalVector(const V* s, RecF Rec, V* acc, V tb0, V tb1, V tb2) {
   return Mux(neuron, fire, comb);
 }
 
+// The threshold of the tree kernel below: Fires(y) gives the lanes whose five-bit sum y is at
+// least T + 15 (the counter's new value y - 14 exceeds T). ConstThreshold has T compiled in,
+// which turns the compare into at most four operations (none for T = 1);
+// VecThreshold takes it at run time as all-ones or all-zero vectors (five operations).
+template <int kT>
+struct ConstThreshold {
+  explicit ConstThreshold(int threshold) { (void)threshold; }  // == kT (the caller's choice)
+  template <class V>
+  V Fires(const V* y) const {
+    constexpr int k = kT + 15;
+    int i = 0;
+    while (i < 5 && !((k >> i) & 1)) ++i;  // below k's lowest set bit every y is at least k
+    V g = y[i++];
+    // Two bits at a time: g becomes "y's bits up to i + 1 are at least k's".
+    for (; i + 1 < 5; i += 2) {
+      const bool k0 = (k >> i) & 1, k1 = (k >> (i + 1)) & 1;
+      if (!k0 && !k1) {
+        g = Or3(y[i + 1], y[i], g);
+      } else if (!k0) {
+        g = AndOr(y[i + 1], y[i], g);
+      } else if (!k1) {
+        g = OrAnd(y[i + 1], y[i], g);
+      } else {
+        g = And3(y[i + 1], y[i], g);
+      }
+    }
+    if (i < 5) g = ((k >> i) & 1) ? (y[i] & g) : (y[i] | g);
+    return g;
+  }
+};
+template <class V>
+struct VecThreshold {
+  V kb[5];  // the bits of T + 14
+  explicit VecThreshold(int threshold) {
+    const V zero = V{} ^ V {};
+    for (int i = 0; i < 5; ++i) kb[i] = (((threshold + 14) >> i) & 1) ? ~zero : zero;
+  }
+  V Fires(const V* y) const {
+    V gt = y[0] & ~kb[0];
+    for (int i = 1; i < 5; ++i) gt = MajNot(y[i], kb[i], gt);
+    return gt;
+  }
+};
+
+// The same signaling step as SignalVector with fewer operations (49 at T = 2 against 59): one
+// carry-save tree adds the counter and all twelve input bits at once, and the compares and the
+// new counter come from its sum. With a_d the excitatory (or plain) input from d and m_d the
+// inhibitory one, y = (acc + 8) + sum a_d + sum ~m_d = s + 14, s = acc + pe - pn: the counter's
+// sign bit enters inverted (acc + 8 is acc's four bits with bit 3 flipped) and each inhibitory
+// input as ~m_d = 1 - m_d. y stays below 32 (at most 15 + 6 + 6). A full adder of inverted
+// inputs gives the inverted sum and carry, so the sums of the ~m_d are kept as complements (t
+// and e below) and the inversions folded into the operations that read them. Each carry comes
+// from two of the adder's inputs and its sum (FullAdd), so that vpternlog, which overwrites its
+// first operand, finds that operand dead and no register is copied.
+template <bool kOr, class V, class RecF, class ThrF>
+inline V SignalVectorTree(const V* s, RecF Rec, V* acc, const ThrF& thr) {
+  V a[6], m[6];
+#pragma GCC unroll 6
+  for (int d = 0; d < 6; ++d) {
+    a[d] = s[d] & Rec(kPass + d);
+    m[d] = s[d] & Rec(kInhibit + d);
+  }
+  // Weight 1: a0..a5, ~m0..~m5, acc0.
+  V s1, c1, s2, c2, t3, e3, t4, e4, s5, c5;
+  FullAdd(a[0], a[1], a[2], &s1, &c1);
+  FullAdd(a[3], a[4], a[5], &s2, &c2);
+  FullAdd(m[0], m[1], m[2], &t3, &e3);  // the complements of the ~m's sum and carry
+  FullAdd(m[3], m[4], m[5], &t4, &e4);
+  // AXON and DENDRITE lanes: the XOR of the inputs, or their OR.
+  const V comb = kOr ? Or3(s1, c1, s2 | c2) : s1 ^ s2;
+  FullAdd(s1, s2, acc[0], &s5, &c5);
+  V y[5];
+  y[0] = Xor3(s5, t3, t4);          // s5 + ~t3 + ~t4: the sum
+  const V e6 = Maj3(t3, t4, y[0]);  // and the complement of the carry
+  // Weight 2: c1, c2, c5, ~e3, ~e4, ~e6, acc1.
+  V s7, c7, t8, e8;
+  FullAdd(c1, c2, c5, &s7, &c7);
+  FullAdd(e3, e4, e6, &t8, &e8);  // complements again
+  y[1] = Xnor3(acc[1], s7, t8);   // acc1 + s7 + ~t8
+  const V c9 = MajNot2(s7, t8, y[1]);
+  // Weight 4: c7, ~e8, c9, acc2.
+  const V s10 = Xnor3(c9, c7, e8);
+  const V c10 = MajNot2(c7, e8, s10);
+  y[2] = s10 ^ acc[2];
+  const V c11 = s10 & acc[2];
+  // Weight 8: c10, c11, ~acc3; the carry is weight 16.
+  y[3] = Xnor3(acc[3], c10, c11);
+  y[4] = MajNot(c10, y[3], c11);
+  // A neuron fires when s > T; it saturates at -8 when s < -8, that is y < 6; else its new
+  // counter is s = y - 14 = y + 2 (mod 16).
+  const V neuron = Rec(kNeuron);
+  const V fire = thr.Fires(y);
+  const V keep = neuron & ~fire;
+  const V c21 = y[2] & y[1];
+  const V at_least_6 = Or3(y[4], y[3], c21);
+  const V kept = keep & at_least_6;
+  acc[3] = AndOrNot(keep, at_least_6, y[3] ^ c21);
+  acc[0] = kept & y[0];
+  acc[1] = kept & ~y[1];
+  acc[2] = AndXor(kept, y[2], y[1]);
+  return Mux(neuron, fire, comb);
+}
+
+// The threshold's bits as all-ones or all-zero vectors.
+template <class V>
+void ThresholdBits(int threshold, V tb[3]) {
+  const V zero = V{} ^ V {};
+  for (int k = 0; k < 3; ++k) tb[k] = ((threshold >> k) & 1) ? ~zero : zero;
+}
+
+// A kernel's signaling logic for vectors V: the adders (SignalVector, the previous kernel) or
+// the tree (SignalVectorTree) with a threshold Thr; built from the threshold once per call.
+template <bool kOr, class V>
+struct Adders {
+  V tb[3];
+  explicit Adders(int threshold) { ThresholdBits(threshold, tb); }
+  template <class RecF>
+  V operator()(const V* s, RecF rec, V* acc) const {
+    return SignalVector<kOr>(s, rec, acc, tb[0], tb[1], tb[2]);
+  }
+};
+template <bool kOr, class V, class Thr>
+struct Tree {
+  Thr thr;
+  explicit Tree(int threshold) : thr(threshold) {}
+  template <class RecF>
+  V operator()(const V* s, RecF rec, V* acc) const {
+    return SignalVectorTree<kOr>(s, rec, acc, thr);
+  }
+};
+
 // The planes layout (packed_layout.h, Block with K-word vectors on the padded grid).
 
 template <int K>
@@ -321,13 +491,6 @@ void BuildRows(Block& b, const Geometry& g, int row0, int row1) {
   }
 }
 
-// The threshold's bits as all-ones or all-zero vectors.
-template <class V>
-void ThresholdBits(int threshold, V tb[3]) {
-  const V zero = V{} ^ V {};
-  for (int k = 0; k < 3; ++k) tb[k] = ((threshold >> k) & 1) ? ~zero : zero;
-}
-
 // After a signaling step: injected neurons fire and reset, whatever their inputs, then clamped
 // neurons are silent and reset (clamp wins). Only the cells for which mine(p) holds (the ones
 // this call stepped) are touched; neuron(p) gives cell p's NEURON lanes, acc(p, k) its counter
@@ -354,12 +517,11 @@ void FixInjectClamp(const Block& b, MineF mine, V* out, NeuronF neuron, AccF acc
 // and clamp bits: an injected NEURON fires; a clamped NEURON ends with sig 0 and acc 0,
 // injected or not. kInj holds the inject bits of every step of this call, kClamp the clamp
 // bits.
-template <int K, bool kOr>
+template <int K, class Logic>
 void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                  const std::uint64_t* sig_words, std::uint64_t* out_words) {
   using V = typename VecOf<K>::type;
-  V tb[3];
-  ThresholdBits(c.threshold, tb);
+  const Logic logic(c.threshold);
   V* rec = reinterpret_cast<V*>(b.record);
   const V* sig = reinterpret_cast<const V*>(sig_words);
   V* out = reinterpret_cast<V*>(out_words);
@@ -370,7 +532,7 @@ void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, i
       V s[6];
       for (int d = 0; d < 6; ++d) s[d] = sig[p + g.offset[d]];
       auto r = [st](int k) { return st[k]; };
-      out[p] = SignalVector<kOr>(s, r, st + kAcc, tb[0], tb[1], tb[2]);
+      out[p] = logic(s, r, st + kAcc);
     }
   }
   auto in_rows = [&](int p) {
@@ -385,10 +547,17 @@ void SignalRowsT(Block& b, const Geometry& g, const SignalConfig& c, int row0, i
 template <int K>
 void SignalRows(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                 const std::uint64_t* sig, std::uint64_t* out) {
-  if (c.dendrite_or) {
-    SignalRowsT<K, true>(b, g, c, row0, row1, sig, out);
+  using V = typename VecOf<K>::type;
+  if (c.tree) {
+    if (c.dendrite_or) {
+      SignalRowsT<K, Tree<true, V, VecThreshold<V>>>(b, g, c, row0, row1, sig, out);
+    } else {
+      SignalRowsT<K, Tree<false, V, VecThreshold<V>>>(b, g, c, row0, row1, sig, out);
+    }
+  } else if (c.dendrite_or) {
+    SignalRowsT<K, Adders<true, V>>(b, g, c, row0, row1, sig, out);
   } else {
-    SignalRowsT<K, false>(b, g, c, row0, row1, sig, out);
+    SignalRowsT<K, Adders<false, V>>(b, g, c, row0, row1, sig, out);
   }
 }
 
@@ -491,15 +660,19 @@ void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
   }
 }
 
-template <bool kOr>
-void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v0, int v1,
-                 const std::uint64_t* sig, std::uint64_t* out) {
-  V8 tb[3];
-  ThresholdBits(cfg.threshold, tb);
+template <class Logic>
+inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeometry& g,
+                                                       const SignalConfig& cfg, int v0, int v1,
+                                                       const std::uint64_t* sig,
+                                                       std::uint64_t* out) {
+  const Logic logic(cfg.threshold);
   // With AVX-512 the +-x neighbours come from the vector before, the cell's own and the one
-  // after (aligned loads, each used three times) by a lane shift (valignq); the others, and
-  // all six with narrower registers (where a shift across them costs more than the unaligned
-  // load), are unaligned loads.
+  // after (aligned loads, each used three times) by a lane shift (valignq, written as the
+  // instruction: GCC 12's intrinsic for it warns of an uninitialized value, and a shuffle
+  // becomes a permute that overwrites one of its sources, which costs a register copy); the
+  // others, and all six with narrower registers (where a shift across them costs more than the
+  // unaligned load), are unaligned loads. Each of those is held in a register (the empty asm):
+  // otherwise GCC loads it again for its second use (the inhibitory input of the tree).
 #if defined(__AVX512F__)
   V8 before = LoadA(sig + g.halo + 8 * v0 - 8), own = LoadA(sig + g.halo + 8 * v0);
 #endif
@@ -509,8 +682,8 @@ void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v
     V8 s[6];
 #if defined(__AVX512F__)
     const V8 after = LoadA(sp + 8);
-    s[0] = __builtin_shufflevector(own, after, 1, 2, 3, 4, 5, 6, 7, 8);
-    s[1] = __builtin_shufflevector(before, own, 7, 8, 9, 10, 11, 12, 13, 14);
+    asm("valignq $1, %1, %2, %0" : "=v"(s[0]) : "v"(own), "v"(after));
+    asm("valignq $7, %1, %2, %0" : "=v"(s[1]) : "v"(before), "v"(own));
     before = own;
     own = after;
 #else
@@ -518,11 +691,17 @@ void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v
     s[1] = LoadU(sp - 1);
 #endif
 #pragma GCC unroll 4
-    for (int d = 2; d < 6; ++d) s[d] = LoadU(sp + g.offset[d]);
+    for (int d = 2; d < 6; ++d) {
+      V8 x = LoadU(sp + g.offset[d]);
+#if defined(__AVX512F__)
+      asm("" : "+v"(x));
+#endif
+      s[d] = x;
+    }
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) { return At(r + 8 * k); };
     V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};
-    At(out + p) = SignalVector<kOr>(s, rec, acc, tb[0], tb[1], tb[2]);
+    At(out + p) = logic(s, rec, acc);
     for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) = acc[k];
   }
   using W = VecOf<1>::type;
@@ -539,22 +718,74 @@ void CellSignalT(Block& b, const CellGeometry& g, const SignalConfig& cfg, int v
       [&](int p, int k) -> W& { return word(kAcc + k, p); });
 }
 
+template <class L>
+struct LogicTag {
+  using type = L;
+};
+// Calls f(LogicTag<L>{}) with the signaling logic L of c: the tree with the threshold compiled
+// in (T = 0..7), or the adders.
+template <class F>
+void WithCellLogic(const SignalConfig& c, F f) {
+  if (!c.tree) {
+    if (c.dendrite_or) {
+      f(LogicTag<Adders<true, V8>>{});
+    } else {
+      f(LogicTag<Adders<false, V8>>{});
+    }
+    return;
+  }
+  auto tree = [&](auto t) {
+    constexpr int kT = decltype(t)::value;
+    if (c.dendrite_or) {
+      f(LogicTag<Tree<true, V8, ConstThreshold<kT>>>{});
+    } else {
+      f(LogicTag<Tree<false, V8, ConstThreshold<kT>>>{});
+    }
+  };
+  switch (c.threshold) {
+    case 0:
+      tree(std::integral_constant<int, 0>{});
+      break;
+    case 1:
+      tree(std::integral_constant<int, 1>{});
+      break;
+    case 2:
+      tree(std::integral_constant<int, 2>{});
+      break;
+    case 3:
+      tree(std::integral_constant<int, 3>{});
+      break;
+    case 4:
+      tree(std::integral_constant<int, 4>{});
+      break;
+    case 5:
+      tree(std::integral_constant<int, 5>{});
+      break;
+    case 6:
+      tree(std::integral_constant<int, 6>{});
+      break;
+    default:
+      tree(std::integral_constant<int, 7>{});
+      break;
+  }
+}
+
 void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
                      const std::uint64_t* sig, std::uint64_t* out) {
-  if (c.dendrite_or) {
-    CellSignalT<true>(b, g, c, v0, v1, sig, out);
-  } else {
-    CellSignalT<false>(b, g, c, v0, v1, sig, out);
-  }
+  WithCellLogic(
+      c, [&](auto tag) { CellSignalT<typename decltype(tag)::type>(b, g, c, v0, v1, sig, out); });
 }
 
 // steps signaling steps of the whole block, which stays in the first-level cache at the
 // controller's size.
 void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
-  for (int step = 0; step < steps; ++step) {
-    CellSignalRange(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
-    std::swap(b.plane[kSig], b.plane[kSigNext]);
-  }
+  WithCellLogic(c, [&](auto tag) {
+    for (int step = 0; step < steps; ++step) {
+      CellSignalT<typename decltype(tag)::type>(b, g, c, 0, g.vectors, b.plane[kSig],
+                                                b.plane[kSigNext]);
+      std::swap(b.plane[kSig], b.plane[kSigNext]);
+    }
+  });
 }
 
 }  // namespace

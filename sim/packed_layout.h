@@ -107,6 +107,9 @@ struct Block {
 struct SignalConfig {
   int threshold = 2;
   bool dendrite_or = false;
+  // The signaling logic: one carry-save tree over the counter and the inputs (true), or the
+  // previous kernel's input counts, then an adder and a subtractor (false). Same results.
+  bool tree = true;
 };
 
 // One instruction set's kernels, for K = 1, 2, 4, 8 (index log2 K). Rows are the x-rows of the

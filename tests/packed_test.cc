@@ -28,6 +28,7 @@ struct Case {
   int threshold;
   std::uint64_t seed;
   int signal_steps;
+  std::string signaling = "tree";
 };
 
 // Runs both engines from the same genomes and injects, comparing after every step.
@@ -41,12 +42,14 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   po.threads = c.threads;
   po.isa = c.isa;
   po.layout = c.layout;
+  po.signaling = c.signaling;
   EngineOptions ro;
   ro.lanes = c.lanes;
   auto packed = MakeEngine("packed", p, po);
   auto ref = MakeEngine(oracle, p, ro);
   ASSERT_EQ(PackedIsaOf(*packed), c.isa);
   ASSERT_EQ(PackedLayoutOf(*packed), c.layout);
+  ASSERT_EQ(PackedSignalingOf(*packed), c.signaling);
   SplitMix64 rng(c.seed * 104729 + 3);
   std::vector<Genome> genomes;
   for (int l = 0; l < c.lanes; ++l) {
@@ -157,6 +160,17 @@ std::vector<Case> Cases() {
       out.push_back({layout, isa, 66, 1, {3, 2, 1}, Dendrite::kOr, 1, seed++, 10});
       out.push_back({layout, isa, 65, 1, {8, 1, 3}, Dendrite::kXor, 0, seed++, 20});
       out.push_back({layout, isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
+      // The tree kernel is compiled once per threshold in the cells layout: the others.
+      for (int t : {3, 4, 5}) {
+        const Dendrite d = t == 4 ? Dendrite::kOr : Dendrite::kXor;
+        out.push_back({layout, isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
+      }
+      // The previous signaling logic.
+      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+        out.push_back({layout, isa, 130, 2, {5, 5, 5}, d, 2, seed++, 40, "adders"});
+        out.push_back(
+            {layout, isa, 70, 1, {7, 3, 5}, d, d == Dendrite::kOr ? 0 : 6, seed++, 40, "adders"});
+      }
     }
   }
   return out;
@@ -167,7 +181,8 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   return c.layout + "_" + c.isa + "Lanes" + std::to_string(c.lanes) + "Threads" +
          std::to_string(c.threads) + "_" + std::to_string(c.size.x) + "x" +
          std::to_string(c.size.y) + "x" + std::to_string(c.size.z) +
-         (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold);
+         (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold) +
+         (c.signaling == "tree" ? "" : "_" + c.signaling);
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
@@ -188,6 +203,8 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
   o.layout = "cells";
   EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 64);
   EXPECT_EQ(PackedLayoutOf(*MakeEngine("packed", p, EngineOptions{})), "cells");
+  EXPECT_EQ(PackedSignalingOf(*MakeEngine("packed", p, EngineOptions{})), "tree");
+  EXPECT_EQ(PackedSignalingOf(*MakeEngine("reference", p)), "");
   p.size = {11, 11, 11};  // the smallest cube whose step is long enough to share its rows
   o.threads = 2;
   o.layout = "planes";
@@ -232,24 +249,28 @@ TEST(PackedEngine, EveryKernelAndLayoutGivesTheSameBits) {
   std::vector<std::vector<CellWord>> first;
   for (const std::string& isa : PackedIsas()) {
     for (const std::string layout : {"cells", "planes"}) {
-      EngineOptions o;
-      o.lanes = 200;
-      o.isa = isa;
-      o.layout = layout;
-      auto e = MakeEngine("packed", p, o);
-      e->LoadLanes(genomes);
-      while (e->Grow()) {
-      }
-      LaneInject inject(200);
-      for (int l = 0; l < 200; ++l) inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
-      e->SignalLanes(inject, 5);
-      e->SignalSteps(20);
-      std::vector<std::vector<CellWord>> dumps;
-      for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
-      if (first.empty()) {
-        first = dumps;
-      } else {
-        EXPECT_EQ(dumps, first) << isa << " " << layout;
+      for (const std::string signaling : {"tree", "adders"}) {
+        EngineOptions o;
+        o.lanes = 200;
+        o.isa = isa;
+        o.layout = layout;
+        o.signaling = signaling;
+        auto e = MakeEngine("packed", p, o);
+        e->LoadLanes(genomes);
+        while (e->Grow()) {
+        }
+        LaneInject inject(200);
+        for (int l = 0; l < 200; ++l)
+          inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
+        e->SignalLanes(inject, 5);
+        e->SignalSteps(20);
+        std::vector<std::vector<CellWord>> dumps;
+        for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
+        if (first.empty()) {
+          first = dumps;
+        } else {
+          EXPECT_EQ(dumps, first) << isa << " " << layout << " " << signaling;
+        }
       }
     }
   }
@@ -264,6 +285,9 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
   o.layout = "rows";
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
   o.layout = "cells";
+  o.signaling = "fast";
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.signaling = "tree";
   o.isa = "auto";
   o.lanes = 0;
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);

@@ -3,9 +3,10 @@
 // lanes on 1 and 2 threads. items_per_second is cell updates per second (cells x lanes x
 // steps). After the runs a summary gives every figure as a ratio to the CAM-Brain Machine and
 // to CAM-8, and the packed engine's figures as ratios to the other engines and to its previous
-// layout from the same run. Before the runs it measures the machine's peak 512-bit logic rate
-// (independent vpternlog chains on every thread) and gives every figure as peak bit-operations
-// per cell update: the machine's logic spent on one update, comparable across machines.
+// layout and signaling logic from the same run. Before the runs it measures the machine's peak
+// 512-bit logic rate (independent vpternlog chains on every thread) and gives every figure as peak
+// bit-operations per cell update: the machine's logic spent on one update, comparable across
+// machines.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -40,6 +41,7 @@ struct Setup {
   int threads = 1;
   std::string isa = "auto";
   std::string layout = "cells";
+  std::string signaling = "tree";
 };
 
 std::unique_ptr<Engine> Grown(const Setup& s, int n) {
@@ -50,6 +52,7 @@ std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   o.threads = s.threads;
   o.isa = s.isa;
   o.layout = s.layout;
+  o.signaling = s.signaling;
   auto e = MakeEngine(s.engine, p, o);
   std::vector<Genome> genomes;
   for (int l = 0; l < s.lanes; ++l) {
@@ -89,10 +92,14 @@ void Register() {
            {"packed", lanes, threads}});
     }
   }
-  // The previous layout at 512 lanes.
+  // The previous layout and the previous signaling logic at 512 lanes.
   for (int threads : {1, 2}) {
     setups.push_back({"packed-planes/lanes:512/threads:" + std::to_string(threads),
                       {"packed", 512, threads, "auto", "planes"}});
+  }
+  for (int threads : {1, 2}) {
+    setups.push_back({"packed-adders/lanes:512/threads:" + std::to_string(threads),
+                      {"packed", 512, threads, "auto", "cells", "adders"}});
   }
   // The other kernels this CPU runs, at 512 lanes on one thread.
   for (const std::string& isa : PackedIsas()) {
@@ -140,12 +147,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::fprintf(out, "\nSummary (cell updates/s; ratios from this run)\n");
     std::fprintf(out, "peak logic: %.3g bit-operations/s (512-bit vpternlog on every thread)\n",
                  peak_);
-    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %9s\n", "benchmark", "G/s", "x CBM",
-                 "x CAM-8", "/verilator", "/reference", "/planes", "peak/upd");
+    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %8s %9s\n", "benchmark", "G/s", "x CBM",
+                 "x CAM-8", "/verilator", "/reference", "/planes", "/adders", "peak/upd");
     for (const auto& [name, rate] : rate_) {
       const std::string op = name.substr(0, name.find('/'));
       const std::string size = name.substr(name.rfind('/'));
-      std::string vs_v = "", vs_r = "", vs_p = "";
+      std::string vs_v = "", vs_r = "", vs_p = "", vs_a = "";
       if (name.find("/packed") != std::string::npos) {
         vs_v = Ratio(rate, op + "/verilator" + size);
         vs_r = Ratio(rate, op + "/reference" + size);
@@ -154,6 +161,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const std::string cells = op + "/packed/lanes:512/";
       if (name.rfind(cells, 0) == 0) {
         vs_p = Ratio(rate, op + "/packed-planes/lanes:512/" + name.substr(cells.size()), 2);
+        // The tree signaling logic against the adders, the same layout, lanes and threads.
+        vs_a = Ratio(rate, op + "/packed-adders/lanes:512/" + name.substr(cells.size()), 2);
       }
       std::string per = "-";
       if (peak_ > 0 && rate > 0) {
@@ -161,9 +170,9 @@ class SummaryReporter : public benchmark::ConsoleReporter {
         std::snprintf(buf, sizeof buf, "%.0f", peak_ / rate);
         per = buf;
       }
-      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %8s %9s\n", name.c_str(), rate / 1e9,
-                   rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str(), vs_p.c_str(),
-                   per.c_str());
+      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %8s %8s %9s\n", name.c_str(),
+                   rate / 1e9, rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str(), vs_p.c_str(),
+                   vs_a.c_str(), per.c_str());
     }
     if (peak_ > 0) {
       std::fprintf(out, "1.0x the CBM on this machine: %.0f peak bit-operations per update\n",

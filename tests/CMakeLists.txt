@@ -84,6 +84,12 @@ endif()
 
 add_subdirectory(fuzz)
 
+# One cell's signaling step mapped to 3-input LUTs (the count bench/README.md compares with the
+# packed kernels' operations): the script runs and finds a count for both dendrite modes.
+add_test(NAME bench.signal-luts COMMAND ${PROJECT_SOURCE_DIR}/scripts/signal-luts.sh 2)
+set_tests_properties(bench.signal-luts PROPERTIES
+  PASS_REGULAR_EXPRESSION "T=2 xor: [1-9][0-9]* LUTs\nT=2 or: [1-9][0-9]* LUTs")
+
 add_test(NAME format.clang-format
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
 

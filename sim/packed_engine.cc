@@ -440,12 +440,15 @@ class PackedEngine : public Engine {
     const int rows = cells_ ? cgeo_.vectors : geo_.y * geo_.z;
     const int threads = pool_.threads();
     std::vector<Part> parts;
-    // The cells layout shares every block's rows when a block's step is long enough: then each
-    // thread keeps its share of the block's records in its own cache (a 24x24x24 block's 1.9 MB
-    // does not fit one core's second-level cache, half of it does), the blocks one after
-    // another. Parts are block-major, one per thread.
+    // The cells layout shares every block's rows when a block's step is long enough and the
+    // blocks do not divide evenly between the threads: then each thread keeps its share of the
+    // block's records in its own cache (a 24x24x24 block's 1.9 MB does not fit one core's
+    // second-level cache, half of it does), the blocks one after another. When they divide,
+    // each thread runs whole blocks, a large block in waves of several steps per pass
+    // (packed_kernel.h, CellSignal). Parts are block-major, one per thread.
     const long split_work = cells_ ? kMinSplitCells : kMinSplitWork;
-    if ((cells_ || blocks_.size() == 1) && threads > 1 && Work(1) >= split_work &&
+    const bool uneven = blocks_.size() % static_cast<std::size_t>(threads) != 0;
+    if ((cells_ ? uneven : blocks_.size() == 1) && threads > 1 && Work(1) >= split_work &&
         Work(steps) >= kMinParallelWork) {
       for (std::size_t b = 0; b < blocks_.size(); ++b) {
         for (int t = 0; t < threads; ++t)

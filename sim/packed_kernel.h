@@ -776,14 +776,48 @@ void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int
       c, [&](auto tag) { CellSignalT<typename decltype(tag)::type>(b, g, c, v0, v1, sig, out); });
 }
 
-// steps signaling steps of the whole block, which stays in the first-level cache at the
-// controller's size.
+// steps signaling steps of the whole block. A block whose records fit a core's second-level
+// cache (the controller's 5x5x5 block, 17 KB, fits the first) runs them one after another. A
+// larger one (24x24x24: 1.9 MB) runs them in waves, each taking up to `depth` steps through the
+// block in one pass: the vectors in chunks of a slice and one vector (as far as a signal
+// reaches in a step), step j of a wave on chunk w - j while step j - 1 has reached chunk
+// w - j + 1, so that the records of the `depth` chunks in use stay in the cache and come from
+// memory once per wave instead of once per step. Two signal planes still suffice: step j's
+// output overwrites step j - 2's on a chunk that step j - 1 has already read around.
+inline constexpr long kCachedRecordBytes = 256 * 1024;  // a block this small steps in place
+inline constexpr long kWaveRecordBytes = 384 * 1024;    // the chunks in use of a wave
+inline constexpr int kMaxWaveDepth = 16;
+
 void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
   WithCellLogic(c, [&](auto tag) {
-    for (int step = 0; step < steps; ++step) {
-      CellSignalT<typename decltype(tag)::type>(b, g, c, 0, g.vectors, b.plane[kSig],
-                                                b.plane[kSigNext]);
-      std::swap(b.plane[kSig], b.plane[kSigNext]);
+    using L = typename decltype(tag)::type;
+    const long vector_bytes = 8L * kRecord * 8;
+    const int chunk = std::min(g.vectors, (g.x * g.y + 7) / 8 + 1);
+    const long chunk_bytes = chunk * vector_bytes;
+    int depth = 1;
+    if (g.vectors * vector_bytes > kCachedRecordBytes) {
+      depth = static_cast<int>(
+          std::clamp(kWaveRecordBytes / chunk_bytes, 1L, static_cast<long>(kMaxWaveDepth)));
+    }
+    const int chunks = (g.vectors + chunk - 1) / chunk;
+    for (int done = 0; done < steps;) {
+      const int k = std::min(depth, steps - done);
+      if (k == 1) {
+        CellSignalT<L>(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
+      } else {
+        std::uint64_t* plane[2] = {b.plane[kSig], b.plane[kSigNext]};
+        for (int w = 0; w < chunks + k - 1; ++w) {
+          for (int j = 0; j < k; ++j) {
+            const int ch = w - j;
+            if (ch < 0 || ch >= chunks) continue;
+            CellSignalT<L>(b, g, c, ch * chunk, std::min(g.vectors, (ch + 1) * chunk), plane[j % 2],
+                           plane[(j + 1) % 2]);
+          }
+        }
+      }
+      // The last step's output: plane[k % 2].
+      if (k % 2 == 1) std::swap(b.plane[kSig], b.plane[kSigNext]);
+      done += k;
     }
   });
 }

@@ -29,6 +29,7 @@ struct Case {
   std::uint64_t seed;
   int signal_steps;
   std::string signaling = "tree";
+  int max_repeat = 3;  // signaling steps per call: 1..max_repeat
 };
 
 // Runs both engines from the same genomes and injects, comparing after every step.
@@ -80,7 +81,8 @@ void RunLockstep(const Case& c, const std::string& oracle) {
       ref->SetClampLanes(clamp);
       packed->SetClampLanes(clamp);
     }
-    const int repeat = 1 + static_cast<int>(rng.below(3));  // the host's settle steps
+    // The host's settle steps, or longer runs (a large block steps in waves of several steps).
+    const int repeat = 1 + static_cast<int>(rng.below(static_cast<std::uint32_t>(c.max_repeat)));
     ref->SignalLanes(inject, repeat);
     if (rng.below(2) == 0) {
       packed->SignalLanes(inject, repeat);
@@ -224,6 +226,24 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
       }
     }
   }
+}
+
+// A cells-layout block whose records do not fit the second-level cache (13x13x13: 299 KB)
+// steps in waves, several steps per pass (packed_kernel.h): against the reference in every
+// lane, with runs of up to 40 steps per call (waves of 16 and what remains), whole blocks per
+// thread (two blocks, two threads; two blocks on one thread) and blocks shared by the threads
+// (three blocks, two threads), both signaling logics.
+TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
+  const std::string isa = PackedIsas().front();
+  Case c{"cells", isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90};
+  c.max_repeat = 40;
+  RunLockstep(c, "reference");
+  c = {"cells", isa, 100, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70};
+  c.max_repeat = 40;
+  RunLockstep(c, "reference");
+  c = {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"};
+  c.max_repeat = 40;
+  RunLockstep(c, "reference");
 }
 
 TEST(PackedEngine, AgreesWithVerilatorAtEverySizeBuilt) {

@@ -287,14 +287,33 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       error[wi] = std::current_exception();
     }
   };
-  const std::function<void(int)> advance_task = advance;  // built once, not every sample
+  // Only the words with a lane still driving are tasks: a word whose lanes have all ended
+  // wrote zero masks in its last task (an ending lane reads no sensors), and keeps them. When
+  // one word is left, or a few lanes (whose sensors and moves cost less than waking the other
+  // thread and waiting for it), the tasks run on this thread, without a handoff.
+  constexpr std::size_t kSerialLanes = 16;
+  std::vector<int> live(words, 0), busy;
+  for (std::size_t l = 0; l < n; ++l) live[l / 64] += active[l] ? 1 : 0;
+  busy.reserve(words);
+  const std::function<void(int)> advance_task = [&](int i) {  // built once, not every sample
+    advance(busy[static_cast<std::size_t>(i)]);
+  };
   plan.masks.assign(kInputCells * words, 0);
   SampleRecord record;
   for (;;) {
-    engine.RunTasks(static_cast<int>(words), advance_task);
+    busy.clear();
+    for (std::size_t w = 0; w < words; ++w) {
+      if (live[w] > 0) busy.push_back(static_cast<int>(w));
+    }
+    if (running <= kSerialLanes) {
+      for (int w : busy) advance(w);
+    } else {
+      engine.RunTasks(static_cast<int>(busy.size()), advance_task);
+    }
     for (std::size_t w = 0; w < words; ++w) {
       if (error[w]) std::rethrow_exception(error[w]);
       running -= static_cast<std::size_t>(ended[w]);
+      live[w] -= ended[w];
       if (extras.early_ends) *extras.early_ends += early[w];
       ended[w] = early[w] = 0;
     }

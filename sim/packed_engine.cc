@@ -510,8 +510,17 @@ class PackedEngine : public Engine {
     }
     for (Block& b : blocks_) {
       for (std::vector<int>* cells : {&b.injected, &b.clamped}) {
-        std::sort(cells->begin(), cells->end());
+        // The host injects the same cells in the same order sample after sample.
+        if (!std::is_sorted(cells->begin(), cells->end())) std::sort(cells->begin(), cells->end());
         cells->erase(std::unique(cells->begin(), cells->end()), cells->end());
+      }
+      if (cells_) {
+        b.fixed.clear();
+        for (const std::vector<int>* cells : {&b.injected, &b.clamped}) {
+          for (int p : *cells) b.fixed.push_back((p - cgeo_.halo) / 8);
+        }
+        std::sort(b.fixed.begin(), b.fixed.end());
+        b.fixed.erase(std::unique(b.fixed.begin(), b.fixed.end()), b.fixed.end());
       }
     }
     const std::vector<Part> parts = Parts(steps);

@@ -704,18 +704,20 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
     At(out + p) = logic(s, rec, acc);
     for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) = acc[k];
   }
-  using W = VecOf<1>::type;
-  auto mine = [&](int p) {
-    const int v = (p - g.halo) / 8;
-    return v >= v0 && v < v1;
-  };
-  auto word = [&](int k, int p) -> W& {
-    const int c = p - g.halo;
-    return *reinterpret_cast<W*>(b.record + ((c >> 3) * kRecord + k) * 8 + (c & 7));
-  };
-  FixInjectClamp<W>(
-      b, mine, reinterpret_cast<W*>(out), [&](int p) { return word(kNeuron, p); },
-      [&](int p, int k) -> W& { return word(kAcc + k, p); });
+  // Then the inject and clamp bits (as FixInjectClamp), a vector of eight cells at a time on
+  // the vectors that hold an injected or clamped cell: the planes are zero elsewhere.
+  const std::uint64_t* inj = b.plane[kInj] + g.halo;
+  const std::uint64_t* clamp = b.plane[kClamp] + g.halo;
+  for (auto it = std::lower_bound(b.fixed.begin(), b.fixed.end(), v0);
+       it != b.fixed.end() && *it < v1; ++it) {
+    const int c = 8 * *it;
+    std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(*it) * kRecord * 8;
+    const V8 neuron = At(r + 8 * kNeuron);
+    const V8 fire = LoadA(inj + c) & neuron, off = LoadA(clamp + c) & neuron;
+    V8& o = At(out + g.halo + c);
+    o = (o | fire) & ~off;
+    for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) &= ~(fire | off);
+  }
 }
 
 template <class L>

@@ -102,6 +102,9 @@ struct Block {
   std::uint64_t* record = nullptr;         // padded * kRecord * K words
   std::vector<int> injected;               // padded cells whose kInj vector may be non-zero
   std::vector<int> clamped;                // padded cells whose kClamp vector may be non-zero
+  // Cells layout: the vectors of eight cells that hold an injected or clamped cell, ascending
+  // (set before each signaling job from the two lists above).
+  std::vector<int> fixed;
 };
 
 struct SignalConfig {

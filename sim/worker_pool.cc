@@ -60,20 +60,28 @@ void WorkerPool::Run(int tasks, const std::function<void(int)>& task) {
   while (pending_.load(std::memory_order_acquire) != 0) Relax();
 }
 
+// A job's fields (tasks_, task_, stop_) are written before its generation is published
+// (release) and read after it is seen (acquire), and the next job waits until every worker has
+// finished this one; so a worker that sees the new generation while spinning takes the job
+// without the mutex, which the caller's next Run would otherwise meet (a futex sleep and wake
+// per job). Only a worker that stopped spinning sleeps under it.
 void WorkerPool::Work(int t) {
   unsigned seen = 0;
   for (;;) {
     int spins = 0;
-    while (generation_.load(std::memory_order_acquire) == seen && spins < kSpins) {
+    unsigned now = generation_.load(std::memory_order_acquire);
+    while (now == seen && spins < kSpins) {
       Relax();
       ++spins;
+      now = generation_.load(std::memory_order_acquire);
     }
-    {
+    if (now == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
-      seen = generation_.load(std::memory_order_acquire);
-      if (stop_) return;
+      now = generation_.load(std::memory_order_acquire);
     }
+    seen = now;
+    if (stop_) return;
     Share(t);
     pending_.fetch_sub(1, std::memory_order_acq_rel);
   }

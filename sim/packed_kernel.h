@@ -724,6 +724,14 @@ template <class L>
 struct LogicTag {
   using type = L;
 };
+// Calls f(std::integral_constant<int, t>) for t = kT..7 (7 for anything above).
+template <int kT, class F>
+void WithThreshold(int t, F f) {
+  if constexpr (kT < 7) {
+    if (t != kT) return WithThreshold<kT + 1>(t, f);
+  }
+  f(std::integral_constant<int, kT>{});
+}
 // Calls f(LogicTag<L>{}) with the signaling logic L of c: the tree with the threshold compiled
 // in (T = 0..7), or the adders.
 template <class F>
@@ -744,32 +752,7 @@ void WithCellLogic(const SignalConfig& c, F f) {
       f(LogicTag<Tree<false, V8, ConstThreshold<kT>>>{});
     }
   };
-  switch (c.threshold) {
-    case 0:
-      tree(std::integral_constant<int, 0>{});
-      break;
-    case 1:
-      tree(std::integral_constant<int, 1>{});
-      break;
-    case 2:
-      tree(std::integral_constant<int, 2>{});
-      break;
-    case 3:
-      tree(std::integral_constant<int, 3>{});
-      break;
-    case 4:
-      tree(std::integral_constant<int, 4>{});
-      break;
-    case 5:
-      tree(std::integral_constant<int, 5>{});
-      break;
-    case 6:
-      tree(std::integral_constant<int, 6>{});
-      break;
-    default:
-      tree(std::integral_constant<int, 7>{});
-      break;
-  }
+  WithThreshold<0>(c.threshold, tree);
 }
 
 void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,

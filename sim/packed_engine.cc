@@ -510,8 +510,7 @@ class PackedEngine : public Engine {
     }
     for (Block& b : blocks_) {
       for (std::vector<int>* cells : {&b.injected, &b.clamped}) {
-        // Already sorted when the caller lists its cells in ascending order.
-        if (!std::is_sorted(cells->begin(), cells->end())) std::sort(cells->begin(), cells->end());
+        std::sort(cells->begin(), cells->end());
         cells->erase(std::unique(cells->begin(), cells->end()), cells->end());
       }
       if (cells_) {

@@ -3,7 +3,6 @@
 // packed_kernel_<isa>.cc, each of which defines CODI_KERNEL_NS and CODI_KERNEL_ISA first. Only
 // bitwise logic is used, so every instruction set gives the same bits.
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -370,7 +369,7 @@ struct VecThreshold {
 // inputs gives the inverted sum and carry, so the sums of the ~m_d are kept as complements (t
 // and e below) and the inversions folded into the operations that read them. Each carry comes
 // from two of the adder's inputs and its sum (FullAdd), so that vpternlog, which overwrites its
-// first operand, finds that operand dead and no register is copied.
+// first operand, mostly finds that operand dead and needs no register copy.
 template <bool kOr, class V, class RecF, class ThrF>
 inline V SignalVectorTree(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   V a[6], m[6];

@@ -3,8 +3,7 @@
 # (generic synth and synth_ice40, kept hierarchical), writes each netlist, compiles it into
 # rtl/sim/codi_tb.v with Icarus Verilog, and runs gate_test's cases (random genomes, injects
 # and clamps, both dendrite modes, thresholds 0, 2 and 6) against the reference engine at each
-# SIZE (default 8x8x8). The test command runs every case at 5x5x5 (one tile), and two of the
-# generic flow at 8x8x8.
+# SIZE (default 8x8x8). The test command runs every case at 5x5x5 (one tile, flat netlists).
 # Usage: scripts/gates.sh [SIZE ...]   (after scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."

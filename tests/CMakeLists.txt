@@ -43,10 +43,10 @@ target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BI
                                                CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
 
 # The gate-level netlists, compiled into the testbench, as fixtures: Yosys synth and
-# synth_ice40 of a 5x5x5 machine (two words per plane; one tile, flat netlists) and synth of
-# an 8x8x8 one (eight words; one-word tiles, a netlist that keeps the tiles). gate_test runs
-# the Icarus cases on them (two at 8x8x8); scripts/gates.sh runs every case of both flows at
-# other sizes (scripts/long-checks.sh at 8x8x8). The sanitizer builds leave them out: their C++ is icarus_test's, which they run.
+# synth_ice40 of a 5x5x5 machine (two words per plane; one tile, flat netlists). gate_test runs
+# the Icarus cases on them; scripts/gates.sh builds the netlists of one-word tiles, kept
+# hierarchical, at other sizes and runs every case of both flows on them (scripts/long-checks.sh
+# at 8x8x8). The sanitizer builds leave them out: their C++ is icarus_test's, which they run.
 if(NOT CODI_SANITIZE)
   set(gates_dir ${CMAKE_CURRENT_BINARY_DIR}/gates)
   file(MAKE_DIRECTORY ${gates_dir})
@@ -55,7 +55,7 @@ if(NOT CODI_SANITIZE)
   target_compile_definitions(gate_test PRIVATE CODI_GATE_LEVEL CODI_GATES_DIR="${gates_dir}"
                                                CODI_VVP="${CODI_VVP_BIN}")
   codi_set_warnings(gate_test)
-  foreach(case synth:5x5x5:0 synth_ice40:5x5x5:0 synth:8x8x8:1)
+  foreach(case synth:5x5x5:0 synth_ice40:5x5x5:0)
     string(REPLACE ":" ";" parts ${case})
     list(GET parts 0 flow)
     list(GET parts 1 size)

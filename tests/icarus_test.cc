@@ -136,36 +136,17 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
 #ifdef CODI_GATE_LEVEL
-  // The netlists' sizes: the ctest fixtures', 5x5x5 (every case of both flows) and 8x8x8 (two
-  // cases of the generic flow, both dendrite modes and two thresholds); or CODI_GATE_SIZE
-  // (scripts/gates.sh, every case of both flows). A case has the same seed at every size, so
-  // ctest's 8x8x8 cases are the script's.
-  struct Pick {
-    const char* flow;
-    Dendrite dendrite;
-    int threshold;
-  };
-  const Pick picks[] = {{"synth", Dendrite::kXor, 0}, {"synth", Dendrite::kOr, 6}};
-  std::vector<std::pair<Size, bool>> sizes = {{Size{5, 5, 5}, true}, {Size{8, 8, 8}, false}};
+  // The netlists' size: the ctest fixtures', 5x5x5; or CODI_GATE_SIZE (scripts/gates.sh).
+  // Every case of both flows, with the same seeds at every size.
+  Size size{5, 5, 5};
   if (const char* env = std::getenv("CODI_GATE_SIZE")) {
-    Size size;
     std::istringstream in(env);
     char x1 = 0, x2 = 0;
     in >> size.x >> x1 >> size.y >> x2 >> size.z;
-    sizes = {{size, true}};
   }
-  for (const auto& [size, every] : sizes) {
-    seed = 1;
-    for (const char* flow : {"synth", "synth_ice40"}) {
-      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-        for (int t : {0, 2, 6}) {
-          const bool picked = std::any_of(std::begin(picks), std::end(picks), [&](const Pick& p) {
-            return std::string(p.flow) == flow && p.dendrite == d && p.threshold == t;
-          });
-          if (every || picked) out.push_back({flow, size, d, t, seed, 24});
-          ++seed;
-        }
-      }
+  for (const char* flow : {"synth", "synth_ice40"}) {
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int t : {0, 2, 6}) out.push_back({flow, size, d, t, seed++, 24});
     }
   }
 #else

@@ -29,20 +29,29 @@ int FaceCell(int slot, int u, int v) {
 }
 
 // The kInputCells input cells: slot * 9 + (u + 1) * 3 + (v + 1).
+// The input faces' cells in ascending order (the order the engines sort their inject lists
+// in), and each region's indices into them.
 struct InputCells {
   std::vector<int> cells;
   std::vector<int> region[4][4];  // [slot][level]: indices into cells
   InputCells() {
+    struct Face {
+      int cell, slot, dist;
+    };
+    std::vector<Face> faces;
     for (int slot = 0; slot < 4; ++slot) {
       for (int u = -1; u <= 1; ++u) {
-        for (int v = -1; v <= 1; ++v) {
-          const int k = static_cast<int>(cells.size());
-          cells.push_back(FaceCell(slot, u, v));
-          const int dist = (u != 0) + (v != 0);
-          for (int level = 1; level <= 3; ++level) {
-            if (dist < level) region[slot][level].push_back(k);
-          }
-        }
+        for (int v = -1; v <= 1; ++v)
+          faces.push_back({FaceCell(slot, u, v), slot, (u != 0) + (v != 0)});
+      }
+    }
+    std::sort(faces.begin(), faces.end(),
+              [](const Face& a, const Face& b) { return a.cell < b.cell; });
+    for (const Face& f : faces) {
+      const int k = static_cast<int>(cells.size());
+      cells.push_back(f.cell);
+      for (int level = 1; level <= 3; ++level) {
+        if (f.dist < level) region[f.slot][level].push_back(k);
       }
     }
   }
@@ -159,10 +168,7 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   std::vector<int> still(n, 0), check_at(n, 2), compare_left(n, 0);
   std::vector<StallWatch> stall(n);
   std::vector<std::vector<CellWord>> kept(n);
-  std::size_t running = n;
   const InputCells& in = Inputs();
-  CellLanes plan;
-  plan.cells = in.cells;
   std::vector<CellWord> left, right;
   std::vector<int> neurons;
   if (observer) {
@@ -252,14 +258,21 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
     }
     return done;
   };
-  // The lanes are independent (each its own robot, world and noise stream), so the lanes of
-  // each 64-lane word of the inject masks are one task on the engine's threads: moved by the
-  // last sample's outputs (after the first sample), then their sensors read for the next.
+  // The lanes are independent (each its own robot, world and noise stream). Each 64-lane word
+  // of the inject masks is moved by the last sample's outputs (after the first sample), then its
+  // sensors are read for the next sample. When the engine steps its lanes in groups
+  // (Engine::GroupLanes), each group runs its samples as one task on the engine's threads, from
+  // the first to the end of its last episode, with no handoff between samples; with one group,
+  // the words of a sample are tasks.
   std::vector<int> ended(words), early(words);
   std::vector<std::exception_ptr> error(words);
-  bool moving = false;
-  auto advance = [&](int w) {
-    const std::size_t wi = static_cast<std::size_t>(w);
+  // A group's inject masks (its own, so that groups on different threads share no cache line)
+  // and whether its robots have outputs to move by.
+  struct Group {
+    CellLanes plan;
+    bool moving = false;
+  };
+  auto advance = [&](std::size_t wi, Group& group) {
     try {
       // The word's masks are gathered here, a word per region (not per cell) and lane, and
       // stored once: words of neighbouring tasks share cache lines.
@@ -267,7 +280,7 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
       const std::size_t end = std::min(n, 64 * (wi + 1));
       for (std::size_t l = 64 * wi; l < end; ++l) {
         if (!active[l]) continue;
-        if (moving && move(l, &early[wi])) {
+        if (group.moving && move(l, &early[wi])) {
           active[l] = 0;
           ++ended[wi];
           continue;
@@ -282,55 +295,101 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
           for (int k : in.region[slot][level]) mask[static_cast<std::size_t>(k)] |= in_region;
         }
       }
-      for (std::size_t k = 0; k < kInputCells; ++k) plan.masks[k * words + wi] = mask[k];
+      for (std::size_t k = 0; k < kInputCells; ++k) group.plan.masks[k * words + wi] = mask[k];
     } catch (...) {
       error[wi] = std::current_exception();
     }
   };
-  // Only the words with a lane still driving are tasks: a word whose lanes have all ended
-  // wrote zero masks in its last task (an ending lane reads no sensors), and keeps them. When
-  // one word is left, or a few lanes (whose sensors and moves cost less than waking the other
-  // thread and waiting for it), the tasks run on this thread, without a handoff.
+  const int group_lanes = engine.GroupLanes();
+  const bool grouped = group_lanes < lanes && group_lanes % 64 == 0 && group_lanes > 0;
+  const std::size_t group_words = grouped ? static_cast<std::size_t>(group_lanes / 64) : words;
+  const std::size_t groups = (words + group_words - 1) / group_words;
+  std::vector<Group> group_state(groups);
+  for (Group& g : group_state) {
+    g.plan.cells = in.cells;
+    g.plan.masks.assign(kInputCells * words, 0);
+  }
+  // Only the words with a lane still driving are advanced: a word whose lanes have all ended
+  // wrote zero masks in its last advance (an ending lane reads no sensors), and keeps them.
+  // With one group, when one word is left, or a few lanes (whose sensors and moves cost less
+  // than waking the other thread and waiting for it), the words run on this thread.
   constexpr std::size_t kSerialLanes = 16;
-  std::vector<int> live(words, 0), busy;
+  std::vector<int> live(words, 0);
   for (std::size_t l = 0; l < n; ++l) live[l / 64] += active[l] ? 1 : 0;
-  busy.reserve(words);
-  const std::function<void(int)> advance_task = [&](int i) {  // built once, not every sample
-    advance(busy[static_cast<std::size_t>(i)]);
+  std::vector<int> group_early(groups, 0);
+  std::vector<std::exception_ptr> group_error(groups);
+  auto run_group = [&](std::size_t gi) {
+    Group& group = group_state[gi];
+    const std::size_t w0 = gi * group_words, w1 = std::min(words, w0 + group_words);
+    const std::size_t l0 = 64 * w0, l1 = std::min(n, 64 * w1);
+    std::size_t running_here = 0;
+    for (std::size_t l = l0; l < l1; ++l) running_here += active[l] ? 1u : 0u;
+    std::vector<int> busy;
+    busy.reserve(w1 - w0);
+    const std::function<void(int)> advance_task = [&](int i) {  // built once, not every sample
+      advance(static_cast<std::size_t>(busy[static_cast<std::size_t>(i)]), group);
+    };
+    const int left_cell = LeftOutput(), right_cell = RightOutput();
+    SampleRecord record;
+    for (;;) {
+      busy.clear();
+      for (std::size_t w = w0; w < w1; ++w) {
+        if (live[w] > 0) busy.push_back(static_cast<int>(w));
+      }
+      if (grouped || running_here <= kSerialLanes) {
+        for (int w : busy) advance(static_cast<std::size_t>(w), group);
+      } else {
+        engine.RunTasks(static_cast<int>(busy.size()), advance_task);
+      }
+      for (std::size_t w = w0; w < w1; ++w) {
+        if (error[w]) std::rethrow_exception(error[w]);
+        running_here -= static_cast<std::size_t>(ended[w]);
+        live[w] -= ended[w];
+        group_early[gi] += early[w];
+        ended[w] = early[w] = 0;
+      }
+      if (running_here == 0) break;
+      if (grouped) {
+        engine.SignalGroup(static_cast<int>(gi), group.plan, params.settle);
+      } else {
+        engine.SignalMasked(group.plan, params.settle);
+      }
+      for (std::size_t l = l0; l < l1; ++l) {
+        if (!active[l]) continue;
+        left[l] = engine.LaneCell(static_cast<int>(l), left_cell);
+        right[l] = engine.LaneCell(static_cast<int>(l), right_cell);
+      }
+      if (observer && l0 == 0 && active[0]) {
+        record.pose = pose[0];
+        record.scaled = scaled0;
+        record.acc.clear();
+        for (int i : neurons) record.acc.push_back(CellAccOf(engine.LaneCell(0, i)));
+        record.outputs = {CellAccOf(left[0]), CellAccOf(right[0])};
+        record.speeds = {MotorSpeed(left[0]), MotorSpeed(right[0])};
+        observer->Sample(record);
+      }
+      group.moving = true;
+    }
   };
-  plan.masks.assign(kInputCells * words, 0);
-  SampleRecord record;
-  for (;;) {
-    busy.clear();
-    for (std::size_t w = 0; w < words; ++w) {
-      if (live[w] > 0) busy.push_back(static_cast<int>(w));
+  left.assign(n, 0);
+  right.assign(n, 0);
+  if (groups == 1) {
+    run_group(0);
+  } else {
+    const std::function<void(int)> group_task = [&](int g) {
+      try {
+        run_group(static_cast<std::size_t>(g));
+      } catch (...) {
+        group_error[static_cast<std::size_t>(g)] = std::current_exception();
+      }
+    };
+    engine.RunTasks(static_cast<int>(groups), group_task);
+    for (const std::exception_ptr& e : group_error) {
+      if (e) std::rethrow_exception(e);
     }
-    if (running <= kSerialLanes) {
-      for (int w : busy) advance(w);
-    } else {
-      engine.RunTasks(static_cast<int>(busy.size()), advance_task);
-    }
-    for (std::size_t w = 0; w < words; ++w) {
-      if (error[w]) std::rethrow_exception(error[w]);
-      running -= static_cast<std::size_t>(ended[w]);
-      live[w] -= ended[w];
-      if (extras.early_ends) *extras.early_ends += early[w];
-      ended[w] = early[w] = 0;
-    }
-    if (running == 0) break;
-    engine.SignalMasked(plan, params.settle);
-    engine.CellInLanes(LeftOutput(), &left);
-    engine.CellInLanes(RightOutput(), &right);
-    if (observer && active[0]) {
-      record.pose = pose[0];
-      record.scaled = scaled0;
-      record.acc.clear();
-      for (int i : neurons) record.acc.push_back(CellAccOf(engine.LaneCell(0, i)));
-      record.outputs = {CellAccOf(left[0]), CellAccOf(right[0])};
-      record.speeds = {MotorSpeed(left[0]), MotorSpeed(right[0])};
-      observer->Sample(record);
-    }
-    moving = true;
+  }
+  if (extras.early_ends) {
+    for (int e : group_early) *extras.early_ends += e;
   }
   if (observer) observer->Ended(pose[0]);
   return result;

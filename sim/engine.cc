@@ -1,6 +1,7 @@
 #include "sim/engine.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "sim/engine_checks.h"
 
@@ -22,6 +23,14 @@ void Engine::SignalMasked(const CellLanes& inject, int steps) {
 void Engine::CellInLanes(int index, std::vector<CellWord>* out) const {
   out->resize(static_cast<std::size_t>(lanes()));
   for (int l = 0; l < lanes(); ++l) (*out)[static_cast<std::size_t>(l)] = LaneCell(l, index);
+}
+
+void Engine::SignalGroup(int group, const CellLanes& inject, int steps) {
+  if (group != 0) {
+    throw std::invalid_argument("lane group " + std::to_string(group) + " out of range (" + name() +
+                                " has one group)");
+  }
+  SignalMasked(inject, steps);
 }
 
 void Engine::SignalSteps(int n) {

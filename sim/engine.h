@@ -47,6 +47,13 @@ class Engine {
   virtual void SignalMasked(const CellLanes& inject, int steps);
   // n signaling steps without inject.
   virtual void SignalSteps(int n);
+  // Lane groups: the lanes in groups of GroupLanes() lanes from lane 0 (the last group holds
+  // what is left), GroupLanes() a multiple of 64 or lanes(). SignalGroup(group, inject, steps)
+  // is SignalMasked for the lanes of one group: they take steps steps with their masks of
+  // inject, and the other lanes are left as they are. Calls for different groups may run at
+  // the same time, from the tasks of one RunTasks call. The default: one group (SignalMasked).
+  virtual int GroupLanes() const { return lanes(); }
+  virtual void SignalGroup(int group, const CellLanes& inject, int steps);
 
   // Clamp bits (spec section 7): every signaling step from now on ends with sig = 0, acc = 0 in
   // each listed NEURON cell (clamp wins over inject; other cells ignore it), until the clamp
@@ -66,8 +73,9 @@ class Engine {
 
   // Runs task(i) for i in 0..tasks-1 on the engine's threads and returns when all are done:
   // host work between the engine's steps (the robots of a batch) shares the cores the engine
-  // steps on. Tasks may run at the same time, must not call the engine's non-const members and
-  // must not throw. The default (an engine of one thread) runs them in order on this thread.
+  // steps on. Tasks may run at the same time, must not call the engine's non-const members
+  // (but SignalGroup, each task its own groups) and must not throw. The default (an engine of one
+  // thread) runs them in order on this thread.
   virtual void RunTasks(int tasks, const std::function<void(int)>& task);
 
   // Writes a VCD waveform of everything the engine does from now on to path. Engines without

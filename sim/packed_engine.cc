@@ -112,6 +112,7 @@ class PackedEngine : public Engine {
     if (!storage_) throw std::bad_alloc();
     std::memset(storage_.get(), 0, bytes);
     blocks_.resize(static_cast<std::size_t>(blocks));
+    built_.assign(static_cast<std::size_t>(blocks), 0);
     for (int bi = 0; bi < blocks; ++bi) {
       Block& b = blocks_[static_cast<std::size_t>(bi)];
       std::uint64_t* base = storage_.get() + block_words * static_cast<std::size_t>(bi);
@@ -149,7 +150,7 @@ class PackedEngine : public Engine {
   }
 
   bool Grow() override {
-    static_ready_ = false;
+    Unbuilt();
     const std::vector<Part> parts = Parts(1);
     std::vector<char> changed(parts.size(), 0);
     const int cost = cells_ ? kGrowSteps : 1;
@@ -205,27 +206,40 @@ class PackedEngine : public Engine {
   }
 
   void SignalMasked(const CellLanes& inject, int steps) override {
-    CheckLaneMasks(inject, lanes_);
-    const std::size_t words = static_cast<std::size_t>((lanes_ + 63) / 64);
-    for (int i : inject.cells) CheckCell(i, params_.size.cells());
-    for (std::size_t k = 0; k < inject.cells.size(); ++k) {
-      const int p = Padded(inject.cells[k]);
-      for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
-        Block& b = blocks_[bi];
-        std::uint64_t* v = b.plane[packed::kInj] + Index(p, 0);
-        bool any = false;
-        for (int w = 0; w < words_; ++w) {
-          const std::size_t src =
-              bi * static_cast<std::size_t>(words_) + static_cast<std::size_t>(w);
-          if (src < words && inject.masks[k * words + src] != 0) {
-            v[w] |= inject.masks[k * words + src];
-            any = true;
-          }
-        }
-        if (any) b.injected.push_back(p);
+    CheckMasks(inject);
+    for (std::size_t bi = 0; bi < blocks_.size(); ++bi) InjectMasks(inject, bi);
+    Step(steps);
+  }
+
+  // A group is a block.
+  int GroupLanes() const override { return 64 * words_; }
+
+  void SignalGroup(int group, const CellLanes& inject, int steps) override {
+    CheckMasks(inject);
+    if (group < 0 || group >= static_cast<int>(blocks_.size())) {
+      throw std::invalid_argument("lane group " + std::to_string(group) + " out of range (0.." +
+                                  std::to_string(blocks_.size() - 1) + ")");
+    }
+    const std::size_t bi = static_cast<std::size_t>(group);
+    InjectMasks(inject, bi);
+    Block& b = blocks_[bi];
+    if (!built_[bi]) {
+      if (cells_) {
+        kernels_.cell_build(b, cgeo_, 0, cgeo_.vectors);
+      } else {
+        kernels_.build[level_](b, geo_, 0, geo_.y * geo_.z);
+      }
+      built_[bi] = 1;
+    }
+    Sorted(b);
+    if (steps > 0) {
+      if (cells_) {
+        kernels_.cell_signal(b, cgeo_, config_, steps);
+      } else {
+        kernels_.signal[level_](b, geo_, config_, steps);
       }
     }
-    Step(steps);
+    ClearInject(b);
   }
 
   void SignalSteps(int n) override { Step(n); }
@@ -393,7 +407,7 @@ class PackedEngine : public Engine {
   }
 
   void Loaded() {
-    static_ready_ = false;
+    Unbuilt();
     for (Block& b : blocks_) {
       ClearInject(b);
       ClearClamp(b);
@@ -421,7 +435,12 @@ class PackedEngine : public Engine {
   }
   // Zeroes the listed cells of plane k and empties the list.
   void ClearPlane(Block& b, int k, std::vector<int>* cells) {
-    for (int p : *cells) std::fill_n(b.plane[k] + Index(p, 0), words_, 0);
+    std::uint64_t* plane = b.plane[k];
+    if (words_ == 1) {
+      for (int p : *cells) plane[Index(p, 0)] = 0;
+    } else {
+      for (int p : *cells) std::fill_n(plane + Index(p, 0), words_, 0);
+    }
     cells->clear();
   }
   void ClearInject(Block& b) { ClearPlane(b, packed::kInj, &b.injected); }
@@ -497,31 +516,60 @@ class PackedEngine : public Engine {
   // block's step (8,800 words) is the smallest shared.
   static constexpr long kMinSplitCells = 8192;
 
+  void CheckMasks(const CellLanes& inject) const {
+    CheckLaneMasks(inject, lanes_);
+    for (int i : inject.cells) CheckCell(i, params_.size.cells());
+  }
+  // Sets the inject bits of block bi's lanes from their masks in inject.
+  void InjectMasks(const CellLanes& inject, std::size_t bi) {
+    const std::size_t words = static_cast<std::size_t>((lanes_ + 63) / 64);
+    Block& b = blocks_[bi];
+    for (std::size_t k = 0; k < inject.cells.size(); ++k) {
+      std::uint64_t* v = b.plane[packed::kInj] + Index(Padded(inject.cells[k]), 0);
+      bool any = false;
+      for (int w = 0; w < words_; ++w) {
+        const std::size_t src = bi * static_cast<std::size_t>(words_) + static_cast<std::size_t>(w);
+        if (src < words && inject.masks[k * words + src] != 0) {
+          v[w] |= inject.masks[k * words + src];
+          any = true;
+        }
+      }
+      if (any) b.injected.push_back(Padded(inject.cells[k]));
+    }
+  }
+  // The injected and clamped cells of a block sorted once, and (cells layout) the vectors that
+  // hold them.
+  void Sorted(Block& b) const {
+    for (std::vector<int>* cells : {&b.injected, &b.clamped}) {
+      if (!std::is_sorted(cells->begin(), cells->end())) std::sort(cells->begin(), cells->end());
+      cells->erase(std::unique(cells->begin(), cells->end()), cells->end());
+    }
+    if (cells_) {
+      b.fixed.clear();
+      for (const std::vector<int>* cells : {&b.injected, &b.clamped}) {
+        for (int p : *cells) b.fixed.push_back((p - cgeo_.halo) / 8);
+      }
+      if (!b.clamped.empty()) std::sort(b.fixed.begin(), b.fixed.end());
+      b.fixed.erase(std::unique(b.fixed.begin(), b.fixed.end()), b.fixed.end());
+    }
+  }
+  // The blocks' static records (which cells take which neighbour's signal) are built from
+  // their grown state before their first signaling step.
+  void Unbuilt() { std::fill(built_.begin(), built_.end(), 0); }
+
   void Step(int steps) {
-    if (!static_ready_) {
+    if (std::find(built_.begin(), built_.end(), 0) != built_.end()) {
       RunParts(Parts(1), 1, [&](const Part& pt, std::size_t) {
+        if (built_[pt.block]) return;
         if (cells_) {
           kernels_.cell_build(blocks_[pt.block], cgeo_, pt.row0, pt.row1);
         } else {
           kernels_.build[level_](blocks_[pt.block], geo_, pt.row0, pt.row1);
         }
       });
-      static_ready_ = true;
+      std::fill(built_.begin(), built_.end(), 1);
     }
-    for (Block& b : blocks_) {
-      for (std::vector<int>* cells : {&b.injected, &b.clamped}) {
-        std::sort(cells->begin(), cells->end());
-        cells->erase(std::unique(cells->begin(), cells->end()), cells->end());
-      }
-      if (cells_) {
-        b.fixed.clear();
-        for (const std::vector<int>* cells : {&b.injected, &b.clamped}) {
-          for (int p : *cells) b.fixed.push_back((p - cgeo_.halo) / 8);
-        }
-        std::sort(b.fixed.begin(), b.fixed.end());
-        b.fixed.erase(std::unique(b.fixed.begin(), b.fixed.end()), b.fixed.end());
-      }
-    }
+    for (Block& b : blocks_) Sorted(b);
     const std::vector<Part> parts = Parts(steps);
     if (steps > 0 && Split(parts)) {
       // The threads share each block's rows, meeting at a barrier after every step; thread t
@@ -573,7 +621,7 @@ class PackedEngine : public Engine {
   int level_ = 0;
   std::unique_ptr<std::uint64_t, AlignedFree> storage_;
   std::vector<Block> blocks_;
-  bool static_ready_ = false;
+  std::vector<char> built_;  // per block: its static records are built
 };
 
 }  // namespace

@@ -386,6 +386,116 @@ TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
   }
 }
 
+// Lane groups: each group of the packed engine's lanes (a block) steps alone with
+// SignalGroup, the groups at once on both threads, and every lane ends as it would in a batch
+// of its group's lanes alone on the reference engine, stepped the same number of times with
+// the same inject bits; the other groups' lanes do not move. Random step counts per group
+// (none, or runs long enough for the waves of a large block) and random inject masks.
+void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int rounds) {
+  MachineParams p;
+  p.size = size;
+  p.threshold = 2;
+  EngineOptions o;
+  o.lanes = lanes;
+  o.threads = 2;
+  o.layout = layout;
+  auto packed = MakeEngine("packed", p, o);
+  const int group_lanes = packed->GroupLanes();
+  ASSERT_EQ(group_lanes % 64, 0);
+  ASSERT_LT(group_lanes, lanes);  // several groups
+  const int groups = (lanes + group_lanes - 1) / group_lanes;
+  std::vector<Genome> genomes;
+  for (int l = 0; l < lanes; ++l) {
+    genomes.push_back(RandomGenome(size, 7000 + static_cast<std::uint64_t>(l), 0.2));
+  }
+  packed->LoadLanes(genomes);
+  while (packed->Grow()) {
+  }
+  std::vector<std::unique_ptr<Engine>> refs;
+  for (int g = 0; g < groups; ++g) {
+    EngineOptions ro;
+    ro.lanes = std::min(group_lanes, lanes - g * group_lanes);
+    refs.push_back(MakeEngine("reference", p, ro));
+    refs.back()->LoadLanes(std::vector<Genome>(genomes.begin() + g * group_lanes,
+                                               genomes.begin() + g * group_lanes + ro.lanes));
+    while (refs.back()->Grow()) {
+    }
+  }
+  const int n = size.cells();
+  const std::size_t words = static_cast<std::size_t>((lanes + 63) / 64);
+  SplitMix64 rng(static_cast<std::uint64_t>(lanes) * 31 + static_cast<std::uint64_t>(n));
+  int moved = 0;
+  for (int round = 0; round < rounds; ++round) {
+    CellLanes inject;
+    for (int k = 0; k < 6; ++k) {
+      inject.cells.push_back(static_cast<int>(rng.below(static_cast<std::uint32_t>(n))));
+      for (std::size_t w = 0; w < words; ++w) inject.masks.push_back(rng.next() & rng.next());
+    }
+    std::vector<int> steps(static_cast<std::size_t>(groups));
+    for (int& s : steps) s = static_cast<int>(rng.below(9));
+    packed->RunTasks(
+        groups, [&](int g) { packed->SignalGroup(g, inject, steps[static_cast<std::size_t>(g)]); });
+    for (int g = 0; g < groups; ++g) {
+      // The group's lanes alone: its words of the masks.
+      Engine& ref = *refs[static_cast<std::size_t>(g)];
+      const std::size_t gw = static_cast<std::size_t>((ref.lanes() + 63) / 64);
+      CellLanes own;
+      own.cells = inject.cells;
+      for (std::size_t k = 0; k < inject.cells.size(); ++k) {
+        for (std::size_t w = 0; w < gw; ++w) {
+          own.masks.push_back(
+              inject.masks[k * words + static_cast<std::size_t>(g * group_lanes / 64) + w]);
+        }
+      }
+      ref.SignalMasked(own, steps[static_cast<std::size_t>(g)]);
+      moved += steps[static_cast<std::size_t>(g)] > 0 ? 1 : 0;
+    }
+    for (int l = 0; l < lanes; ++l) {
+      const Engine& ref = *refs[static_cast<std::size_t>(l / group_lanes)];
+      ASSERT_EQ(packed->Dump(l), ref.Dump(l % group_lanes))
+          << layout << " " << size.str() << " lane " << l << " after round " << round;
+    }
+  }
+  EXPECT_GT(moved, 0);
+  int active = 0;
+  for (int l = 0; l < lanes; l += 7) {
+    for (CellWord w : packed->Dump(l)) active += CellSigOf(w);
+  }
+  EXPECT_GT(active, 0);  // signals are moving: the comparison means something
+  const CellLanes none;
+  EXPECT_THROW(packed->SignalGroup(groups, none, 1), std::invalid_argument);
+  EXPECT_THROW(packed->SignalGroup(-1, none, 1), std::invalid_argument);
+}
+
+TEST(PackedEngine, EachLaneGroupStepsAloneAsItsLanesWouldAlone) {
+  GroupsStepAlone("cells", {5, 5, 5}, 130, 12);   // 64-lane blocks: 64, 64 and 2 lanes
+  GroupsStepAlone("cells", {13, 13, 13}, 72, 4);  // blocks stepped in waves
+  GroupsStepAlone("planes", {5, 5, 5}, 1100, 6);  // 512-lane blocks
+}
+
+// An engine of one group (the reference): SignalGroup(0) is SignalMasked, no other group.
+TEST(PackedEngine, AnEngineOfOneGroupTakesGroupZeroOnly) {
+  MachineParams p;
+  EngineOptions o;
+  o.lanes = 70;
+  auto a = MakeEngine("reference", p, o);
+  auto b = MakeEngine("reference", p, o);
+  EXPECT_EQ(a->GroupLanes(), 70);
+  std::vector<Genome> genomes;
+  for (int l = 0; l < 70; ++l)
+    genomes.push_back(RandomGenome(p.size, 50 + static_cast<std::uint64_t>(l), 0.2));
+  a->LoadLanes(genomes);
+  b->LoadLanes(genomes);
+  ASSERT_TRUE(GrowInLockstep(*a, *b));
+  CellLanes inject;
+  inject.cells = {0, 62, 124};
+  inject.masks = {~std::uint64_t{0}, 5, 0, ~std::uint64_t{0}, 0x0f0f0f0f0f0f0f0fULL, 3};
+  a->SignalGroup(0, inject, 3);
+  b->SignalMasked(inject, 3);
+  EXPECT_TRUE(SameLanes(*a, *b, "after three steps"));
+  EXPECT_THROW(a->SignalGroup(1, inject, 1), std::invalid_argument);
+}
+
 // RunTasks (host work on the engine's threads) runs every task exactly once, however many
 // tasks and threads, and tasks run on both threads: one task waits until another has started.
 TEST(PackedEngine, RunTasksRunsEveryTaskOnceOnTheEngineThreads) {

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "sim/engine_factory.h"
 
 namespace codi {
 
@@ -125,18 +128,17 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   return RunEpisodes(engine, genomes, world, starts, params, extras);
 }
 
-std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
-                                       const robot::World& world,
-                                       const std::vector<LaneStart>& starts,
-                                       const EpisodeParams& params, const EpisodeExtras& extras) {
+namespace {
+
+// RunEpisodes with one genome and start per lane; the lanes marked in idle (when not empty)
+// have no episode: their genomes are loaded and grown, and they never drive.
+std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Genome>& genomes,
+                                           const robot::World& world,
+                                           const std::vector<LaneStart>& starts,
+                                           const EpisodeParams& params, const EpisodeExtras& extras,
+                                           const std::vector<char>& idle) {
   EpisodeObserver* const observer = extras.observer;
   const int lanes = engine.lanes();
-  if (static_cast<int>(genomes.size()) != lanes || static_cast<int>(starts.size()) != lanes) {
-    throw std::invalid_argument("RunEpisodes: one genome and one start per lane");
-  }
-  if (engine.params().size != kControllerSize) {
-    throw std::invalid_argument("the controller needs a " + kControllerSize.str() + " engine");
-  }
   std::vector<Genome> forced;
   forced.reserve(genomes.size());
   for (const Genome& g : genomes) forced.push_back(ForceIoNeurons(g));
@@ -161,6 +163,7 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   }
   std::vector<EpisodeResult> result(n);
   std::vector<char> active(n, 1);
+  for (std::size_t l = 0; l < idle.size(); ++l) active[l] = idle[l] ? 0 : 1;
   // The exact early end (controller.h): samples a robot has stood still, the sample of the next
   // check, the state kept for it and the samples left to compare with it.
   const bool early_end = extras.early_end && !params.noise && !observer && !extras.tracks;
@@ -393,6 +396,82 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
   }
   if (observer) observer->Ended(pose[0]);
   return result;
+}
+
+}  // namespace
+
+std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>& genomes,
+                                       const robot::World& world,
+                                       const std::vector<LaneStart>& starts,
+                                       const EpisodeParams& params, const EpisodeExtras& extras) {
+  const int lanes = engine.lanes();
+  const std::size_t count = genomes.size();
+  if (count == 0 || starts.size() != count || count > static_cast<std::size_t>(lanes)) {
+    throw std::invalid_argument("RunEpisodes: one start per genome, and 1 to " +
+                                std::to_string(lanes) + " genomes (the engine's lanes)");
+  }
+  if (engine.params().size != kControllerSize) {
+    throw std::invalid_argument("the controller needs a " + kControllerSize.str() + " engine");
+  }
+  if (extras.clamp && extras.clamp->size() != count) {
+    throw std::invalid_argument("RunEpisodes: one clamp list per genome");
+  }
+  if (count == static_cast<std::size_t>(lanes)) {
+    return RunLaneEpisodes(engine, genomes, world, starts, params, extras, {});
+  }
+  // Fewer episodes than lanes: spread over the engine's lane groups as evenly as their sizes
+  // allow (the last group may be smaller: it is filled first), in order, episode 0 in lane 0.
+  const std::size_t g_lanes = static_cast<std::size_t>(std::max(1, engine.GroupLanes()));
+  const std::size_t all = static_cast<std::size_t>(lanes);
+  const std::size_t groups = (all + g_lanes - 1) / g_lanes;
+  std::vector<std::size_t> take(groups);
+  std::size_t left = count;
+  for (std::size_t g = groups; g-- > 0;) {
+    const std::size_t room = std::min(g_lanes, all - g * g_lanes);
+    take[g] = std::min(room, (left + g) / (g + 1));
+    left -= take[g];
+  }
+  std::vector<std::size_t> lane_of(count);
+  for (std::size_t g = 0, i = 0; g < groups; ++g) {
+    for (std::size_t k = 0; k < take[g]; ++k) lane_of[i++] = g * g_lanes + k;
+  }
+  std::vector<Genome> lane_genomes(all, Genome(kControllerSize));
+  std::vector<LaneStart> lane_starts(all, starts[0]);
+  std::vector<char> idle(all, 1);
+  LaneInject lane_clamp;
+  if (extras.clamp) lane_clamp.assign(all, {});
+  for (std::size_t i = 0; i < count; ++i) {
+    lane_genomes[lane_of[i]] = genomes[i];
+    lane_starts[lane_of[i]] = starts[i];
+    idle[lane_of[i]] = 0;
+    if (extras.clamp) lane_clamp[lane_of[i]] = (*extras.clamp)[i];
+  }
+  EpisodeExtras lane_extras = extras;
+  if (extras.clamp) lane_extras.clamp = &lane_clamp;
+  std::vector<std::vector<TrackPoint>> lane_tracks;
+  if (extras.tracks) lane_extras.tracks = &lane_tracks;
+  const std::vector<EpisodeResult> lane_results =
+      RunLaneEpisodes(engine, lane_genomes, world, lane_starts, params, lane_extras, idle);
+  std::vector<EpisodeResult> out(count);
+  if (extras.tracks) extras.tracks->assign(count, {});
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i] = lane_results[lane_of[i]];
+    if (extras.tracks) (*extras.tracks)[i] = std::move(lane_tracks[lane_of[i]]);
+  }
+  return out;
+}
+
+std::unique_ptr<Engine> MakeEpisodeEngine(const std::string& name, const MachineParams& params,
+                                          const EngineOptions& options) {
+  std::unique_ptr<Engine> engine = MakeEngine(name, params, options);
+  const int g_lanes = engine->GroupLanes(), threads = options.threads;
+  if (threads <= 1 || g_lanes <= 0 || g_lanes >= options.lanes) return engine;  // one group
+  const int unit = g_lanes * threads;  // a full group on every thread
+  if (options.lanes % unit == 0) return engine;
+  EngineOptions more = options;
+  more.lanes = (options.lanes + unit - 1) / unit * unit;
+  if (more.lanes > kMaxLanes) return engine;
+  return MakeEngine(name, params, more);
 }
 
 void EpisodeTrace::Grown(const std::vector<int>& cells) {

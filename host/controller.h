@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "robot/khepera.h"
@@ -146,10 +148,12 @@ struct EpisodeExtras {
   int* early_ends = nullptr;  // when not null, counts the episodes that ended early
 };
 
-// Loads genomes[lane] (with the I/O neurons forced) into the engine's lanes, grows them to
-// completion and runs one episode per lane from starts[lane] in its world (starts[lane].world,
-// or world). Lanes whose episode has ended get no more input and are ignored. observer, when
-// not null, watches lane 0.
+// Loads genomes[i] (with the I/O neurons forced) into the engine's lanes, grows them to
+// completion and runs one episode per genome from starts[i] in its world (starts[i].world, or
+// world); results, tracks and clamp lists are per genome. With as many genomes as lanes,
+// genome i drives lane i; with fewer, the genomes are spread evenly over the engine's lane
+// groups, in order (genome 0 in lane 0), and the other lanes idle. Lanes whose episode has
+// ended get no more input and are ignored. observer, when not null, watches genome 0.
 //
 // The exact early end: without noise, a lane is a deterministic system of its machine state
 // and its robot's pose. When a lane's robot stands still (both wheels 0, so its pose, sensor
@@ -167,6 +171,15 @@ std::vector<EpisodeResult> RunEpisodes(Engine& engine, const std::vector<Genome>
                                        const robot::World& world,
                                        const std::vector<LaneStart>& starts,
                                        const EpisodeParams& params, const EpisodeExtras& extras);
+
+// An engine for options.lanes episodes at once (RunEpisodes): when it steps its lanes in
+// groups (Engine::GroupLanes), one with as many full groups as make every thread's share
+// equal; RunEpisodes spreads the episodes evenly over them and leaves the other lanes idle.
+// Threads run groups side by side without waiting for each other, so even shares keep both
+// busy until the slowest episode: 100 episodes in 64-lane groups take two groups of 50, not
+// one of 64 and one of 36.
+std::unique_ptr<Engine> MakeEpisodeEngine(const std::string& name, const MachineParams& params,
+                                          const EngineOptions& options);
 
 }  // namespace codi
 

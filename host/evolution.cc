@@ -155,7 +155,7 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
   EngineOptions o;
   o.lanes = static_cast<int>(GenerationLaneCount(params_));
   o.threads = params_.threads;
-  engine_ = MakeEngine(params_.engine, ControllerMachine(params_), o);
+  engine_ = MakeEpisodeEngine(params_.engine, ControllerMachine(params_), o);
 }
 
 void Evolution::UseRandomWorlds(int generation) {

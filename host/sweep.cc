@@ -28,6 +28,7 @@ std::vector<SweepRun> RunSweep(const EvolutionParams& params,
     runs.back()->Start();
   }
   std::unique_ptr<Engine> engine;
+  std::size_t batch = 0;  // the episodes the engine was made for
   for (int generation = 0;; ++generation) {
     std::vector<Evolution*> going;
     for (auto& r : runs) {
@@ -41,11 +42,12 @@ std::vector<SweepRun> RunSweep(const EvolutionParams& params,
       first.push_back(lanes.size());
       r->GenerationLanes(&lanes, &starts);
     }
-    if (!engine || engine->lanes() != static_cast<int>(lanes.size())) {
+    if (lanes.size() != batch) {
       EngineOptions o;
       o.lanes = static_cast<int>(lanes.size());
       o.threads = params.threads;
-      engine = MakeEngine(params.engine, ControllerMachine(params), o);
+      engine = MakeEpisodeEngine(params.engine, ControllerMachine(params), o);
+      batch = lanes.size();
     }
     const std::vector<EpisodeResult> results =
         RunEpisodes(*engine, lanes, *starts.front().world, starts, params.episode, nullptr);

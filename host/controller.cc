@@ -317,6 +317,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   // With one group, when one word is left, or a few lanes (whose sensors and moves cost less
   // than waking the other thread and waiting for it), the words run on this thread.
   constexpr std::size_t kSerialLanes = 16;
+  constexpr std::size_t kLaneReads = 8;
   std::vector<int> live(words, 0);
   for (std::size_t l = 0; l < n; ++l) live[l / 64] += active[l] ? 1 : 0;
   std::vector<int> group_early(groups, 0);
@@ -357,10 +358,17 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       } else {
         engine.SignalMasked(group.plan, params.settle);
       }
-      for (std::size_t l = l0; l < l1; ++l) {
-        if (!active[l]) continue;
-        left[l] = engine.LaneCell(static_cast<int>(l), left_cell);
-        right[l] = engine.LaneCell(static_cast<int>(l), right_cell);
+      // The outputs: a group's planes read once for all its lanes, or, when few still drive,
+      // each of theirs alone (ten planes gathered per lane).
+      if (running_here > kLaneReads) {
+        engine.CellInGroup(static_cast<int>(gi), left_cell, &left);
+        engine.CellInGroup(static_cast<int>(gi), right_cell, &right);
+      } else {
+        for (std::size_t l = l0; l < l1; ++l) {
+          if (!active[l]) continue;
+          left[l] = engine.LaneCell(static_cast<int>(l), left_cell);
+          right[l] = engine.LaneCell(static_cast<int>(l), right_cell);
+        }
       }
       if (observer && l0 == 0 && active[0]) {
         record.pose = pose[0];

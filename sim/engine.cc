@@ -1,5 +1,6 @@
 #include "sim/engine.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -36,6 +37,19 @@ void Engine::SignalGroup(int group, const CellLanes& inject, int steps) {
 void Engine::SignalSteps(int n) {
   const std::vector<int> none;
   for (int i = 0; i < n; ++i) Signal(none);
+}
+
+void Engine::CellInGroup(int group, int index, std::vector<CellWord>* out) const {
+  const int g = GroupLanes();
+  if (group < 0 || g <= 0 || group > (lanes() - 1) / g) {
+    throw std::invalid_argument("lane group " + std::to_string(group) + " out of range");
+  }
+  if (out->size() != static_cast<std::size_t>(lanes())) {
+    throw std::invalid_argument("CellInGroup: expected a word for each of the " +
+                                std::to_string(lanes()) + " lanes");
+  }
+  const int end = std::min(lanes(), (group + 1) * g);
+  for (int l = group * g; l < end; ++l) (*out)[static_cast<std::size_t>(l)] = LaneCell(l, index);
 }
 
 std::vector<CellWord> Engine::Dump(int lane) const {

@@ -68,6 +68,10 @@ class Engine {
   virtual CellWord LaneCell(int lane, int index) const = 0;
   // The word of one cell in every lane: out->at(lane).
   virtual void CellInLanes(int index, std::vector<CellWord>* out) const;
+  // The word of one cell in the lanes of one group (see GroupLanes): out->at(lane) for those
+  // lanes, out->size() == lanes(), the other words left as they are; may run while other
+  // groups step.
+  virtual void CellInGroup(int group, int index, std::vector<CellWord>* out) const;
   // Every cell's word of a lane, in index order.
   virtual std::vector<CellWord> Dump(int lane = 0) const;
 

@@ -296,6 +296,25 @@ class PackedEngine : public Engine {
     }
   }
 
+  void CellInGroup(int group, int index, std::vector<CellWord>* out) const override {
+    CheckCell(index, params_.size.cells());
+    if (group < 0 || group >= static_cast<int>(blocks_.size())) {
+      throw std::invalid_argument("lane group " + std::to_string(group) + " out of range (0.." +
+                                  std::to_string(blocks_.size() - 1) + ")");
+    }
+    if (out->size() != static_cast<std::size_t>(lanes_)) {
+      throw std::invalid_argument("CellInGroup: expected a word for each of the " +
+                                  std::to_string(lanes_) + " lanes");
+    }
+    const int p = Padded(index);
+    const int end = std::min(lanes_, (group + 1) * 64 * words_);
+    for (int l0 = group * 64 * words_; l0 < end; l0 += 64) {
+      std::uint64_t words[10];
+      Gather(p, l0 / 64, words);
+      WordsOfLanes(words, std::min(64, end - l0), out->data() + l0);
+    }
+  }
+
   CellWord Cell(int index) const override { return LaneCell(0, index); }
 
   CellWord LaneCell(int lane, int index) const override {

@@ -455,6 +455,18 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
       ASSERT_EQ(packed->Dump(l), ref.Dump(l % group_lanes))
           << layout << " " << size.str() << " lane " << l << " after round " << round;
     }
+    // One cell of one group's lanes read at once, the other lanes' words left as they were.
+    const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+    const int g = static_cast<int>(rng.below(static_cast<std::uint32_t>(groups)));
+    constexpr CellWord kUnread = 0xFFFF;  // no cell word (they have ten bits)
+    std::vector<CellWord> words_read(static_cast<std::size_t>(lanes), kUnread);
+    packed->CellInGroup(g, cell, &words_read);
+    for (int l = 0; l < lanes; ++l) {
+      const CellWord want = l / group_lanes == g
+                                ? refs[static_cast<std::size_t>(g)]->LaneCell(l % group_lanes, cell)
+                                : kUnread;
+      ASSERT_EQ(words_read[static_cast<std::size_t>(l)], want) << "group " << g << " lane " << l;
+    }
   }
   EXPECT_GT(moved, 0);
   int active = 0;
@@ -465,6 +477,11 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
   const CellLanes none;
   EXPECT_THROW(packed->SignalGroup(groups, none, 1), std::invalid_argument);
   EXPECT_THROW(packed->SignalGroup(-1, none, 1), std::invalid_argument);
+  std::vector<CellWord> short_out(static_cast<std::size_t>(lanes - 1));
+  EXPECT_THROW(packed->CellInGroup(0, 0, &short_out), std::invalid_argument);
+  std::vector<CellWord> out(static_cast<std::size_t>(lanes));
+  EXPECT_THROW(packed->CellInGroup(groups, 0, &out), std::invalid_argument);
+  EXPECT_THROW(packed->CellInGroup(0, n, &out), std::out_of_range);
 }
 
 TEST(PackedEngine, EachLaneGroupStepsAloneAsItsLanesWouldAlone) {
@@ -473,7 +490,8 @@ TEST(PackedEngine, EachLaneGroupStepsAloneAsItsLanesWouldAlone) {
   GroupsStepAlone("planes", {5, 5, 5}, 1100, 6);  // 512-lane blocks
 }
 
-// An engine of one group (the reference): SignalGroup(0) is SignalMasked, no other group.
+// An engine of one group (the reference): SignalGroup(0) is SignalMasked and CellInGroup(0)
+// CellInLanes; no other group.
 TEST(PackedEngine, AnEngineOfOneGroupTakesGroupZeroOnly) {
   MachineParams p;
   EngineOptions o;
@@ -494,6 +512,11 @@ TEST(PackedEngine, AnEngineOfOneGroupTakesGroupZeroOnly) {
   b->SignalMasked(inject, 3);
   EXPECT_TRUE(SameLanes(*a, *b, "after three steps"));
   EXPECT_THROW(a->SignalGroup(1, inject, 1), std::invalid_argument);
+  std::vector<CellWord> all(70), want;
+  a->CellInGroup(0, 62, &all);
+  b->CellInLanes(62, &want);
+  EXPECT_EQ(all, want);
+  EXPECT_THROW(a->CellInGroup(1, 62, &all), std::invalid_argument);
 }
 
 // RunTasks (host work on the engine's threads) runs every task exactly once, however many

@@ -360,9 +360,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       }
       // The outputs: a group's planes read once for all its lanes, or, when few still drive,
       // each of theirs alone (ten planes gathered per lane).
-      if (running_here > kLaneReads) {
+      if (running_here > kLaneReads && grouped) {
         engine.CellInGroup(static_cast<int>(gi), left_cell, &left);
         engine.CellInGroup(static_cast<int>(gi), right_cell, &right);
+      } else if (running_here > kLaneReads) {
+        engine.CellInLanes(left_cell, &left);
+        engine.CellInLanes(right_cell, &right);
       } else {
         for (std::size_t l = l0; l < l1; ++l) {
           if (!active[l]) continue;

@@ -3,8 +3,9 @@
 #   build-asan: clang with AddressSanitizer + UndefinedBehaviorSanitizer and libFuzzer coverage;
 #               runs the unit, lock-step, CLI and regression tests (all but the RTL lint and
 #               synthesis runs and the format check; the gate-level runs, whose C++ is
-#               icarus_test's, are not built), then each fuzz harness for CODI_FUZZ_SECONDS
-#               (default 5) seconds.
+#               icarus_test's, and signal_logic_test, vector logic without memory access, are
+#               not built; loops over hundreds of random arenas take fewer, CODI_SANITIZED),
+#               then each fuzz harness for CODI_FUZZ_SECONDS (default 5) seconds.
 #   build-tsan: ThreadSanitizer; runs the packed engine's tests and the episode batches on its
 #               threads: its worker pool, row-sharing barrier and RunTasks are the project's
 #               only threads.

@@ -14,6 +14,9 @@ function(codi_add_test name)
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE CODI_BIN="$<TARGET_FILE:codi>"
                                              CODI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(CODI_SANITIZE)
+    target_compile_definitions(${name} PRIVATE CODI_SANITIZED=1)
+  endif()
   codi_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -24,7 +27,12 @@ codi_add_test(text_format_test LIBS codi_format SOURCES text_format_test.cc)
 codi_add_test(rule_test LIBS codi_engine_factory SOURCES rule_test.cc)
 codi_add_test(lockstep_test LIBS codi_engine_factory SOURCES lockstep_test.cc)
 codi_add_test(packed_test LIBS codi_engine_factory SOURCES packed_test.cc)
-codi_add_test(signal_logic_test LIBS codi_engines SOURCES signal_logic_test.cc)
+# Every one-cell input of both signaling logics at every threshold: pure vector logic, no memory
+# access for a sanitizer to check (the kernels' loads and stores run under them in packed_test),
+# and the sanitizer builds' slowest compile (41 s with UBSan), so it is left out of them.
+if(NOT CODI_SANITIZE)
+  codi_add_test(signal_logic_test LIBS codi_engines SOURCES signal_logic_test.cc)
+endif()
 codi_add_test(robot_test LIBS codi_robot SOURCES robot_test.cc)
 codi_add_test(random_world_test LIBS codi_robot SOURCES random_world_test.cc)
 codi_add_test(controller_test LIBS codi_host SOURCES controller_test.cc)

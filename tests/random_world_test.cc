@@ -87,13 +87,20 @@ TEST(RandomWorld, EveryShapeParsesIsALoopAndAWallFollowerLapsIt) {
 
 // Every seed makes an arena: an outline whose walls cannot be offset (a polygon side shorter
 // than the corridor is wide) is drawn again, so no draw fails, even with the widest corridors.
+// 500 seeds of each shape and width; the sanitizer builds (CODI_SANITIZED), which look for
+// memory errors in the same code 15 times slower, take the first 100.
 TEST(RandomWorld, EverySeedOfEveryShapeMakesAnArena) {
+#ifdef CODI_SANITIZED
+  constexpr std::uint64_t kSeeds = 100;
+#else
+  constexpr std::uint64_t kSeeds = 500;
+#endif
   for (int shape = 1; shape <= 4; ++shape) {
     for (double width_lo : {180.0, 300.0}) {
       RandomWorldOptions o;
       o.shape = static_cast<ArenaShape>(shape);
       o.width_lo = width_lo;
-      for (std::uint64_t seed = 0; seed < 500; ++seed) {
+      for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
         SCOPED_TRACE(std::string(ArenaShapeName(o.shape)) + " seed " + std::to_string(seed));
         RandomArena arena;
         ASSERT_NO_THROW(arena = RandomWorld(seed, o));

@@ -44,7 +44,7 @@ struct Setup {
   std::string signaling = "tree";
 };
 
-std::unique_ptr<Engine> Grown(const Setup& s, int n) {
+std::unique_ptr<Engine> Made(const Setup& s, int n) {
   MachineParams p;
   p.size = Size{n, n, n};
   EngineOptions o;
@@ -53,12 +53,21 @@ std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   o.isa = s.isa;
   o.layout = s.layout;
   o.signaling = s.signaling;
-  auto e = MakeEngine(s.engine, p, o);
+  return MakeEngine(s.engine, p, o);
+}
+
+// Random genomes of neuron density 0.05, one per lane.
+std::vector<Genome> Genomes(const Setup& s, int n) {
   std::vector<Genome> genomes;
   for (int l = 0; l < s.lanes; ++l) {
-    genomes.push_back(RandomGenome(p.size, 1 + static_cast<std::uint64_t>(l), 0.05));
+    genomes.push_back(RandomGenome(Size{n, n, n}, 1 + static_cast<std::uint64_t>(l), 0.05));
   }
-  e->LoadLanes(genomes);
+  return genomes;
+}
+
+std::unique_ptr<Engine> Grown(const Setup& s, int n) {
+  auto e = Made(s, n);
+  e->LoadLanes(Genomes(s, n));
   while (e->Grow()) {
   }
   e->SignalSteps(1);  // the packed engine derives its signaling planes here
@@ -80,6 +89,25 @@ void BM_Grow(benchmark::State& state, const Setup& s) {
   auto e = Grown(s, n);
   for (auto _ : state) benchmark::DoNotOptimize(e->Grow());
   state.SetItemsProcessed(state.iterations() * n * n * n * s.lanes);
+}
+
+// A whole growth phase (GrowUntilStable): from the loaded genomes (not timed) to the step that
+// changes nothing, every step of it counted, as a machine grows a module before it signals.
+void BM_GrowUp(benchmark::State& state, const Setup& s) {
+  const int n = static_cast<int>(state.range(0));
+  auto e = Made(s, n);
+  const std::vector<Genome> genomes = Genomes(s, n);
+  e->LoadLanes(genomes);
+  long steps = 1;
+  while (e->Grow()) ++steps;
+  const int max_steps = n * n * n + 1;
+  for (auto _ : state) {
+    state.PauseTiming();
+    e->LoadLanes(genomes);
+    state.ResumeTiming();
+    if (!e->GrowUntilStable(max_steps)) state.SkipWithError("growth did not end");
+  }
+  state.SetItemsProcessed(state.iterations() * steps * n * n * n * s.lanes);
 }
 
 void Register() {
@@ -115,6 +143,14 @@ void Register() {
   for (const auto& [label, setup] : setups) {
     for (int n : {5, 24}) {
       benchmark::RegisterBenchmark(("BM_Grow/" + label).c_str(), BM_Grow, setup)->Arg(n);
+    }
+  }
+  for (const auto& [label, setup] : setups) {
+    for (int n : {5, 24}) {
+      // LoadLanes, untimed, takes 20 times as long as the growth it precedes.
+      benchmark::RegisterBenchmark(("BM_GrowUp/" + label).c_str(), BM_GrowUp, setup)
+          ->Arg(n)
+          ->MinTime(0.1);
     }
   }
 }

@@ -173,8 +173,9 @@ std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionPa
   m.dendrite = p.dendrite;
   auto e = MakeEngine(engine, m);
   e->Load(genome);
-  for (int step = 0; e->Grow(); ++step) {
-    if (step > genome.size.cells()) throw std::logic_error("growth did not complete");
+  // Every step but the last turns some BLANK cell into another type.
+  if (!e->GrowUntilStable(genome.size.cells() + 1)) {
+    throw std::logic_error("growth did not complete");
   }
   return e;
 }

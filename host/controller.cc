@@ -143,8 +143,9 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   forced.reserve(genomes.size());
   for (const Genome& g : genomes) forced.push_back(ForceIoNeurons(g));
   engine.LoadLanes(forced);
-  for (int step = 0; engine.Grow(); ++step) {
-    if (step > kControllerSize.cells()) throw std::logic_error("growth did not complete");
+  // Every step but the last turns some BLANK cell into another type.
+  if (!engine.GrowUntilStable(kControllerSize.cells() + 1)) {
+    throw std::logic_error("growth did not complete");
   }
   if (extras.clamp) engine.SetClampLanes(*extras.clamp);
   if (extras.tracks) extras.tracks->assign(static_cast<std::size_t>(lanes), {});

@@ -59,6 +59,13 @@ std::vector<CellWord> Engine::Dump(int lane) const {
   return out;
 }
 
+bool Engine::GrowUntilStable(int max_steps) {
+  for (int step = 0; step < max_steps; ++step) {
+    if (!Grow()) return true;
+  }
+  return false;
+}
+
 void Engine::RunTasks(int tasks, const std::function<void(int)>& task) {
   for (int i = 0; i < tasks; ++i) task(i);
 }

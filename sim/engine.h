@@ -37,6 +37,10 @@ class Engine {
   virtual void LoadLanes(const std::vector<Genome>& genomes) = 0;
   // One growth step of every lane; true when some cell of some lane changed.
   virtual bool Grow() = 0;
+  // Growth steps until one changes nothing (true) or max_steps steps have run (false); the
+  // state is that of calling Grow() until it returns false, at most max_steps times. Lanes are
+  // independent, so an engine may run each group of lanes through its own steps.
+  virtual bool GrowUntilStable(int max_steps);
   // One signaling step. inject lists the cells whose inject bit is set this step in every lane
   // (any order; repeats allowed); it acts on NEURON cells only.
   virtual void Signal(const std::vector<int>& inject) = 0;

@@ -113,6 +113,10 @@ class PackedEngine : public Engine {
     std::memset(storage_.get(), 0, bytes);
     blocks_.resize(static_cast<std::size_t>(blocks));
     built_.assign(static_cast<std::size_t>(blocks), 0);
+    if (cells_) {
+      grew_.assign(static_cast<std::size_t>(blocks),
+                   std::vector<std::uint8_t>(static_cast<std::size_t>(cgeo_.vectors), 0));
+    }
     for (int bi = 0; bi < blocks; ++bi) {
       Block& b = blocks_[static_cast<std::size_t>(bi)];
       std::uint64_t* base = storage_.get() + block_words * static_cast<std::size_t>(bi);
@@ -149,35 +153,77 @@ class PackedEngine : public Engine {
     Loaded();
   }
 
+  // The cells layout with whole blocks per task: each block runs its steps while it sits in
+  // the core's cache, with no wait for the other blocks between steps.
+  bool GrowUntilStable(int max_steps) override {
+    const std::vector<Part> parts = Parts(1);
+    if (!cells_ || Split(parts)) return Engine::GrowUntilStable(max_steps);
+    Unbuilt();
+    std::vector<char> stable(parts.size(), 0);
+    RunParts(parts, kGrowSteps * kGrowPhaseSteps, [&](const Part& pt, std::size_t i) {
+      Block& b = blocks_[pt.block];
+      if (!sent_) kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
+      for (int step = 0; step < max_steps && !stable[i]; ++step) {
+        bool c = false;
+        kernels_.cell_grow_block(b, cgeo_, grew_[pt.block].data(), &c);
+        stable[i] = c ? 0 : 1;
+      }
+    });
+    sent_ = true;
+    return std::find(stable.begin(), stable.end(), 0) == stable.end();
+  }
+
   bool Grow() override {
     Unbuilt();
     const std::vector<Part> parts = Parts(1);
     std::vector<char> changed(parts.size(), 0);
-    const int cost = cells_ ? kGrowSteps : 1;
-    if (cells_ && Split(parts)) {  // every part's signals sent before any is received
-      RunParts(parts, cost, [&](const Part& pt, std::size_t) {
-        kernels_.cell_growth_sent(blocks_[pt.block], cgeo_, pt.row0, pt.row1);
+    if (!cells_) {
+      RunParts(parts, 1, [&](const Part& pt, std::size_t i) {
+        bool c = false;
+        kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
+        changed[i] = c ? 1 : 0;
+      });
+      for (Block& b : blocks_) {
+        std::swap(b.plane[packed::kT0], b.plane[packed::kNextT0]);
+        std::swap(b.plane[packed::kT1], b.plane[packed::kNextT1]);
+        std::swap(b.plane[packed::kG0], b.plane[packed::kNextG0]);
+        std::swap(b.plane[packed::kG1], b.plane[packed::kNextG1]);
+        std::swap(b.plane[packed::kG2], b.plane[packed::kNextG2]);
+      }
+      return std::find(changed.begin(), changed.end(), 1) != changed.end();
+    }
+    // The cells layout: the sent growth signals of the whole block after loading, then the step
+    // in place and the sent signals of the vectors that grew. When the threads share a block,
+    // each pass ends for every part before the next begins (a part's vectors receive what the
+    // neighbouring parts' vectors sent); a whole block runs its step in one pass.
+    auto grow = [&](const Part& pt, std::size_t i) {
+      bool c = false;
+      Block& b = blocks_[pt.block];
+      kernels_.cell_grow(b, cgeo_, pt.row0, pt.row1, grew_[pt.block].data(), &c);
+      changed[i] = c ? 1 : 0;
+    };
+    auto resend = [&](const Part& pt, std::size_t) {
+      kernels_.cell_growth_resend(blocks_[pt.block], cgeo_, pt.row0, pt.row1,
+                                  grew_[pt.block].data());
+    };
+    if (Split(parts)) {
+      if (!sent_) {
+        RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t) {
+          kernels_.cell_growth_sent(blocks_[pt.block], cgeo_, pt.row0, pt.row1);
+        });
+      }
+      RunParts(parts, kGrowSteps, grow);
+      RunParts(parts, kGrowSteps, resend);
+    } else {
+      RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t i) {
+        Block& b = blocks_[pt.block];
+        if (!sent_) kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
+        bool c = false;
+        kernels_.cell_grow_block(b, cgeo_, grew_[pt.block].data(), &c);
+        changed[i] = c ? 1 : 0;
       });
     }
-    RunParts(parts, cost, [&](const Part& pt, std::size_t i) {
-      bool c = false;
-      if (cells_ && Split(parts)) {
-        kernels_.cell_grow(blocks_[pt.block], cgeo_, pt.row0, pt.row1, &c);
-      } else if (cells_) {
-        kernels_.cell_grow_block(blocks_[pt.block], cgeo_, &c);
-      } else {
-        kernels_.grow[level_](blocks_[pt.block], geo_, pt.row0, pt.row1, &c);
-      }
-      changed[i] = c ? 1 : 0;
-    });
-    for (Block& b : blocks_) {
-      if (cells_) break;  // updated in place
-      std::swap(b.plane[packed::kT0], b.plane[packed::kNextT0]);
-      std::swap(b.plane[packed::kT1], b.plane[packed::kNextT1]);
-      std::swap(b.plane[packed::kG0], b.plane[packed::kNextG0]);
-      std::swap(b.plane[packed::kG1], b.plane[packed::kNextG1]);
-      std::swap(b.plane[packed::kG2], b.plane[packed::kNextG2]);
-    }
+    sent_ = true;
     return std::find(changed.begin(), changed.end(), 1) != changed.end();
   }
 
@@ -427,6 +473,7 @@ class PackedEngine : public Engine {
 
   void Loaded() {
     Unbuilt();
+    sent_ = false;
     for (Block& b : blocks_) {
       ClearInject(b);
       ClearClamp(b);
@@ -527,6 +574,9 @@ class PackedEngine : public Engine {
   // word (bench/README.md).
   static constexpr long kMinParallelCells = 4096;
   static constexpr int kGrowSteps = 4;
+  // A whole growth phase (GrowUntilStable) counts as this many growth steps: random modules
+  // grow in 10 to 20.
+  static constexpr int kGrowPhaseSteps = 8;
   // Padded cells x words of one step below which sharing a block's rows costs more than it
   // saves: the barrier after each step takes one to several microseconds on this machine's
   // shared cores, as long as a whole 5x5x5 step (bench/README.md).
@@ -641,6 +691,10 @@ class PackedEngine : public Engine {
   std::unique_ptr<std::uint64_t, AlignedFree> storage_;
   std::vector<Block> blocks_;
   std::vector<char> built_;  // per block: its static records are built
+  // The cells layout: the sent growth signals are those of the current types (every block),
+  // and per block the vectors that grew in the last growth step.
+  bool sent_ = false;
+  std::vector<std::vector<std::uint8_t>> grew_;
 };
 
 }  // namespace

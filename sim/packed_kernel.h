@@ -3,7 +3,9 @@
 // packed_kernel_<isa>.cc, each of which defines CODI_KERNEL_NS and CODI_KERNEL_ISA first. Only
 // bitwise logic is used, so every instruction set gives the same bits.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <type_traits>
 #include <utility>
 
@@ -148,6 +150,23 @@ template <class V>
 inline V AndOrNot(V a, V b, V c) {
   V r;
   return TernOp<0xB0>(a, b, c, &r) ? r : a & (~b | c);
+}
+
+// ~a & ~b & c, ~(a | b | c), (a ^ b) & ~c
+template <class V>
+inline V NorAnd(V a, V b, V c) {
+  V r;
+  return TernOp<0x02>(a, b, c, &r) ? r : ~a & ~b & c;
+}
+template <class V>
+inline V Nor3(V a, V b, V c) {
+  V r;
+  return TernOp<0x01>(a, b, c, &r) ? r : ~(a | b | c);
+}
+template <class V>
+inline V XorAndNot(V a, V b, V c) {
+  V r;
+  return TernOp<0x14>(a, b, c, &r) ? r : (a ^ b) & ~c;
 }
 
 // The majority of a, ~b, ~c.
@@ -593,56 +612,133 @@ inline V8 LoadA(const std::uint64_t* p) { return *reinterpret_cast<const V8*>(p)
 // each direction (planes kSentAxon + e, kSentDendrite + e), zero toward the outside of the
 // grid; GrowVectorInPlace reads them at the neighbours and updates the type and gate planes in
 // place. A cell on the grid's edge finds zero for the neighbour it lacks: the cell it reads
-// there (at the other end of a row or slice, or the halo) sends nothing its way.
-inline void GrowthSentVector(Block& b, const CellGeometry& g, int v) {
-  const int c = 8 * v;
-  std::uint64_t* q = b.plane[0] + g.halo + c;
-  auto pl = [&](int k) -> V8& { return At(q + k * g.stride); };
+// there (at the other end of a row or slice, or the halo) sends nothing its way. What a cell
+// sends depends on its own type, gate and mask only, and only a cell that grows changes them,
+// so the sent planes are written for the whole block once after loading and then, after each
+// step, again for the vectors that grew.
+//
+// GrowFrame holds the displacements both read, taken from the geometry once per call so that
+// they stay in registers across the loop.
+struct GrowFrame {
+  std::uint64_t* q0;  // the first cell of plane 0
+  std::ptrdiff_t stride;
+  std::ptrdiff_t offset[6];
+  const std::uint64_t* inside;
+  std::ptrdiff_t span;
+  GrowFrame(Block& b, const CellGeometry& g)
+      : q0(b.plane[0] + g.halo), stride(g.stride), inside(g.inside.data()), span(g.span()) {
+    for (int d = 0; d < 6; ++d) offset[d] = g.offset[d];
+  }
+};
+
+inline __attribute__((always_inline)) void GrowthSentVector(const GrowFrame& f, int v) {
+  const std::ptrdiff_t c = 8 * static_cast<std::ptrdiff_t>(v);
+  std::uint64_t* q = f.q0 + c;
+  auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
   const V8 T0 = pl(kT0), T1 = pl(kT1), G1 = pl(kG1), G2 = pl(kG2);
 #pragma GCC unroll 6
   for (int e = 0; e < 6; ++e) {
     V8 a, dd;
     GrowthSent(e, T0, T1, G1, G2, pl(kM0 + e), &a, &dd);
-    const V8 in = LoadU(g.inside.data() + e * g.span() + c);
+    const V8 in = LoadU(f.inside + e * f.span + c);
     pl(kSentAxon + e) = a & in;
     pl(kSentDendrite + e) = dd & in;
   }
 }
 
-// ORs the lanes that grew into *grew.
-inline void GrowVectorInPlace(Block& b, const CellGeometry& g, int v, V8* grew) {
-  std::uint64_t* q = b.plane[0] + g.halo + 8 * v;
-  auto pl = [&](int k) -> V8& { return At(q + k * g.stride); };
-  auto received = [&](int d, V8* a, V8* dd) {
-    *a = LoadU(q + (kSentAxon + (d ^ 1)) * g.stride + g.offset[d]);
-    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * g.stride + g.offset[d]);
-  };
-  *grew |= GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0), &pl(kT1),
-                      &pl(kG0), &pl(kG1), &pl(kG2));
+// The lanes in which exactly one of six signals is set (*one), and those with any (*any): two
+// full adders count each half, so that the count is s1 + s2 + 2 (c1 + c2).
+inline void OneOfSix(const V8 x[6], V8* any, V8* one) {
+  const V8 s1 = Xor3(x[0], x[1], x[2]), c1 = Maj3(x[0], x[1], x[2]);
+  const V8 s2 = Xor3(x[3], x[4], x[5]), c2 = Maj3(x[3], x[4], x[5]);
+  const V8 two = c1 | c2;
+  *one = XorAndNot(s1, s2, two);
+  *any = Or3(s1, s2, two);
+}
+
+inline bool AnyLane(V8 v) {
+#if defined(__AVX512F__)
+  const __m512i x = reinterpret_cast<__m512i>(v);
+  return _mm512_test_epi64_mask(x, x) != 0;
+#else
+  return Any<8>(v);
+#endif
+}
+
+// Spec 5 for one vector of eight cells, in place, from the growth signals its neighbours send
+// (GrowthSentVector): a BLANK lane that receives exactly one axon growth signal becomes AXON,
+// else with no axon signal and exactly one dendrite signal DENDRITE, its gate the signal's
+// direction. Returns whether any lane grew; a vector in which none did is not written.
+inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v) {
+  std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
+  auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
+  V8 a[6], dd[6];
+#pragma GCC unroll 6
+  for (int d = 0; d < 6; ++d) {
+    a[d] = LoadU(q + (kSentAxon + (d ^ 1)) * f.stride + f.offset[d]);
+    dd[d] = LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
+  }
+  V8 any_a, one_a, any_d, one_d;
+  OneOfSix(a, &any_a, &one_a);
+  OneOfSix(dd, &any_d, &one_d);
+  const V8 T0 = pl(kT0), T1 = pl(kT1);
+  const V8 new_a = NorAnd(T0, T1, one_a);
+  const V8 new_d = Nor3(T0, T1, any_a) & one_d;
+  const V8 grown = new_a | new_d;
+  pl(kT1) = T1 | grown;
+  pl(kT0) = T0 | new_d;
+  // The gate: bit 0 set for the odd directions, bit 1 for the y axis (2, 3), bit 2 for z (4, 5).
+  pl(kG0) = OrAnd(OrAnd(pl(kG0), new_a, Or3(a[1], a[3], a[5])), new_d, Or3(dd[1], dd[3], dd[5]));
+  pl(kG1) = OrAnd(OrAnd(pl(kG1), new_a, a[2] | a[3]), new_d, dd[2] | dd[3]);
+  pl(kG2) = OrAnd(OrAnd(pl(kG2), new_a, a[4] | a[5]), new_d, dd[4] | dd[5]);
+  return AnyLane(grown);
 }
 
 void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
-  for (int v = v0; v < v1; ++v) GrowthSentVector(b, g, v);
+  const GrowFrame f(b, g);
+  for (int v = v0; v < v1; ++v) GrowthSentVector(f, v);
 }
 
-void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, bool* changed) {
-  V8 grew = V8{} ^ V8 {};
-  for (int v = v0; v < v1; ++v) GrowVectorInPlace(b, g, v, &grew);
-  *changed = Any<8>(grew);
-}
-
-// A growth step of the whole block in one pass: the signals of vector v + lag are sent just
-// before vector v receives, lag being more than the farthest neighbour (a slice), so that only
-// a few slices of the sent planes are in use at a time.
-void CellGrowBlock(Block& b, const CellGeometry& g, bool* changed) {
-  const int lag = std::min(g.vectors, (g.x * g.y + 7) / 8 + 1);
-  for (int v = 0; v < lag; ++v) GrowthSentVector(b, g, v);
-  V8 grew = V8{} ^ V8 {};
-  for (int v = 0; v < g.vectors; ++v) {
-    if (v + lag < g.vectors) GrowthSentVector(b, g, v + lag);
-    GrowVectorInPlace(b, g, v, &grew);
+void CellGrowthResend(Block& b, const CellGeometry& g, int v0, int v1, const std::uint8_t* grew) {
+  const GrowFrame f(b, g);
+  for (int v = v0; v < v1; ++v) {
+    if (grew[v]) GrowthSentVector(f, v);
   }
-  *changed = Any<8>(grew);
+}
+
+void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* grew, bool* changed) {
+  const GrowFrame f(b, g);
+  bool any = false;
+  for (int v = v0; v < v1; ++v) {
+    const bool gv = GrowVectorInPlace(f, v);
+    grew[v] = gv ? 1 : 0;
+    any |= gv;
+  }
+  *changed = any;
+}
+
+// A growth step of the whole block in one pass: vector u's sent signals are written again as
+// soon as the last vector that reads them has grown. The vectors that read u's cells lie within
+// `lag` vectors of u on either side (lag = ceil(x * y / 8), the z displacement), so u is resent
+// after vector u + lag has grown and before vector u + lag + 1, the first that does not read u,
+// reads anything.
+void CellGrowBlock(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed) {
+  const GrowFrame f(b, g);
+  int reach = 0;
+  for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
+  const int lag = (reach + 7) / 8;
+  bool any = false;
+  for (int v = 0; v < g.vectors; ++v) {
+    const bool gv = GrowVectorInPlace(f, v);
+    grew[v] = gv ? 1 : 0;
+    any |= gv;
+    const int u = v - lag;
+    if (u >= 0 && grew[u]) GrowthSentVector(f, u);
+  }
+  for (int u = std::max(0, g.vectors - lag); u < g.vectors; ++u) {
+    if (grew[u]) GrowthSentVector(f, u);
+  }
+  *changed = any;
 }
 
 void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
@@ -817,6 +913,7 @@ const KernelTable& Table() {
       {&SignalRows<1>, &SignalRows<2>, &SignalRows<4>, &SignalRows<8>},
       &CellGrowthSent,
       &CellGrow,
+      &CellGrowthResend,
       &CellGrowBlock,
       &CellBuild,
       &CellSignal,

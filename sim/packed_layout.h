@@ -130,12 +130,17 @@ struct KernelTable {
   // cells of those rows included.
   void (*signal_rows[4])(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                          const std::uint64_t* sig, std::uint64_t* out);
-  // The same on the cells layout, over vectors [v0, v1) of eight cells. A growth step updates
-  // the type and gate planes in place: cell_growth_sent on every vector, then cell_grow; or
-  // cell_grow_block for the whole block at once.
+  // The same on the cells layout, over vectors [v0, v1) of eight cells. cell_growth_sent
+  // derives the growth signals each cell sends (after loading); a growth step is cell_grow on
+  // every vector, which updates the type and gate planes in place and sets grew[v] for the
+  // vectors in which a lane grew, then cell_growth_resend, which derives those vectors' sent
+  // signals again. cell_grow_block does both for a whole block in one pass.
   void (*cell_growth_sent)(Block& b, const CellGeometry& g, int v0, int v1);
-  void (*cell_grow)(Block& b, const CellGeometry& g, int v0, int v1, bool* changed);
-  void (*cell_grow_block)(Block& b, const CellGeometry& g, bool* changed);
+  void (*cell_grow)(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* grew,
+                    bool* changed);
+  void (*cell_growth_resend)(Block& b, const CellGeometry& g, int v0, int v1,
+                             const std::uint8_t* grew);
+  void (*cell_grow_block)(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed);
   void (*cell_build)(Block& b, const CellGeometry& g, int v0, int v1);
   void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
   void (*cell_signal_range)(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,

@@ -386,6 +386,87 @@ TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
   }
 }
 
+// The cells layout keeps each cell's sent growth signals from one growth step to the next and
+// derives them again only where a cell grew; loading new genomes must start them afresh. An
+// engine that loads a second batch after growing the first (for no, a few or all of its steps)
+// grows it as a new engine does, on one thread and with two threads sharing one block.
+void ReloadGrowsAsNew(const Size& size, int lanes, int threads) {
+  MachineParams p;
+  p.size = size;
+  EngineOptions o;
+  o.lanes = lanes;
+  o.threads = threads;
+  auto batch = [&](std::uint64_t seed) {
+    std::vector<Genome> genomes;
+    for (int l = 0; l < lanes; ++l) {
+      genomes.push_back(RandomGenome(size, seed + static_cast<std::uint64_t>(l), 0.1));
+    }
+    return genomes;
+  };
+  for (int first_steps : {0, 2, 1000}) {
+    SCOPED_TRACE("first batch grown " + std::to_string(first_steps) + " steps");
+    auto reused = MakeEngine("packed", p, o);
+    reused->LoadLanes(batch(100));
+    for (int step = 0; step < first_steps && reused->Grow(); ++step) {
+    }
+    auto fresh = MakeEngine(threads == 1 ? "reference" : "packed", p, EngineOptions{lanes, 1});
+    const std::vector<Genome> second = batch(5000);
+    reused->LoadLanes(second);
+    fresh->LoadLanes(second);
+    ASSERT_TRUE(GrowInLockstep(*fresh, *reused));
+  }
+}
+
+TEST(PackedEngine, LoadingAfterGrowthGrowsTheNewBatchAsANewEngine) {
+  ReloadGrowsAsNew({7, 3, 5}, 70, 1);
+  ReloadGrowsAsNew({20, 20, 20}, 64, 2);  // the threads share the block: passes in parts
+}
+
+// GrowUntilStable runs a whole growth phase at once (the cells layout: each block through its
+// own steps, on both threads); it must leave every lane as Grow() called until it returns false,
+// at most max_steps times, leaves the reference, and answer the same. Growth stopped short by
+// max_steps then goes on step by step as the reference's does.
+void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, int lanes,
+                                  int threads) {
+  MachineParams p;
+  p.size = size;
+  EngineOptions o;
+  o.lanes = lanes;
+  o.threads = threads;
+  o.layout = layout;
+  std::vector<Genome> genomes;
+  for (int l = 0; l < lanes; ++l) {
+    genomes.push_back(RandomGenome(size, 900 + static_cast<std::uint64_t>(l), 0.1));
+  }
+  auto stepped = MakeEngine("reference", p, EngineOptions{lanes, 1});
+  stepped->LoadLanes(genomes);
+  int full = 0;  // the steps of the whole phase, the last one changing nothing
+  while (stepped->Grow()) ++full;
+  ++full;
+  ASSERT_GT(full, 3);
+  for (int max_steps : {0, 1, 3, full - 1, full, 1000}) {
+    SCOPED_TRACE(layout + ", at most " + std::to_string(max_steps) + " steps of " +
+                 std::to_string(full));
+    auto packed = MakeEngine("packed", p, o);
+    auto ref = MakeEngine("reference", p, EngineOptions{lanes, 1});
+    packed->LoadLanes(genomes);
+    ref->LoadLanes(genomes);
+    bool stable = false;
+    for (int step = 0; step < max_steps && !stable; ++step) stable = !ref->Grow();
+    EXPECT_EQ(packed->GrowUntilStable(max_steps), stable);
+    EXPECT_EQ(stable, max_steps >= full);
+    ASSERT_TRUE(SameLanes(*ref, *packed, "after the phase"));
+    ASSERT_TRUE(GrowInLockstep(*ref, *packed));
+  }
+}
+
+TEST(PackedEngine, GrowingUntilStableEqualsGrowingStepByStep) {
+  GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2);  // four blocks on two threads
+  GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1);
+  GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2);  // one block, shared: by steps
+  GrowsUntilStableAsStepByStep("planes", {5, 5, 5}, 200, 2);
+}
+
 // Lane groups: each group of the packed engine's lanes (a block) steps alone with
 // SignalGroup, the groups at once on both threads, and every lane ends as it would in a batch
 // of its group's lanes alone on the reference engine, stepped the same number of times with

@@ -171,7 +171,9 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (!median && r.run_type != Run::RT_Iteration) continue;
       const auto it = r.counters.find("items_per_second");
       if (it == r.counters.end()) continue;
-      const std::string name = r.run_name.str();
+      // The name without the run's options (BM_GrowUp's min_time), so that ratios find it.
+      const auto& rn = r.run_name;
+      const std::string name = rn.function_name + (rn.args.empty() ? "" : "/" + rn.args);
       if (median || has_median_.count(name) == 0) rate_[name] = it->second.value;
       if (median) has_median_.insert(name);
     }

@@ -668,7 +668,8 @@ inline bool AnyLane(V8 v) {
 // Spec 5 for one vector of eight cells, in place, from the growth signals its neighbours send
 // (GrowthSentVector): a BLANK lane that receives exactly one axon growth signal becomes AXON,
 // else with no axon signal and exactly one dendrite signal DENDRITE, its gate the signal's
-// direction. Returns whether any lane grew; a vector in which none did is not written.
+// direction. Returns whether any lane grew. The planes are written either way (no branch: a
+// phase of random modules grows some lane of most vectors at most steps).
 inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v) {
   std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
   auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };

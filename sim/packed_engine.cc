@@ -114,6 +114,7 @@ class PackedEngine : public Engine {
     blocks_.resize(static_cast<std::size_t>(blocks));
     built_.assign(static_cast<std::size_t>(blocks), 0);
     if (cells_) {
+      sent_.assign(static_cast<std::size_t>(blocks), 0);
       grew_.assign(static_cast<std::size_t>(blocks),
                    std::vector<std::uint8_t>(static_cast<std::size_t>(cgeo_.vectors), 0));
     }
@@ -161,15 +162,10 @@ class PackedEngine : public Engine {
     Unbuilt();
     std::vector<char> stable(parts.size(), 0);
     RunParts(parts, kGrowSteps * kGrowPhaseSteps, [&](const Part& pt, std::size_t i) {
-      Block& b = blocks_[pt.block];
-      if (!sent_) kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
       for (int step = 0; step < max_steps && !stable[i]; ++step) {
-        bool c = false;
-        kernels_.cell_grow_block(b, cgeo_, grew_[pt.block].data(), &c);
-        stable[i] = c ? 0 : 1;
+        stable[i] = GrowBlock(pt.block) ? 0 : 1;
       }
     });
-    sent_ = true;
     return std::find(stable.begin(), stable.end(), 0) == stable.end();
   }
 
@@ -190,40 +186,28 @@ class PackedEngine : public Engine {
         std::swap(b.plane[packed::kG1], b.plane[packed::kNextG1]);
         std::swap(b.plane[packed::kG2], b.plane[packed::kNextG2]);
       }
-      return std::find(changed.begin(), changed.end(), 1) != changed.end();
-    }
-    // The cells layout: the sent growth signals of the whole block after loading, then the step
-    // in place and the sent signals of the vectors that grew. When the threads share a block,
-    // each pass ends for every part before the next begins (a part's vectors receive what the
-    // neighbouring parts' vectors sent); a whole block runs its step in one pass.
-    auto grow = [&](const Part& pt, std::size_t i) {
-      bool c = false;
-      Block& b = blocks_[pt.block];
-      kernels_.cell_grow(b, cgeo_, pt.row0, pt.row1, grew_[pt.block].data(), &c);
-      changed[i] = c ? 1 : 0;
-    };
-    auto resend = [&](const Part& pt, std::size_t) {
-      kernels_.cell_growth_resend(blocks_[pt.block], cgeo_, pt.row0, pt.row1,
-                                  grew_[pt.block].data());
-    };
-    if (Split(parts)) {
-      if (!sent_) {
+    } else if (!Split(parts)) {
+      RunParts(parts, kGrowSteps,
+               [&](const Part& pt, std::size_t i) { changed[i] = GrowBlock(pt.block) ? 1 : 0; });
+    } else {
+      // The threads share a block: each pass ends for every part before the next begins (a
+      // part's vectors receive what the neighbouring parts' vectors sent).
+      if (std::find(sent_.begin(), sent_.end(), 0) != sent_.end()) {
         RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t) {
           kernels_.cell_growth_sent(blocks_[pt.block], cgeo_, pt.row0, pt.row1);
         });
+        std::fill(sent_.begin(), sent_.end(), 1);
       }
-      RunParts(parts, kGrowSteps, grow);
-      RunParts(parts, kGrowSteps, resend);
-    } else {
       RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t i) {
-        Block& b = blocks_[pt.block];
-        if (!sent_) kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
         bool c = false;
-        kernels_.cell_grow_block(b, cgeo_, grew_[pt.block].data(), &c);
+        kernels_.cell_grow(blocks_[pt.block], cgeo_, pt.row0, pt.row1, grew_[pt.block].data(), &c);
         changed[i] = c ? 1 : 0;
       });
+      RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t) {
+        kernels_.cell_growth_resend(blocks_[pt.block], cgeo_, pt.row0, pt.row1,
+                                    grew_[pt.block].data());
+      });
     }
-    sent_ = true;
     return std::find(changed.begin(), changed.end(), 1) != changed.end();
   }
 
@@ -471,9 +455,21 @@ class PackedEngine : public Engine {
     }
   }
 
+  // One growth step of a whole block in the cells layout, in place: the growth signals its
+  // cells send derived first after loading, then again for the vectors that grew. True when a
+  // lane grew.
+  bool GrowBlock(std::size_t block) {
+    Block& b = blocks_[block];
+    if (!sent_[block]) kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
+    sent_[block] = 1;
+    bool c = false;
+    kernels_.cell_grow_block(b, cgeo_, grew_[block].data(), &c);
+    return c;
+  }
+
   void Loaded() {
     Unbuilt();
-    sent_ = false;
+    std::fill(sent_.begin(), sent_.end(), 0);
     for (Block& b : blocks_) {
       ClearInject(b);
       ClearClamp(b);
@@ -691,9 +687,9 @@ class PackedEngine : public Engine {
   std::unique_ptr<std::uint64_t, AlignedFree> storage_;
   std::vector<Block> blocks_;
   std::vector<char> built_;  // per block: its static records are built
-  // The cells layout: the sent growth signals are those of the current types (every block),
-  // and per block the vectors that grew in the last growth step.
-  bool sent_ = false;
+  // The cells layout, per block: its sent growth signals are those of the current types, and
+  // the vectors that grew in the last growth step.
+  std::vector<char> sent_;
   std::vector<std::vector<std::uint8_t>> grew_;
 };
 

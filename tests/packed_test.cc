@@ -423,9 +423,9 @@ TEST(PackedEngine, LoadingAfterGrowthGrowsTheNewBatchAsANewEngine) {
 }
 
 // GrowUntilStable runs a whole growth phase at once (the cells layout: each block through its
-// own steps, on both threads); it must leave every lane as Grow() called until it returns false,
-// at most max_steps times, leaves the reference, and answer the same. Growth stopped short by
-// max_steps then goes on step by step as the reference's does.
+// own steps, on both threads); it must leave every lane as the reference's Grow() leaves it,
+// called until it returns false or max_steps times, and answer the same. Growth stopped short
+// by max_steps then goes on step by step as the reference's does.
 void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, int lanes,
                                   int threads) {
   MachineParams p;

@@ -50,19 +50,21 @@ struct RayDirs {
     }
   }
 };
-
-int Read(const World& world, const Pose& pose, double c, double s, int index, SplitMix64* noise) {
+const RayDirs& Dirs() {
   static const RayDirs dirs;
-  const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
-  const Vec2 at = pose.p + Vec2(c * m.x - s * m.y, s * m.x + c * m.y);
-  Vec2 u[3];
-  double reach[3], t[3];
-  for (int k = 0; k < 3; ++k) {
-    const Vec2& d = dirs.dir[index][k];
-    u[k] = Vec2(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-    reach[k] = kRays[static_cast<std::size_t>(k)].reach[4];
-  }
-  world.Cast3(at, u, reach, t);
+  return dirs;
+}
+
+// A sensor's reading from the sum of its rays' values, with noise when not null.
+int Noisy(int sum, SplitMix64* noise) {
+  if (noise == nullptr) return std::min(sum, 1023);
+  if (sum < 7) return static_cast<int>(noise->below(7));
+  if (sum > 1022) return 1023;
+  return std::min(1023, static_cast<int>(sum * (0.9 + 0.2 * noise->uniform())));
+}
+
+// The sum of a sensor's three ray values, from their nearest hits t[0..3).
+int Sum(const double* t) {
   int sum = 0;
   for (int k = 0; k < 3; ++k) {
     const RayResponse& r = kRays[static_cast<std::size_t>(k)];
@@ -73,10 +75,50 @@ int Read(const World& world, const Pose& pose, double c, double s, int index, Sp
       }
     }
   }
-  if (noise == nullptr) return std::min(sum, 1023);
-  if (sum < 7) return static_cast<int>(noise->below(7));
-  if (sum > 1022) return 1023;
-  return std::min(1023, static_cast<int>(sum * (0.9 + 0.2 * noise->uniform())));
+  return sum;
+}
+
+// One sensor's reading, its rays cast over the walls near the sensor.
+int Read(const World& world, const Pose& pose, double c, double s, int index, SplitMix64* noise) {
+  const RayDirs& dirs = Dirs();
+  const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
+  const Vec2 at = pose.p + Vec2(c * m.x - s * m.y, s * m.x + c * m.y);
+  Vec2 u[3];
+  double reach[3], t[3];
+  for (int k = 0; k < 3; ++k) {
+    const Vec2& d = dirs.dir[index][k];
+    u[k] = Vec2(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+    reach[k] = kRays[static_cast<std::size_t>(k)].reach[4];
+  }
+  world.Cast3(at, u, reach, t);
+  return Noisy(Sum(t), noise);
+}
+
+// Sensors indices[0..count) (count <= kSensorCount) read at once: every ray of every one of
+// them cast together over the walls near the robot's centre (World::CastRays), which hold every
+// wall a ray meets within its reach, as the walls near each sensor (Read) do. The arithmetic
+// per ray is Read's, so the readings are the same; the noise is drawn in index order.
+void ReadBatch(const World& world, const Pose& pose, double c, double s, const int* indices,
+               int count, int* out, SplitMix64* noise) {
+  constexpr int kMaxRays = 3 * kSensorCount;
+  alignas(64) double ox[kMaxRays], oy[kMaxRays], ux[kMaxRays], uy[kMaxRays], t[kMaxRays];
+  const RayDirs& dirs = Dirs();
+  int n = 0;
+  for (int i = 0; i < count; ++i) {
+    const int index = indices[i];
+    const SensorMount& m = kSensorMounts[static_cast<std::size_t>(index)];
+    const Vec2 at = pose.p + Vec2(c * m.x - s * m.y, s * m.x + c * m.y);
+    for (int k = 0; k < 3; ++k, ++n) {
+      const Vec2& d = dirs.dir[index][k];
+      ox[n] = at.x();
+      oy[n] = at.y();
+      ux[n] = c * d.x() - s * d.y();
+      uy[n] = s * d.x() + c * d.y();
+      t[n] = kRays[static_cast<std::size_t>(k)].reach[4] + 1;
+    }
+  }
+  world.CastRays(pose.p, n, ox, oy, ux, uy, t);
+  for (int i = 0; i < count; ++i) out[i] = Noisy(Sum(t + 3 * i), noise);
 }
 
 }  // namespace
@@ -88,7 +130,9 @@ int ReadSensor(const World& world, const Pose& pose, int index, SplitMix64* nois
 void ReadSensors(const World& world, const Pose& pose, const int* indices, int count, int* out,
                  SplitMix64* noise) {
   const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-  for (int i = 0; i < count; ++i) out[i] = Read(world, pose, c, s, indices[i], noise);
+  for (int i0 = 0; i0 < count; i0 += kSensorCount) {
+    ReadBatch(world, pose, c, s, indices + i0, std::min(kSensorCount, count - i0), out + i0, noise);
+  }
 }
 
 bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise) {
@@ -100,7 +144,7 @@ bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise
   }
   const double mid = pose->heading + turn;
   const Vec2 p = pose->p + travel * Vec2(std::cos(mid), std::sin(mid));
-  for (int i : world.Near(p)) {
+  for (int i : world.NearBody(p)) {
     if (SegmentDistance(p, world.segments()[static_cast<std::size_t>(i)]) <= kBodyRadius) {
       return true;
     }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -43,7 +45,9 @@ World::World(double width, double height, std::vector<Segment> walls, std::vecto
   nx_ = std::max(1, static_cast<int>(std::ceil(width_ / kCell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(height_ / kCell)));
   near_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
+  near_body_.assign(near_.size(), {});
   const double slack = kReach + kCell * std::sqrt(0.5);  // reach from anywhere in the cell
+  const double body_slack = kBodyRadius + kCell * std::sqrt(0.5);
   auto cell_range = [&](double lo, double hi, int n) {
     const int a = std::max(0, static_cast<int>(std::floor((lo - slack) / kCell)) - 1);
     const int b = std::min(n - 1, static_cast<int>(std::floor((hi + slack) / kCell)) + 1);
@@ -58,9 +62,10 @@ World::World(double width, double height, std::vector<Segment> walls, std::vecto
     for (int cy = y0; cy <= y1; ++cy) {
       for (int cx = x0; cx <= x1; ++cx) {
         const Vec2 mid((cx + 0.5) * kCell, (cy + 0.5) * kCell);
-        if (SegmentDistance(mid, sg) <= slack) {
-          near_[static_cast<std::size_t>(cy * nx_ + cx)].push_back(static_cast<int>(i));
-        }
+        const double d = SegmentDistance(mid, sg);
+        const std::size_t cell = static_cast<std::size_t>(cy * nx_ + cx);
+        if (d <= slack) near_[cell].push_back(static_cast<int>(i));
+        if (d <= body_slack) near_body_[cell].push_back(static_cast<int>(i));
       }
     }
   }
@@ -70,11 +75,22 @@ World::World(double width, double height, std::vector<Segment> walls, std::vecto
 
 void World::AddSegment(const Vec2& a, const Vec2& b) { segments_.push_back({a, b}); }
 
+int World::CellOf(const Vec2& p) const {
+  // Inside the grid the quotients are >= 0, where truncation is the floor; anything else (NaN
+  // too) is outside.
+  const double fx = p.x() / kCell, fy = p.y() / kCell;
+  if (!(fx >= 0 && fx < nx_ && fy >= 0 && fy < ny_)) return -1;
+  return static_cast<int>(fy) * nx_ + static_cast<int>(fx);
+}
+
 const std::vector<int>& World::Near(const Vec2& p) const {
-  const int cx = static_cast<int>(std::floor(p.x() / kCell));
-  const int cy = static_cast<int>(std::floor(p.y() / kCell));
-  if (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) return all_;
-  return near_[static_cast<std::size_t>(cy * nx_ + cx)];
+  const int cell = CellOf(p);
+  return cell < 0 ? all_ : near_[static_cast<std::size_t>(cell)];
+}
+
+const std::vector<int>& World::NearBody(const Vec2& p) const {
+  const int cell = CellOf(p);
+  return cell < 0 ? all_ : near_body_[static_cast<std::size_t>(cell)];
 }
 
 double World::Clearance(const Vec2& p) const {
@@ -106,6 +122,74 @@ void World::Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double 
       }
       if (den > 0 && tn >= 0 && qn >= 0 && qn <= den && tn < t[k] * den) t[k] = tn / den;
     }
+  }
+}
+
+namespace {
+// Two rays side by side in an SSE2 register (GCC and Clang vector extensions). A comparison
+// gives a lane mask of all ones or zeros.
+using V2 = double __attribute__((vector_size(16)));
+using V2i = std::int64_t __attribute__((vector_size(16)));
+constexpr int kV = 2;
+V2i Bits(V2 x) { return __builtin_bit_cast(V2i, x); }
+V2 Real(V2i x) { return __builtin_bit_cast(V2, x); }
+V2 Load2(const double* p) {
+  V2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+}  // namespace
+
+void World::CastRays(const Vec2& p, int n, const double* ox, const double* oy, const double* ux,
+                     const double* uy, double* t) const {
+  const std::vector<int>& near = Near(p);
+  if (near.empty()) return;
+  const V2i sign_bit = V2i{} + std::numeric_limits<std::int64_t>::min();
+  // Rays in twos, the last two overlapping the two before when n is odd (a ray's result does
+  // not depend on how often it is cast); a lone ray alone.
+  if (n < kV) {
+    for (int k = 0; k < n; ++k) Cast1(near, ox[k], oy[k], ux[k], uy[k], &t[k]);
+    return;
+  }
+  for (int k0 = 0; k0 < n; k0 += kV) {
+    const int k = std::min(k0, n - kV);
+    const V2 vox = Load2(ox + k), voy = Load2(oy + k), vux = Load2(ux + k), vuy = Load2(uy + k);
+    V2 vt = Load2(t + k);
+    for (int i : near) {
+      const Segment& s = segments_[static_cast<std::size_t>(i)];
+      const double ex = s.b.x() - s.a.x(), ey = s.b.y() - s.a.y();
+      const V2 wx = s.a.x() - vox, wy = s.a.y() - voy;
+      const V2 den0 = vux * ey - vuy * ex;
+      // Cast3's change of sign when den < 0, on the sign bit (exact); den = -0 or NaN makes
+      // no hit either way.
+      const V2i flip = Bits(den0) & sign_bit;
+      const V2 den = Real(Bits(den0) ^ flip);
+      const V2 tn = Real(Bits(wx * ey - wy * ex) ^ flip);
+      const V2 qn = Real(Bits(wx * vuy - wy * vux) ^ flip);
+      const V2 q = tn / den;
+      const V2i hit = (den > 0) & (tn >= 0) & (qn >= 0) & (qn <= den) & (tn < vt * den);
+      vt = Real((hit & Bits(q)) | (~hit & Bits(vt)));
+    }
+    std::memcpy(t + k, &vt, sizeof vt);
+  }
+}
+
+void World::Cast1(const std::vector<int>& near, double ox, double oy, double ux, double uy,
+                  double* t) const {
+  const Vec2 o(ox, oy), u(ux, uy);
+  for (int i : near) {
+    const Segment& s = segments_[static_cast<std::size_t>(i)];
+    const Vec2 e = s.b - s.a, w = s.a - o;
+    const double we = w.x() * e.y() - w.y() * e.x();
+    double den = u.x() * e.y() - u.y() * e.x();
+    double tn = we;
+    double qn = w.x() * u.y() - w.y() * u.x();
+    if (den < 0) {
+      den = -den;
+      tn = -tn;
+      qn = -qn;
+    }
+    if (den > 0 && tn >= 0 && qn >= 0 && qn <= den && tn < *t * den) *t = tn / den;
   }
 }
 

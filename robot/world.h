@@ -58,14 +58,26 @@ class World {
   // Indices into segments() of every segment that can lie within kReach of a point in p's
   // grid cell (p inside the world).
   const std::vector<int>& Near(const Vec2& p) const;
+  // The same for kBodyRadius: every segment the body can touch with its centre in p's cell.
+  const std::vector<int>& NearBody(const Vec2& p) const;
   // Distance from p to the nearest wall; negative inside a box or outside the world.
   double Clearance(const Vec2& p) const;
   // The nearest hits of three rays from one point: t[k] for the ray o + t*u[k] (u[k] unit),
   // 0 <= t[k] <= max_t[k], or a value > max_t[k] when the ray meets no wall that near.
   void Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double t[3]) const;
+  // Rays k < n from (ox[k], oy[k]) along the unit (ux[k], uy[k]), cast over the walls near p
+  // (Near(p)): t[k] comes in as a bound and leaves as the nearest hit's t below it, when there
+  // is one. Every wall a ray meets within its bound is counted when the ray lies within kReach
+  // of p that far; each ray's arithmetic is Cast3's.
+  void CastRays(const Vec2& p, int n, const double* ox, const double* oy, const double* ux,
+                const double* uy, double* t) const;
 
  private:
   void AddSegment(const Vec2& a, const Vec2& b);
+  int CellOf(const Vec2& p) const;  // p's grid cell, -1 outside the grid
+  // One ray of CastRays.
+  void Cast1(const std::vector<int>& near, double ox, double oy, double ux, double uy,
+             double* t) const;
 
   double width_, height_;
   Pose start_;
@@ -73,10 +85,11 @@ class World {
   std::vector<Segment> walls_;
   std::vector<Box> boxes_;
   std::vector<Segment> segments_;
-  // Uniform grid of kCell-mm cells over the world; per cell, the segments near it.
+  // Uniform grid of kCell-mm cells over the world; per cell, the segments within kReach of it
+  // and those within kBodyRadius.
   static constexpr double kCell = 25.0;
   int nx_ = 0, ny_ = 0;
-  std::vector<std::vector<int>> near_;
+  std::vector<std::vector<int>> near_, near_body_;
   std::vector<int> all_;
 };
 

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "common/random.h"
 #include "robot/khepera.h"
 #include "robot/svg.h"
 #include "robot/world.h"
@@ -109,6 +111,115 @@ TEST(Sensors, NoiseStaysNearTheValueAndFloorsSmallReadings) {
   }
 }
 
+// Worlds with walls at many angles: the bundled ones, and a room with slanted walls and boxes.
+std::vector<World> ManyWalls() {
+  std::vector<World> worlds;
+  for (const char* name : {"default", "octagon", "narrow", "held-out/diamond"}) {
+    worlds.push_back(ReadWorldFile(std::string(CODI_SOURCE_DIR) + "/worlds/" + name + ".world"));
+  }
+  worlds.push_back(
+      ParseWorld("codi-world 1\nsize 900 700\nwall 100 100 400 350\nwall 500 80 520 600\n"
+                 "wall 600 650 880 300\nbox 150 450 60 90\nbox 700 100 30 30\nstart 300 600 0\n",
+                 "slanted"));
+  return worlds;
+}
+
+// A pose anywhere in or just outside the world, or, every other draw, close to a wall.
+Pose RandomPose(const World& w, SplitMix64* rng) {
+  Pose pose;
+  pose.heading = (2 * rng->uniform() - 1) * M_PI;
+  if (rng->below(2) == 0) {
+    pose.p =
+        Vec2(-40 + (w.width() + 80) * rng->uniform(), -40 + (w.height() + 80) * rng->uniform());
+    return pose;
+  }
+  const Segment& s = w.segments()[rng->below(static_cast<std::uint32_t>(w.segments().size()))];
+  const double a = 2 * M_PI * rng->uniform(), d = 90 * rng->uniform();
+  pose.p = s.a + rng->uniform() * (s.b - s.a) + d * Vec2(std::cos(a), std::sin(a));
+  return pose;
+}
+
+TEST(Sensors, EveryRayLiesWithinTheReachOfTheBodysQueries) {
+  for (const SensorMount& m : kSensorMounts) {
+    for (const RayResponse& r : kRays) EXPECT_LE(std::hypot(m.x, m.y) + r.reach[4], kReach);
+  }
+}
+
+// ReadSensors casts every ray at once over the walls near the robot's centre; ReadSensor casts
+// one sensor's over the walls near the sensor. The readings and the noise drawn are the same.
+TEST(Sensors, ReadingManyAtOnceEqualsReadingEachAlone) {
+  const int all[] = {0, 1, 2, 3, 4, 5, 6, 7};
+  const int four[] = {0, 2, 3, 5};
+  const int ten[] = {7, 0, 1, 2, 3, 4, 5, 6, 3, 2};  // more than eight: in two batches
+  const int one[] = {4};
+  struct Set {
+    const int* indices;
+    int count;
+  };
+  const Set sets[] = {{all, 8}, {four, 4}, {ten, 10}, {one, 1}};
+  SplitMix64 rng(7);
+  long seen = 0;
+  for (const World& w : ManyWalls()) {
+    for (int trial = 0; trial < 4000; ++trial) {
+      const Pose pose = RandomPose(w, &rng);
+      for (const Set& set : sets) {
+        for (bool noisy : {false, true}) {
+          SplitMix64 batch_noise(static_cast<std::uint64_t>(trial)), each_noise = batch_noise;
+          int got[10];
+          ReadSensors(w, pose, set.indices, set.count, got, noisy ? &batch_noise : nullptr);
+          for (int i = 0; i < set.count; ++i) {
+            const int want = ReadSensor(w, pose, set.indices[i], noisy ? &each_noise : nullptr);
+            ASSERT_EQ(got[i], want) << "sensor " << set.indices[i] << " at (" << pose.p.x() << ", "
+                                    << pose.p.y() << ") heading " << pose.heading;
+            seen += got[i] > 0 && !noisy ? 1 : 0;
+          }
+          EXPECT_EQ(batch_noise.next(), each_noise.next());
+        }
+      }
+    }
+  }
+  EXPECT_GT(seen, 20000);  // most draws near a wall see it
+}
+
+// CastRays against Cast3 from each ray's own origin: the same nearest hit within the bound, and
+// none when Cast3 finds none that near; any number of rays (in twos, an odd last one, or one).
+TEST(Rays, CastingManyAtOnceFindsCast3sHits) {
+  SplitMix64 rng(11);
+  long hits = 0;
+  for (const World& w : ManyWalls()) {
+    for (int trial = 0; trial < 3000; ++trial) {
+      const Pose pose = RandomPose(w, &rng);
+      const int n = 1 + static_cast<int>(rng.below(9));
+      double ox[9], oy[9], ux[9], uy[9], t[9], bound[9];
+      for (int k = 0; k < n; ++k) {
+        // An origin within 30 mm of the centre, a ray of up to 60 mm: within kReach.
+        const double a = 2 * M_PI * rng.uniform(), r = 30 * rng.uniform();
+        ox[k] = pose.p.x() + r * std::cos(a);
+        oy[k] = pose.p.y() + r * std::sin(a);
+        const double h = 2 * M_PI * rng.uniform();
+        ux[k] = std::cos(h);
+        uy[k] = std::sin(h);
+        bound[k] = 60 * rng.uniform();
+        t[k] = bound[k] + 1;
+      }
+      w.CastRays(pose.p, n, ox, oy, ux, uy, t);
+      for (int k = 0; k < n; ++k) {
+        const Vec2 u[3] = {Vec2(ux[k], uy[k]), Vec2(ux[k], uy[k]), Vec2(ux[k], uy[k])};
+        const double max_t[3] = {bound[k], bound[k], bound[k]};
+        double want[3];
+        w.Cast3(Vec2(ox[k], oy[k]), u, max_t, want);
+        if (want[0] <= bound[k]) {
+          ASSERT_EQ(t[k], want[0]) << "ray " << k << " of " << n;
+          ++hits;
+        } else {
+          ASSERT_GT(t[k], bound[k]) << "ray " << k << " of " << n;
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, 5000);
+}
+
 TEST(Kinematics, StraightRunSpinAndArcMatchClosedForm) {
   const World w = Room();
   Pose p;
@@ -188,6 +299,37 @@ TEST(Collisions, FrontSideAndBack) {
   Pose spin;
   spin.p = Vec2(31, 500);
   EXPECT_EQ(StepsToCrash(w, &spin, 5, -5, 200), -1);
+}
+
+// Move looks for walls in the grid's lists of those within the body's reach: it crashes exactly
+// when a step would bring some segment of the world within kBodyRadius.
+TEST(Collisions, TheBodysListsHoldEveryWallItCanTouch) {
+  SplitMix64 rng(5);
+  long crashes = 0, moves = 0;
+  for (const World& w : ManyWalls()) {
+    for (int trial = 0; trial < 20000; ++trial) {
+      Pose pose = RandomPose(w, &rng);
+      const int left = static_cast<int>(rng.below(21)) - 10;
+      const int right = static_cast<int>(rng.below(21)) - 10;
+      Pose expect = pose;
+      const double turn = (right - left) / 200.0, mid = pose.heading + turn;
+      const Vec2 p = pose.p + (left + right) / 4.0 * Vec2(std::cos(mid), std::sin(mid));
+      bool touches = false;
+      for (const Segment& sg : w.segments()) touches |= SegmentDistance(p, sg) <= kBodyRadius;
+      if (!touches) {
+        expect.p = p;
+        expect.heading = mid + turn;
+      }
+      ASSERT_EQ(Move(w, &pose, left, right, nullptr), touches)
+          << "at (" << p.x() << ", " << p.y() << ")";
+      EXPECT_EQ(pose.p, expect.p);
+      EXPECT_EQ(pose.heading, expect.heading);
+      crashes += touches ? 1 : 0;
+      moves += touches ? 0 : 1;
+    }
+  }
+  EXPECT_GT(crashes, 10000);
+  EXPECT_GT(moves, 10000);
 }
 
 TEST(Fitness, ClockwiseLapAcrossTheWrapAndCounterClockwiseScoresZero) {

@@ -165,6 +165,9 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   std::vector<EpisodeResult> result(n);
   std::vector<char> active(n, 1);
   for (std::size_t l = 0; l < idle.size(); ++l) active[l] = idle[l] ? 0 : 1;
+  // The same per 64-lane word, a bit per lane, for the loops over the lanes still driving.
+  std::vector<std::uint64_t> driving((n + 63) / 64, 0);
+  for (std::size_t l = 0; l < n; ++l) driving[l / 64] |= std::uint64_t{active[l] != 0} << (l % 64);
   // The exact early end (controller.h): samples a robot has stood still, the sample of the next
   // check, the state kept for it and the samples left to compare with it.
   const bool early_end = extras.early_end && !params.noise && !observer && !extras.tracks;
@@ -242,12 +245,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       done = true;
     } else {
       fitness[l].Update(pose[l].p);
-      if (fitness[l].fitness() >= 1.0) {
-        r.end = EpisodeEnd::kLap;
-        done = true;
-      }
     }
     r.fitness = fitness[l].fitness();
+    if (!crashed && r.fitness >= 1.0) {
+      r.end = EpisodeEnd::kLap;
+      done = true;
+    }
     if (!done && r.samples >= params.max_samples) {
       r.end = EpisodeEnd::kSampleLimit;
       done = true;
@@ -281,11 +284,11 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       // The word's masks are gathered here, a word per region (not per cell) and lane, and
       // stored once: words of neighbouring tasks share cache lines.
       RegionMasks regions{};
-      const std::size_t end = std::min(n, 64 * (wi + 1));
-      for (std::size_t l = 64 * wi; l < end; ++l) {
-        if (!active[l]) continue;
+      for (std::uint64_t bits = driving[wi]; bits != 0; bits &= bits - 1) {
+        const std::size_t l = 64 * wi + static_cast<std::size_t>(__builtin_ctzll(bits));
         if (group.moving && move(l, &early[wi])) {
           active[l] = 0;
+          driving[wi] &= ~(std::uint64_t{1} << (l % 64));
           ++ended[wi];
           continue;
         }
@@ -296,6 +299,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         for (int level = 1; level <= 3; ++level) {
           const std::uint64_t in_region =
               regions[static_cast<std::size_t>(slot)][static_cast<std::size_t>(level)];
+          if (in_region == 0) continue;
           for (int k : in.region[slot][level]) mask[static_cast<std::size_t>(k)] |= in_region;
         }
       }
@@ -368,10 +372,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         engine.CellInLanes(left_cell, &left);
         engine.CellInLanes(right_cell, &right);
       } else {
-        for (std::size_t l = l0; l < l1; ++l) {
-          if (!active[l]) continue;
-          left[l] = engine.LaneCell(static_cast<int>(l), left_cell);
-          right[l] = engine.LaneCell(static_cast<int>(l), right_cell);
+        for (std::size_t w = w0; w < w1; ++w) {
+          for (std::uint64_t bits = driving[w]; bits != 0; bits &= bits - 1) {
+            const int l = static_cast<int>(64 * w) + __builtin_ctzll(bits);
+            left[static_cast<std::size_t>(l)] = engine.LaneCell(l, left_cell);
+            right[static_cast<std::size_t>(l)] = engine.LaneCell(l, right_cell);
+          }
         }
       }
       if (observer && l0 == 0 && active[0]) {

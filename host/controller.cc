@@ -165,9 +165,6 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   std::vector<EpisodeResult> result(n);
   std::vector<char> active(n, 1);
   for (std::size_t l = 0; l < idle.size(); ++l) active[l] = idle[l] ? 0 : 1;
-  // The same per 64-lane word, a bit per lane, for the loops over the lanes still driving.
-  std::vector<std::uint64_t> driving((n + 63) / 64, 0);
-  for (std::size_t l = 0; l < n; ++l) driving[l / 64] |= std::uint64_t{active[l] != 0} << (l % 64);
   // The exact early end (controller.h): samples a robot has stood still, the sample of the next
   // check, the state kept for it and the samples left to compare with it.
   const bool early_end = extras.early_end && !params.noise && !observer && !extras.tracks;
@@ -271,11 +268,22 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   // (Engine::GroupLanes), each group runs its samples as one task on the engine's threads, from
   // the first to the end of its last episode, with no handoff between samples; with one group,
   // the words of a sample are tasks.
-  std::vector<int> ended(words), early(words);
-  std::vector<std::exception_ptr> error(words);
-  // A group's inject masks (its own, so that groups on different threads share no cache line)
-  // and whether its robots have outputs to move by.
-  struct Group {
+  // What a 64-lane word's task writes every sample, a cache line per word, so that words of
+  // different threads share no line: its lanes still driving (a bit per lane, and how many),
+  // how many ended in this sample and how many of those early, and its error.
+  struct alignas(64) Word {
+    std::uint64_t driving = 0;
+    int live = 0, ended = 0, early = 0;
+    std::exception_ptr error;
+  };
+  std::vector<Word> word(words);
+  for (std::size_t l = 0; l < n; ++l) {
+    word[l / 64].driving |= std::uint64_t{active[l] != 0} << (l % 64);
+    word[l / 64].live += active[l] ? 1 : 0;
+  }
+  // A group's inject masks and whether its robots have outputs to move by: its own, and in a
+  // cache line of its own, so that groups on different threads share no line.
+  struct alignas(64) Group {
     CellLanes plan;
     bool moving = false;
   };
@@ -284,12 +292,13 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       // The word's masks are gathered here, a word per region (not per cell) and lane, and
       // stored once: words of neighbouring tasks share cache lines.
       RegionMasks regions{};
-      for (std::uint64_t bits = driving[wi]; bits != 0; bits &= bits - 1) {
+      Word& wd = word[wi];
+      for (std::uint64_t bits = wd.driving; bits != 0; bits &= bits - 1) {
         const std::size_t l = 64 * wi + static_cast<std::size_t>(__builtin_ctzll(bits));
-        if (group.moving && move(l, &early[wi])) {
+        if (group.moving && move(l, &wd.early)) {
           active[l] = 0;
-          driving[wi] &= ~(std::uint64_t{1} << (l % 64));
-          ++ended[wi];
+          wd.driving &= ~(std::uint64_t{1} << (l % 64));
+          ++wd.ended;
           continue;
         }
         sense(l, &regions);
@@ -305,7 +314,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       }
       for (std::size_t k = 0; k < kInputCells; ++k) group.plan.masks[k * words + wi] = mask[k];
     } catch (...) {
-      error[wi] = std::current_exception();
+      word[wi].error = std::current_exception();
     }
   };
   const int group_lanes = engine.GroupLanes();
@@ -323,8 +332,6 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   // than waking the other thread and waiting for it), the words run on this thread.
   constexpr std::size_t kSerialLanes = 16;
   constexpr std::size_t kLaneReads = 8;
-  std::vector<int> live(words, 0);
-  for (std::size_t l = 0; l < n; ++l) live[l / 64] += active[l] ? 1 : 0;
   std::vector<int> group_early(groups, 0);
   std::vector<std::exception_ptr> group_error(groups);
   auto run_group = [&](std::size_t gi) {
@@ -332,6 +339,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     const std::size_t w0 = gi * group_words, w1 = std::min(words, w0 + group_words);
     const std::size_t l0 = 64 * w0, l1 = std::min(n, 64 * w1);
     std::size_t running_here = 0;
+    int early_here = 0;
     for (std::size_t l = l0; l < l1; ++l) running_here += active[l] ? 1u : 0u;
     std::vector<int> busy;
     busy.reserve(w1 - w0);
@@ -343,7 +351,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     for (;;) {
       busy.clear();
       for (std::size_t w = w0; w < w1; ++w) {
-        if (live[w] > 0) busy.push_back(static_cast<int>(w));
+        if (word[w].live > 0) busy.push_back(static_cast<int>(w));
       }
       if (grouped || running_here <= kSerialLanes) {
         for (int w : busy) advance(static_cast<std::size_t>(w), group);
@@ -351,11 +359,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         engine.RunTasks(static_cast<int>(busy.size()), advance_task);
       }
       for (std::size_t w = w0; w < w1; ++w) {
-        if (error[w]) std::rethrow_exception(error[w]);
-        running_here -= static_cast<std::size_t>(ended[w]);
-        live[w] -= ended[w];
-        group_early[gi] += early[w];
-        ended[w] = early[w] = 0;
+        Word& wd = word[w];
+        if (wd.error) std::rethrow_exception(wd.error);
+        running_here -= static_cast<std::size_t>(wd.ended);
+        wd.live -= wd.ended;
+        early_here += wd.early;
+        wd.ended = wd.early = 0;
       }
       if (running_here == 0) break;
       if (grouped) {
@@ -373,7 +382,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         engine.CellInLanes(right_cell, &right);
       } else {
         for (std::size_t w = w0; w < w1; ++w) {
-          for (std::uint64_t bits = driving[w]; bits != 0; bits &= bits - 1) {
+          for (std::uint64_t bits = word[w].driving; bits != 0; bits &= bits - 1) {
             const int l = static_cast<int>(64 * w) + __builtin_ctzll(bits);
             left[static_cast<std::size_t>(l)] = engine.LaneCell(l, left_cell);
             right[static_cast<std::size_t>(l)] = engine.LaneCell(l, right_cell);
@@ -391,6 +400,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       }
       group.moving = true;
     }
+    group_early[gi] = early_here;
   };
   left.assign(n, 0);
   right.assign(n, 0);

@@ -96,7 +96,9 @@ inline constexpr int kNeuron = 12;
 inline constexpr int kAcc = 13;
 inline constexpr int kRecord = 17;
 
-struct Block {
+// A cache line or more each, so that the lists one thread changes every step are never in a line
+// another thread's block reads.
+struct alignas(64) Block {
   int words = 1;                           // K
   std::uint64_t* plane[kCellPlanes] = {};  // kPlanes (or kCellPlanes) planes, 64-byte aligned
   std::uint64_t* record = nullptr;         // padded * kRecord * K words

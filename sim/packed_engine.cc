@@ -583,12 +583,19 @@ class PackedEngine : public Engine {
 
   void CheckMasks(const CellLanes& inject) const {
     CheckLaneMasks(inject, lanes_);
-    for (int i : inject.cells) CheckCell(i, params_.size.cells());
+    const int cells = params_.size.cells();
+    for (int i : inject.cells) {
+      if (i < 0 || i >= cells) CheckCell(i, cells);
+    }
   }
   // Sets the inject bits of block bi's lanes from their masks in inject.
   void InjectMasks(const CellLanes& inject, std::size_t bi) {
     const std::size_t words = static_cast<std::size_t>((lanes_ + 63) / 64);
     Block& b = blocks_[bi];
+    if (cells_ && words_ == 1 && b.injected.empty() && b.clamped.empty()) {
+      InjectCellMasks(inject, bi, words);
+      return;
+    }
     for (std::size_t k = 0; k < inject.cells.size(); ++k) {
       std::uint64_t* v = b.plane[packed::kInj] + Index(Padded(inject.cells[k]), 0);
       bool any = false;
@@ -602,9 +609,43 @@ class PackedEngine : public Engine {
       if (any) b.injected.push_back(Padded(inject.cells[k]));
     }
   }
+  // InjectMasks for a 64-lane block of the cells layout with no inject or clamp bits set yet:
+  // one pass, without branches on the masks, which also lists the vectors that hold an
+  // injected cell when the cells come in ascending order (Sorted then has nothing to do).
+  void InjectCellMasks(const CellLanes& inject, std::size_t bi, std::size_t words) {
+    Block& b = blocks_[bi];
+    const std::size_t count = inject.cells.size();
+    std::uint64_t* plane = b.plane[packed::kInj];
+    const std::uint64_t* masks = inject.masks.data() + bi;
+    b.injected.resize(count);
+    b.fixed.resize(count);
+    std::size_t ni = 0, nf = 0;
+    bool ascending = true;
+    int last = -1;
+    for (std::size_t k = 0; k < count; ++k) {
+      const int c = inject.cells[k];
+      const std::uint64_t m = masks[k * words];
+      const int p = cgeo_.halo + c;
+      plane[static_cast<std::size_t>(p)] |= m;
+      b.injected[ni] = p;
+      ni += m != 0 ? 1u : 0u;
+      ascending &= c > last;
+      last = c;
+      const int v = c / 8;
+      b.fixed[nf] = v;
+      nf += m != 0 && (nf == 0 || b.fixed[nf - 1] != v) ? 1u : 0u;
+    }
+    b.injected.resize(ni);
+    b.fixed.resize(nf);
+    b.fixed_ready = ascending;
+  }
   // The injected and clamped cells of a block sorted once, and (cells layout) the vectors that
   // hold them.
   void Sorted(Block& b) const {
+    if (b.fixed_ready) {  // InjectCellMasks listed them
+      b.fixed_ready = false;
+      return;
+    }
     for (std::vector<int>* cells : {&b.injected, &b.clamped}) {
       if (!std::is_sorted(cells->begin(), cells->end())) std::sort(cells->begin(), cells->end());
       cells->erase(std::unique(cells->begin(), cells->end()), cells->end());

@@ -107,6 +107,7 @@ struct alignas(64) Block {
   // Cells layout: the vectors of eight cells that hold an injected or clamped cell, ascending
   // (set before each signaling job from the two lists above).
   std::vector<int> fixed;
+  bool fixed_ready = false;  // the lists above are already sorted and `fixed` is set from them
 };
 
 struct SignalConfig {

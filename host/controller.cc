@@ -173,7 +173,6 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   std::vector<StallWatch> stall(n);
   std::vector<std::vector<CellWord>> kept(n);
   const InputCells& in = Inputs();
-  std::vector<CellWord> left, right;
   std::vector<int> neurons;
   if (observer) {
     for (int i = 0; i < kControllerSize.cells(); ++i) {
@@ -228,11 +227,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     }
     return false;
   };
-  // One lane's move by the wheel speeds of this sample's outputs; true when its episode ends.
-  auto move = [&](std::size_t l, int* early) {
+  // One lane's move by the wheel speeds of its output neurons' words; true when its episode
+  // ends.
+  auto move = [&](std::size_t l, CellWord left_out, CellWord right_out, int* early) {
     EpisodeResult& r = result[l];
     ++r.samples;
-    const int speed_left = MotorSpeed(left[l]), speed_right = MotorSpeed(right[l]);
+    const int speed_left = MotorSpeed(left_out), speed_right = MotorSpeed(right_out);
     if (extras.tracks) (*extras.tracks)[l].push_back({pose[l], {speed_left, speed_right}});
     const bool crashed = robot::Move(*lane_world[l], &pose[l], speed_left, speed_right,
                                      params.noise ? &noise[l] : nullptr);
@@ -281,10 +281,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     word[l / 64].driving |= std::uint64_t{active[l] != 0} << (l % 64);
     word[l / 64].live += active[l] ? 1 : 0;
   }
-  // A group's inject masks and whether its robots have outputs to move by: its own, and in a
-  // cache line of its own, so that groups on different threads share no line.
+  // A group's inject masks, its lanes' output neuron words and whether its robots have outputs
+  // to move by: its own (the words in a vector of every lane, of which it writes its own), and
+  // in a cache line of its own, so that groups on different threads share no line.
   struct alignas(64) Group {
     CellLanes plan;
+    std::vector<CellWord> left, right;
     bool moving = false;
   };
   auto advance = [&](std::size_t wi, Group& group) {
@@ -295,7 +297,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       Word& wd = word[wi];
       for (std::uint64_t bits = wd.driving; bits != 0; bits &= bits - 1) {
         const std::size_t l = 64 * wi + static_cast<std::size_t>(__builtin_ctzll(bits));
-        if (group.moving && move(l, &wd.early)) {
+        if (group.moving && move(l, group.left[l], group.right[l], &wd.early)) {
           active[l] = 0;
           wd.driving &= ~(std::uint64_t{1} << (l % 64));
           ++wd.ended;
@@ -325,6 +327,8 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   for (Group& g : group_state) {
     g.plan.cells = in.cells;
     g.plan.masks.assign(kInputCells * words, 0);
+    g.left.assign(n, 0);
+    g.right.assign(n, 0);
   }
   // Only the words with a lane still driving are advanced: a word whose lanes have all ended
   // wrote zero masks in its last advance (an ending lane reads no sensors), and keeps them.
@@ -375,17 +379,17 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       // The outputs: a group's planes read once for all its lanes, or, when few still drive,
       // each of theirs alone (ten planes gathered per lane).
       if (running_here > kLaneReads && grouped) {
-        engine.CellInGroup(static_cast<int>(gi), left_cell, &left);
-        engine.CellInGroup(static_cast<int>(gi), right_cell, &right);
+        engine.CellInGroup(static_cast<int>(gi), left_cell, &group.left);
+        engine.CellInGroup(static_cast<int>(gi), right_cell, &group.right);
       } else if (running_here > kLaneReads) {
-        engine.CellInLanes(left_cell, &left);
-        engine.CellInLanes(right_cell, &right);
+        engine.CellInLanes(left_cell, &group.left);
+        engine.CellInLanes(right_cell, &group.right);
       } else {
         for (std::size_t w = w0; w < w1; ++w) {
           for (std::uint64_t bits = word[w].driving; bits != 0; bits &= bits - 1) {
             const int l = static_cast<int>(64 * w) + __builtin_ctzll(bits);
-            left[static_cast<std::size_t>(l)] = engine.LaneCell(l, left_cell);
-            right[static_cast<std::size_t>(l)] = engine.LaneCell(l, right_cell);
+            group.left[static_cast<std::size_t>(l)] = engine.LaneCell(l, left_cell);
+            group.right[static_cast<std::size_t>(l)] = engine.LaneCell(l, right_cell);
           }
         }
       }
@@ -394,16 +398,14 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         record.scaled = scaled0;
         record.acc.clear();
         for (int i : neurons) record.acc.push_back(CellAccOf(engine.LaneCell(0, i)));
-        record.outputs = {CellAccOf(left[0]), CellAccOf(right[0])};
-        record.speeds = {MotorSpeed(left[0]), MotorSpeed(right[0])};
+        record.outputs = {CellAccOf(group.left[0]), CellAccOf(group.right[0])};
+        record.speeds = {MotorSpeed(group.left[0]), MotorSpeed(group.right[0])};
         observer->Sample(record);
       }
       group.moving = true;
     }
     group_early[gi] = early_here;
   };
-  left.assign(n, 0);
-  right.assign(n, 0);
   if (groups == 1) {
     run_group(0);
   } else {

@@ -621,7 +621,7 @@ class PackedEngine : public Engine {
     b.fixed.resize(count);
     std::size_t ni = 0, nf = 0;
     bool ascending = true;
-    int last = -1;
+    int last = -1, last_vector = -1;  // in registers: no chain through the lists' stores
     for (std::size_t k = 0; k < count; ++k) {
       const int c = inject.cells[k];
       const std::uint64_t m = masks[k * words];
@@ -632,8 +632,10 @@ class PackedEngine : public Engine {
       ascending &= c > last;
       last = c;
       const int v = c / 8;
+      const bool new_vector = (m != 0) & (v != last_vector);
       b.fixed[nf] = v;
-      nf += m != 0 && (nf == 0 || b.fixed[nf - 1] != v) ? 1u : 0u;
+      nf += new_vector ? 1u : 0u;
+      last_vector = new_vector ? v : last_vector;
     }
     b.injected.resize(ni);
     b.fixed.resize(nf);

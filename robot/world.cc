@@ -104,86 +104,24 @@ double World::Clearance(const Vec2& p) const {
 }
 
 void World::Cast3(const Vec2& o, const Vec2 u[3], const double max_t[3], double t[3]) const {
-  for (int k = 0; k < 3; ++k) t[k] = max_t[k] + 1;
-  for (int i : Near(o)) {
-    const Segment& s = segments_[static_cast<std::size_t>(i)];
-    // o + t u = a + q (b - a), with 2-D cross products; t = tn / den and q = qn / den are
-    // tested without dividing.
-    const Vec2 e = s.b - s.a, w = s.a - o;
-    const double we = w.x() * e.y() - w.y() * e.x();
-    for (int k = 0; k < 3; ++k) {
-      double den = u[k].x() * e.y() - u[k].y() * e.x();
-      double tn = we;
-      double qn = w.x() * u[k].y() - w.y() * u[k].x();
-      if (den < 0) {
-        den = -den;
-        tn = -tn;
-        qn = -qn;
-      }
-      if (den > 0 && tn >= 0 && qn >= 0 && qn <= den && tn < t[k] * den) t[k] = tn / den;
-    }
+  const std::vector<int>& near = Near(o);
+  for (int k = 0; k < 3; ++k) {
+    t[k] = max_t[k] + 1;
+    Cast1(near, o.x(), o.y(), u[k].x(), u[k].y(), &t[k]);
   }
 }
 
-namespace {
-// Two rays side by side in an SSE2 register (GCC and Clang vector extensions). A comparison
-// gives a lane mask of all ones or zeros.
-using V2 = double __attribute__((vector_size(16)));
-using V2i = std::int64_t __attribute__((vector_size(16)));
-constexpr int kV = 2;
-V2i Bits(V2 x) { return __builtin_bit_cast(V2i, x); }
-V2 Real(V2i x) { return __builtin_bit_cast(V2, x); }
-V2 Load2(const double* p) {
-  V2 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-}  // namespace
-
-void World::CastRays(const Vec2& p, int n, const double* ox, const double* oy, const double* ux,
-                     const double* uy, double* t) const {
-  const std::vector<int>& near = Near(p);
-  if (near.empty()) return;
-  const V2i sign_bit = V2i{} + std::numeric_limits<std::int64_t>::min();
-  // Rays in twos, the last two overlapping the two before when n is odd (a ray's result does
-  // not depend on how often it is cast); a lone ray alone.
-  if (n < kV) {
-    for (int k = 0; k < n; ++k) Cast1(near, ox[k], oy[k], ux[k], uy[k], &t[k]);
-    return;
-  }
-  for (int k0 = 0; k0 < n; k0 += kV) {
-    const int k = std::min(k0, n - kV);
-    const V2 vox = Load2(ox + k), voy = Load2(oy + k), vux = Load2(ux + k), vuy = Load2(uy + k);
-    V2 vt = Load2(t + k);
-    for (int i : near) {
-      const Segment& s = segments_[static_cast<std::size_t>(i)];
-      const double ex = s.b.x() - s.a.x(), ey = s.b.y() - s.a.y();
-      const V2 wx = s.a.x() - vox, wy = s.a.y() - voy;
-      const V2 den0 = vux * ey - vuy * ex;
-      // Cast3's change of sign when den < 0, on the sign bit (exact); den = -0 or NaN makes
-      // no hit either way.
-      const V2i flip = Bits(den0) & sign_bit;
-      const V2 den = Real(Bits(den0) ^ flip);
-      const V2 tn = Real(Bits(wx * ey - wy * ex) ^ flip);
-      const V2 qn = Real(Bits(wx * vuy - wy * vux) ^ flip);
-      const V2 q = tn / den;
-      const V2i hit = (den > 0) & (tn >= 0) & (qn >= 0) & (qn <= den) & (tn < vt * den);
-      vt = Real((hit & Bits(q)) | (~hit & Bits(vt)));
-    }
-    std::memcpy(t + k, &vt, sizeof vt);
-  }
-}
-
+// o + t u = a + q (b - a), with 2-D cross products; t = tn / den and q = qn / den are tested
+// without dividing.
 void World::Cast1(const std::vector<int>& near, double ox, double oy, double ux, double uy,
                   double* t) const {
-  const Vec2 o(ox, oy), u(ux, uy);
   for (int i : near) {
     const Segment& s = segments_[static_cast<std::size_t>(i)];
-    const Vec2 e = s.b - s.a, w = s.a - o;
-    const double we = w.x() * e.y() - w.y() * e.x();
-    double den = u.x() * e.y() - u.y() * e.x();
-    double tn = we;
-    double qn = w.x() * u.y() - w.y() * u.x();
+    const double ex = s.b.x() - s.a.x(), ey = s.b.y() - s.a.y();
+    const double wx = s.a.x() - ox, wy = s.a.y() - oy;
+    double den = ux * ey - uy * ex;
+    double tn = wx * ey - wy * ex;
+    double qn = wx * uy - wy * ux;
     if (den < 0) {
       den = -den;
       tn = -tn;
@@ -191,6 +129,95 @@ void World::Cast1(const std::vector<int>& near, double ox, double oy, double ux,
     }
     if (den > 0 && tn >= 0 && qn >= 0 && qn <= den && tn < *t * den) *t = tn / den;
   }
+}
+
+namespace {
+
+// W rays side by side (GCC and Clang vector extensions: SSE2 registers for W = 2, AVX2 for
+// W = 4), each with Cast1's arithmetic. A comparison gives a lane mask of all ones or zeros.
+// The rays go in groups of W, the last group overlapping the one before when n is not a
+// multiple of W (a ray's result does not depend on how often it is cast); n >= W.
+template <int W>
+struct Lanes;
+template <>
+struct Lanes<2> {
+  using V = double __attribute__((vector_size(16)));
+  using Vi = std::int64_t __attribute__((vector_size(16)));
+};
+template <>
+struct Lanes<4> {
+  using V = double __attribute__((vector_size(32)));
+  using Vi = std::int64_t __attribute__((vector_size(32)));
+};
+
+template <int W>
+inline __attribute__((always_inline)) void CastGroups(const std::vector<Segment>& segments,
+                                                      const std::vector<int>& near, int n,
+                                                      const double* ox, const double* oy,
+                                                      const double* ux, const double* uy,
+                                                      double* t) {
+  // The vector types come from specializations: GCC 12 drops a vector_size that depends on a
+  // template parameter.
+  using V = typename Lanes<W>::V;
+  using Vi = typename Lanes<W>::Vi;
+  static_assert(sizeof(V) == 8 * W && sizeof(Vi) == 8 * W);
+  const Vi sign_bit = Vi{} + std::numeric_limits<std::int64_t>::min();
+  for (int k0 = 0; k0 < n; k0 += W) {
+    const int k = std::min(k0, n - W);
+    V vox, voy, vux, vuy, vt;
+    std::memcpy(&vox, ox + k, sizeof vox);
+    std::memcpy(&voy, oy + k, sizeof voy);
+    std::memcpy(&vux, ux + k, sizeof vux);
+    std::memcpy(&vuy, uy + k, sizeof vuy);
+    std::memcpy(&vt, t + k, sizeof vt);
+    for (int i : near) {
+      const Segment& s = segments[static_cast<std::size_t>(i)];
+      const double ex = s.b.x() - s.a.x(), ey = s.b.y() - s.a.y();
+      const V wx = s.a.x() - vox, wy = s.a.y() - voy;
+      const V den0 = vux * ey - vuy * ex;
+      // Cast1's change of sign when den < 0, on the sign bit (exact); den = -0 or NaN makes
+      // no hit either way.
+      const Vi flip = __builtin_bit_cast(Vi, den0) & sign_bit;
+      const V den = __builtin_bit_cast(V, __builtin_bit_cast(Vi, den0) ^ flip);
+      const V tn = __builtin_bit_cast(V, __builtin_bit_cast(Vi, wx * ey - wy * ex) ^ flip);
+      const V qn = __builtin_bit_cast(V, __builtin_bit_cast(Vi, wx * vuy - wy * vux) ^ flip);
+      const V q = tn / den;
+      const Vi hit = (den > 0) & (tn >= 0) & (qn >= 0) & (qn <= den) & (tn < vt * den);
+      vt = __builtin_bit_cast(
+          V, (hit & __builtin_bit_cast(Vi, q)) | (~hit & __builtin_bit_cast(Vi, vt)));
+    }
+    std::memcpy(t + k, &vt, sizeof vt);
+  }
+}
+
+void CastGroups2(const std::vector<Segment>& segments, const std::vector<int>& near, int n,
+                 const double* ox, const double* oy, const double* ux, const double* uy,
+                 double* t) {
+  CastGroups<2>(segments, near, n, ox, oy, ux, uy, t);
+}
+
+#if defined(__x86_64__)
+// AVX2 without FMA: the products are rounded before they are subtracted, as everywhere else.
+__attribute__((target("avx2"))) void CastGroups4(const std::vector<Segment>& segments,
+                                                 const std::vector<int>& near, int n,
+                                                 const double* ox, const double* oy,
+                                                 const double* ux, const double* uy, double* t) {
+  CastGroups<4>(segments, near, n, ox, oy, ux, uy, t);
+}
+const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+#endif
+
+}  // namespace
+
+void World::CastRays(const Vec2& p, int n, const double* ox, const double* oy, const double* ux,
+                     const double* uy, double* t) const {
+  const std::vector<int>& near = Near(p);
+  if (near.empty()) return;
+#if defined(__x86_64__)
+  if (kHaveAvx2 && n >= 4) return CastGroups4(segments_, near, n, ox, oy, ux, uy, t);
+#endif
+  if (n >= 2) return CastGroups2(segments_, near, n, ox, oy, ux, uy, t);
+  for (int k = 0; k < n; ++k) Cast1(near, ox[k], oy[k], ux[k], uy[k], &t[k]);
 }
 
 World ParseWorld(const std::string& text, const std::string& name) {

@@ -143,15 +143,13 @@ class PackedEngine : public Engine {
 
   void Load(const Genome& genome) override {
     CheckGenome(genome);
-    for (int l = 0; l < lanes_; ++l) LoadLane(l, genome);
-    Loaded();
+    LoadBlocks([&](int) -> const Genome& { return genome; });
   }
 
   void LoadLanes(const std::vector<Genome>& genomes) override {
     CheckLaneCount(genomes.size(), lanes_, "genomes");
     for (const Genome& g : genomes) CheckGenome(g);
-    for (int l = 0; l < lanes_; ++l) LoadLane(l, genomes[static_cast<std::size_t>(l)]);
-    Loaded();
+    LoadBlocks([&](int l) -> const Genome& { return genomes[static_cast<std::size_t>(l)]; });
   }
 
   // The cells layout with whole blocks per task: each block runs its steps while it sits in
@@ -429,30 +427,48 @@ class PackedEngine : public Engine {
   }
 
   // Spec 4 for one lane: neurons from seeds, everything else BLANK, signals and counters 0.
-  void LoadLane(int lane, const Genome& genome) {
-    const int lanes_per_block = 64 * words_;
-    Block& b = blocks_[static_cast<std::size_t>(lane / lanes_per_block)];
-    const int in_block = lane % lanes_per_block;
-    const std::uint64_t bit = std::uint64_t{1} << (in_block % 64);
+  // Loads genome_of(l) into every lane l on the engine's threads, a task per block, or per
+  // share of its cells when there are fewer blocks than threads (so that tasks write different
+  // cache lines): each word of a cell's planes made from its 64 lanes' genes at once and stored
+  // whole (the bits of lanes beyond the batch stay zero, as they are from the start).
+  template <class GenomeOf>
+  void LoadBlocks(GenomeOf genome_of) {
     const int n = params_.size.cells();
-    for (int i = 0; i < n; ++i) {
-      const std::size_t word = Index(Padded(i), in_block / 64);
-      const std::uint8_t gene = genome.genes[static_cast<std::size_t>(i)];
-      const int k = GeneSeed(gene);
-      auto put = [&](int plane, bool v) {
-        std::uint64_t& w = b.plane[plane][word];
-        w = v ? (w | bit) : (w & ~bit);
-      };
-      for (int d = 0; d < 6; ++d) put(packed::kM0 + d, (GeneMask(gene) >> d) & 1);
-      put(packed::kT0, k != 0);
-      put(packed::kT1, false);
-      put(packed::kG0, false);
-      put(packed::kG1, k == 2);
-      put(packed::kG2, k == 3);
-      put(packed::kSig, false);
-      std::uint64_t* acc = Acc(b, Padded(i), in_block / 64);
-      for (int a = 0; a < 4; ++a) acc[a * AccStep()] &= ~bit;
-    }
+    const int blocks = static_cast<int>(blocks_.size());
+    const int shares = blocks < pool_.threads() ? pool_.threads() : 1;
+    RunTasks(blocks * shares, [&](int task) {
+      const int bi = task / shares, share = task % shares;
+      Block& b = blocks_[static_cast<std::size_t>(bi)];
+      const int i0 = n * share / shares, i1 = n * (share + 1) / shares;
+      for (int w = 0; w < words_; ++w) {
+        const int l0 = (bi * words_ + w) * 64;
+        const int count = std::min(64, lanes_ - l0);
+        for (int i = i0; i < i1; ++i) {
+          std::uint64_t m[6] = {}, t0 = 0, g1 = 0, g2 = 0;
+          for (int j = 0; j < count; ++j) {
+            const std::uint8_t gene = genome_of(l0 + j).genes[static_cast<std::size_t>(i)];
+            const int k = GeneSeed(gene);
+            for (int d = 0; d < 6; ++d) {
+              m[d] |= static_cast<std::uint64_t>((GeneMask(gene) >> d) & 1) << j;
+            }
+            t0 |= std::uint64_t{k != 0} << j;
+            g1 |= std::uint64_t{k == 2} << j;
+            g2 |= std::uint64_t{k == 3} << j;
+          }
+          const std::size_t word = Index(Padded(i), w);
+          for (int d = 0; d < 6; ++d) b.plane[packed::kM0 + d][word] = m[d];
+          b.plane[packed::kT0][word] = t0;
+          b.plane[packed::kT1][word] = 0;
+          b.plane[packed::kG0][word] = 0;
+          b.plane[packed::kG1][word] = g1;
+          b.plane[packed::kG2][word] = g2;
+          b.plane[packed::kSig][word] = 0;
+          std::uint64_t* acc = Acc(b, Padded(i), w);
+          for (int a = 0; a < 4; ++a) acc[a * AccStep()] = 0;
+        }
+      }
+    });
+    Loaded();
   }
 
   // One growth step of a whole block in the cells layout, in place: the growth signals its

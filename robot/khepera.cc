@@ -135,6 +135,10 @@ void ReadSensors(const World& world, const Pose& pose, const int* indices, int c
   }
 }
 
+// kBodyRadius squared, exactly (27.5^2 = 756.25 needs 12 bits of mantissa).
+constexpr double kBodyRadiusSquared = kBodyRadius * kBodyRadius;
+static_assert(kBodyRadiusSquared == 756.25);
+
 bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise) {
   double travel = (left + right) / 4.0;
   double turn = (right - left) / 200.0;  // half the step's rotation
@@ -145,7 +149,8 @@ bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise
   const double mid = pose->heading + turn;
   const Vec2 p = pose->p + travel * Vec2(std::cos(mid), std::sin(mid));
   for (int i : world.NearBody(p)) {
-    if (SegmentDistance(p, world.segments()[static_cast<std::size_t>(i)]) <= kBodyRadius) {
+    if (SegmentDistanceSquared(p, world.segments()[static_cast<std::size_t>(i)]) <=
+        kBodyRadiusSquared) {
       return true;
     }
   }

@@ -12,11 +12,15 @@
 
 namespace codi::robot {
 
-double SegmentDistance(const Vec2& p, const Segment& s) {
+double SegmentDistanceSquared(const Vec2& p, const Segment& s) {
   const Vec2 d = s.b - s.a;
   const double len2 = d.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
+  return (s.a + t * d - p).squaredNorm();
+}
+
+double SegmentDistance(const Vec2& p, const Segment& s) {
+  return std::sqrt(SegmentDistanceSquared(p, s));
 }
 
 World::World(double width, double height, std::vector<Segment> walls, std::vector<Box> boxes,

@@ -93,8 +93,10 @@ class World {
   std::vector<int> all_;
 };
 
-// Distance from p to the segment s.
+// Distance from p to the segment s, and its square (the distance is its correctly rounded
+// square root, so d <= r exactly when the square is <= r * r for an r whose square is exact).
 double SegmentDistance(const Vec2& p, const Segment& s);
+double SegmentDistanceSquared(const Vec2& p, const Segment& s);
 
 // Parses a codi-world 1 file (see README); name is used in error messages.
 World ParseWorld(const std::string& text, const std::string& name);

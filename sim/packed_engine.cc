@@ -426,8 +426,8 @@ class PackedEngine : public Engine {
     }
   }
 
-  // Spec 4 for one lane: neurons from seeds, everything else BLANK, signals and counters 0.
-  // Loads genome_of(l) into every lane l on the engine's threads, a task per block, or per
+  // Spec 4: loads genome_of(l) into every lane l (neurons from seeds, everything else BLANK,
+  // signals and counters 0) on the engine's threads, a task per block, or per
   // share of its cells when there are fewer blocks than threads (so that tasks write different
   // cache lines): each word of a cell's planes made from its 64 lanes' genes at once and stored
   // whole (the bits of lanes beyond the batch stay zero, as they are from the start).

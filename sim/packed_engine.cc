@@ -103,8 +103,13 @@ class PackedEngine : public Engine {
         cells_ ? static_cast<std::size_t>(cgeo_.stride) : Index(geo_.padded, 0);
     const std::size_t record_words = cells_ ? static_cast<std::size_t>(cgeo_.span()) : plane_words;
     const int planes = cells_ ? packed::kCellPlanes : packed::kPlanes;
-    const std::size_t block_words =
-        plane_words * static_cast<std::size_t>(planes) + record_words * packed::kRecord;
+    // The cells layout: after the records, a byte per vector, whether some lane grew in the
+    // last growth step, in cache lines of the block's own (blocks on different threads write
+    // theirs every vector of every step).
+    const std::size_t grew_words =
+        cells_ ? (static_cast<std::size_t>(cgeo_.vectors) + 63) / 64 * 8 : 0;
+    const std::size_t block_words = plane_words * static_cast<std::size_t>(planes) +
+                                    record_words * packed::kRecord + grew_words;
     // aligned_alloc takes only sizes that are a multiple of the alignment.
     const std::size_t bytes =
         (block_words * sizeof(std::uint64_t) * static_cast<std::size_t>(blocks) + 63) / 64 * 64;
@@ -115,8 +120,6 @@ class PackedEngine : public Engine {
     built_.assign(static_cast<std::size_t>(blocks), 0);
     if (cells_) {
       sent_.assign(static_cast<std::size_t>(blocks), 0);
-      grew_.assign(static_cast<std::size_t>(blocks),
-                   std::vector<std::uint8_t>(static_cast<std::size_t>(cgeo_.vectors), 0));
     }
     for (int bi = 0; bi < blocks; ++bi) {
       Block& b = blocks_[static_cast<std::size_t>(bi)];
@@ -127,6 +130,7 @@ class PackedEngine : public Engine {
         b.plane[k] = base + plane_words * static_cast<std::size_t>(k);
       }
       b.record = base + plane_words * static_cast<std::size_t>(planes);
+      grew_.push_back(reinterpret_cast<std::uint8_t*>(b.record + record_words * packed::kRecord));
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
@@ -160,9 +164,9 @@ class PackedEngine : public Engine {
     Unbuilt();
     std::vector<char> stable(parts.size(), 0);
     RunParts(parts, kGrowSteps * kGrowPhaseSteps, [&](const Part& pt, std::size_t i) {
-      for (int step = 0; step < max_steps && !stable[i]; ++step) {
-        stable[i] = GrowBlock(pt.block) ? 0 : 1;
-      }
+      bool done = false;  // kept here and stored once: the flags share a cache line
+      for (int step = 0; step < max_steps && !done; ++step) done = !GrowBlock(pt.block);
+      stable[i] = done ? 1 : 0;
     });
     return std::find(stable.begin(), stable.end(), 0) == stable.end();
   }
@@ -198,12 +202,11 @@ class PackedEngine : public Engine {
       }
       RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t i) {
         bool c = false;
-        kernels_.cell_grow(blocks_[pt.block], cgeo_, pt.row0, pt.row1, grew_[pt.block].data(), &c);
+        kernels_.cell_grow(blocks_[pt.block], cgeo_, pt.row0, pt.row1, Grew(pt.block), &c);
         changed[i] = c ? 1 : 0;
       });
       RunParts(parts, kGrowSteps, [&](const Part& pt, std::size_t) {
-        kernels_.cell_growth_resend(blocks_[pt.block], cgeo_, pt.row0, pt.row1,
-                                    grew_[pt.block].data());
+        kernels_.cell_growth_resend(blocks_[pt.block], cgeo_, pt.row0, pt.row1, Grew(pt.block));
       });
     }
     return std::find(changed.begin(), changed.end(), 1) != changed.end();
@@ -476,10 +479,12 @@ class PackedEngine : public Engine {
   // lane grew.
   bool GrowBlock(std::size_t block) {
     Block& b = blocks_[block];
-    if (!sent_[block]) kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
-    sent_[block] = 1;
+    if (!sent_[block]) {  // written once, not every step: the flags share a cache line
+      kernels_.cell_growth_sent(b, cgeo_, 0, cgeo_.vectors);
+      sent_[block] = 1;
+    }
     bool c = false;
-    kernels_.cell_grow_block(b, cgeo_, grew_[block].data(), &c);
+    kernels_.cell_grow_block(b, cgeo_, Grew(block), &c);
     return c;
   }
 
@@ -749,7 +754,8 @@ class PackedEngine : public Engine {
   // The cells layout, per block: its sent growth signals are those of the current types, and
   // the vectors that grew in the last growth step.
   std::vector<char> sent_;
-  std::vector<std::vector<std::uint8_t>> grew_;
+  std::vector<std::uint8_t*> grew_;  // in the block's storage
+  std::uint8_t* Grew(std::size_t block) { return grew_[block]; }
 };
 
 }  // namespace

@@ -588,12 +588,12 @@ class PackedEngine : public Engine {
   static constexpr long kMinParallelWork = 32768;
   // The same for the cells layout, summed over the job's blocks: 4,096 words take about 2 us
   // for a signaling step. A growth step counts as kGrowSteps signaling steps, its cost per
-  // word (bench/README.md).
+  // word (1.7 ns against 0.8 ns on a Zen 5, bench/README.md).
   static constexpr long kMinParallelCells = 4096;
-  static constexpr int kGrowSteps = 4;
+  static constexpr int kGrowSteps = 2;
   // A whole growth phase (GrowUntilStable) counts as this many growth steps: random modules
   // grow in 10 to 20.
-  static constexpr int kGrowPhaseSteps = 8;
+  static constexpr int kGrowPhaseSteps = 16;
   // Padded cells x words of one step below which sharing a block's rows costs more than it
   // saves: the barrier after each step takes one to several microseconds on this machine's
   // shared cores, as long as a whole 5x5x5 step (bench/README.md).

@@ -207,45 +207,43 @@ inline void GrowthSent(int e, V T0, V T1, V G1, V G2, V M, V* axon_growth, V* de
   *dendrite_growth = (T1 & T0 & M) | (neuron & ~on_axis);
 }
 
+// The lanes in which exactly one of six signals is set (*one), and those with any (*any): two
+// full adders count each half, so that the count is s1 + s2 + 2 (c1 + c2).
+template <class V>
+inline void OneOfSix(const V x[6], V* any, V* one) {
+  const V s1 = Xor3(x[0], x[1], x[2]), c1 = Maj3(x[0], x[1], x[2]);
+  const V s2 = Xor3(x[3], x[4], x[5]), c2 = Maj3(x[3], x[4], x[5]);
+  const V two = c1 | c2;
+  *one = XorAndNot(s1, s2, two);
+  *any = Or3(s1, s2, two);
+}
+
 // Spec 5 for one vector of cells: a BLANK lane that receives exactly one axon growth signal
 // becomes AXON, else with no axon signal and exactly one dendrite signal DENDRITE; its gate is
 // the signal's direction. Received(d, &a, &dd) gives the axon and dendrite growth signals that
-// come from direction d (none from outside the grid). Writes the next type and gate, returns
-// the lanes that grew.
+// come from direction d (none from outside the grid). Writes the next type and gate (every
+// lane, with no branch), returns the lanes that grew. The outputs may be the inputs' own
+// planes: each input is read before its own output is written (taken by reference, so that a
+// gate is loaded only when its update needs it).
 template <class V, class ReceivedF>
-inline V GrowVector(V T0, V T1, V G0, V G1, V G2, ReceivedF Received, V* n0, V* n1, V* ng0, V* ng1,
-                    V* ng2) {
-  const V blank = ~(T0 | T1);
-  V any_a = V{} ^ V {}, two_a = any_a, any_d = any_a, two_d = any_a;
-  V odd_a = any_a, y_a = any_a, z_a = any_a, odd_d = any_a, y_d = any_a, z_d = any_a;
+inline V GrowVector(const V& T0, const V& T1, const V& G0, const V& G1, const V& G2,
+                    ReceivedF Received, V* n0, V* n1, V* ng0, V* ng1, V* ng2) {
+  V a[6], dd[6];
 #pragma GCC unroll 6
-  for (int d = 0; d < 6; ++d) {
-    V a, dd;
-    Received(d, &a, &dd);
-    two_a |= any_a & a;
-    any_a |= a;
-    two_d |= any_d & dd;
-    any_d |= dd;
-    if (d & 1) {
-      odd_a |= a;
-      odd_d |= dd;
-    }
-    if ((d >> 1) == 1) {
-      y_a |= a;
-      y_d |= dd;
-    } else if ((d >> 1) == 2) {
-      z_a |= a;
-      z_d |= dd;
-    }
-  }
-  const V new_a = blank & any_a & ~two_a;
-  const V new_d = blank & ~any_a & any_d & ~two_d;
-  *n1 = T1 | new_a | new_d;
+  for (int d = 0; d < 6; ++d) Received(d, &a[d], &dd[d]);
+  V any_a, one_a, any_d, one_d;
+  OneOfSix(a, &any_a, &one_a);
+  OneOfSix(dd, &any_d, &one_d);
+  const V new_a = NorAnd(T0, T1, one_a);
+  const V new_d = Nor3(T0, T1, any_a) & one_d;
+  const V grown = new_a | new_d;
+  *n1 = T1 | grown;
   *n0 = T0 | new_d;
-  *ng0 = G0 | (new_a & odd_a) | (new_d & odd_d);
-  *ng1 = G1 | (new_a & y_a) | (new_d & y_d);
-  *ng2 = G2 | (new_a & z_a) | (new_d & z_d);
-  return new_a | new_d;
+  // The gate: bit 0 set for the odd directions, bit 1 for the y axis (2, 3), bit 2 for z (4, 5).
+  *ng0 = OrAnd(OrAnd(G0, new_a, Or3(a[1], a[3], a[5])), new_d, Or3(dd[1], dd[3], dd[5]));
+  *ng1 = OrAnd(OrAnd(G1, new_a, a[2] | a[3]), new_d, dd[2] | dd[3]);
+  *ng2 = OrAnd(OrAnd(G2, new_a, a[4] | a[5]), new_d, dd[4] | dd[5]);
+  return grown;
 }
 
 // Spec 6, the structural part, for one vector of cells: the lanes in which the cell takes its
@@ -646,16 +644,6 @@ inline __attribute__((always_inline)) void GrowthSentVector(const GrowFrame& f, 
   }
 }
 
-// The lanes in which exactly one of six signals is set (*one), and those with any (*any): two
-// full adders count each half, so that the count is s1 + s2 + 2 (c1 + c2).
-inline void OneOfSix(const V8 x[6], V8* any, V8* one) {
-  const V8 s1 = Xor3(x[0], x[1], x[2]), c1 = Maj3(x[0], x[1], x[2]);
-  const V8 s2 = Xor3(x[3], x[4], x[5]), c2 = Maj3(x[3], x[4], x[5]);
-  const V8 two = c1 | c2;
-  *one = XorAndNot(s1, s2, two);
-  *any = Or3(s1, s2, two);
-}
-
 inline bool AnyLane(V8 v) {
 #if defined(__AVX512F__)
   const __m512i x = reinterpret_cast<__m512i>(v);
@@ -665,34 +653,18 @@ inline bool AnyLane(V8 v) {
 #endif
 }
 
-// Spec 5 for one vector of eight cells, in place, from the growth signals its neighbours send
-// (GrowthSentVector): a BLANK lane that receives exactly one axon growth signal becomes AXON,
-// else with no axon signal and exactly one dendrite signal DENDRITE, its gate the signal's
-// direction. Returns whether any lane grew. The planes are written either way (no branch: a
-// phase of random modules grows some lane of most vectors at most steps).
+// GrowVector for one vector of eight cells, in place, from the growth signals its neighbours
+// send (GrowthSentVector). Returns whether any lane grew. The planes are written either way (no
+// branch: a phase of random modules grows some lane of most vectors at most steps).
 inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v) {
   std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
   auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
-  V8 a[6], dd[6];
-#pragma GCC unroll 6
-  for (int d = 0; d < 6; ++d) {
-    a[d] = LoadU(q + (kSentAxon + (d ^ 1)) * f.stride + f.offset[d]);
-    dd[d] = LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
-  }
-  V8 any_a, one_a, any_d, one_d;
-  OneOfSix(a, &any_a, &one_a);
-  OneOfSix(dd, &any_d, &one_d);
-  const V8 T0 = pl(kT0), T1 = pl(kT1);
-  const V8 new_a = NorAnd(T0, T1, one_a);
-  const V8 new_d = Nor3(T0, T1, any_a) & one_d;
-  const V8 grown = new_a | new_d;
-  pl(kT1) = T1 | grown;
-  pl(kT0) = T0 | new_d;
-  // The gate: bit 0 set for the odd directions, bit 1 for the y axis (2, 3), bit 2 for z (4, 5).
-  pl(kG0) = OrAnd(OrAnd(pl(kG0), new_a, Or3(a[1], a[3], a[5])), new_d, Or3(dd[1], dd[3], dd[5]));
-  pl(kG1) = OrAnd(OrAnd(pl(kG1), new_a, a[2] | a[3]), new_d, dd[2] | dd[3]);
-  pl(kG2) = OrAnd(OrAnd(pl(kG2), new_a, a[4] | a[5]), new_d, dd[4] | dd[5]);
-  return AnyLane(grown);
+  auto received = [&](int d, V8* a, V8* dd) {
+    *a = LoadU(q + (kSentAxon + (d ^ 1)) * f.stride + f.offset[d]);
+    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
+  };
+  return AnyLane(GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0),
+                            &pl(kT1), &pl(kG0), &pl(kG1), &pl(kG2)));
 }
 
 void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {

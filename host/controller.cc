@@ -163,8 +163,6 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     noise.emplace_back(starts[l].noise_seed);
   }
   std::vector<EpisodeResult> result(n);
-  std::vector<char> active(n, 1);
-  for (std::size_t l = 0; l < idle.size(); ++l) active[l] = idle[l] ? 0 : 1;
   // The exact early end (controller.h): samples a robot has stood still, the sample of the next
   // check, the state kept for it and the samples left to compare with it.
   const bool early_end = extras.early_end && !params.noise && !observer && !extras.tracks;
@@ -269,17 +267,18 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   // the first to the end of its last episode, with no handoff between samples; with one group,
   // the words of a sample are tasks.
   // What a 64-lane word's task writes every sample, a cache line per word, so that words of
-  // different threads share no line: its lanes still driving (a bit per lane, and how many),
-  // how many ended in this sample and how many of those early, and its error.
+  // different threads share no line: its lanes still driving (a bit per lane; the idle lanes'
+  // bits are never set), how many ended in this sample and how many of those early, and its
+  // error.
   struct alignas(64) Word {
     std::uint64_t driving = 0;
-    int live = 0, ended = 0, early = 0;
+    int ended = 0, early = 0;
     std::exception_ptr error;
   };
   std::vector<Word> word(words);
   for (std::size_t l = 0; l < n; ++l) {
-    word[l / 64].driving |= std::uint64_t{active[l] != 0} << (l % 64);
-    word[l / 64].live += active[l] ? 1 : 0;
+    const bool drives = l >= idle.size() || !idle[l];
+    word[l / 64].driving |= std::uint64_t{drives} << (l % 64);
   }
   // A group's inject masks, its lanes' output neuron words and whether its robots have outputs
   // to move by: its own (the words in a vector of every lane, of which it writes its own), and
@@ -298,7 +297,6 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       for (std::uint64_t bits = wd.driving; bits != 0; bits &= bits - 1) {
         const std::size_t l = 64 * wi + static_cast<std::size_t>(__builtin_ctzll(bits));
         if (group.moving && move(l, group.left[l], group.right[l], &wd.early)) {
-          active[l] = 0;
           wd.driving &= ~(std::uint64_t{1} << (l % 64));
           ++wd.ended;
           continue;
@@ -341,10 +339,12 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   auto run_group = [&](std::size_t gi) {
     Group& group = group_state[gi];
     const std::size_t w0 = gi * group_words, w1 = std::min(words, w0 + group_words);
-    const std::size_t l0 = 64 * w0, l1 = std::min(n, 64 * w1);
+    const std::size_t l0 = 64 * w0;
     std::size_t running_here = 0;
     int early_here = 0;
-    for (std::size_t l = l0; l < l1; ++l) running_here += active[l] ? 1u : 0u;
+    for (std::size_t w = w0; w < w1; ++w) {
+      running_here += static_cast<std::size_t>(__builtin_popcountll(word[w].driving));
+    }
     std::vector<int> busy;
     busy.reserve(w1 - w0);
     const std::function<void(int)> advance_task = [&](int i) {  // built once, not every sample
@@ -355,7 +355,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     for (;;) {
       busy.clear();
       for (std::size_t w = w0; w < w1; ++w) {
-        if (word[w].live > 0) busy.push_back(static_cast<int>(w));
+        if (word[w].driving != 0) busy.push_back(static_cast<int>(w));
       }
       if (grouped || running_here <= kSerialLanes) {
         for (int w : busy) advance(static_cast<std::size_t>(w), group);
@@ -366,7 +366,6 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         Word& wd = word[w];
         if (wd.error) std::rethrow_exception(wd.error);
         running_here -= static_cast<std::size_t>(wd.ended);
-        wd.live -= wd.ended;
         early_here += wd.early;
         wd.ended = wd.early = 0;
       }
@@ -393,7 +392,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
           }
         }
       }
-      if (observer && l0 == 0 && active[0]) {
+      if (observer && l0 == 0 && (word[0].driving & 1) != 0) {
         record.pose = pose[0];
         record.scaled = scaled0;
         record.acc.clear();

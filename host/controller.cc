@@ -153,6 +153,9 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   const std::size_t n = static_cast<std::size_t>(lanes);
   const std::size_t words = (n + 63) / 64;
   std::vector<robot::Pose> pose(n);
+  // Each robot's heading's cosine and sine, kept from its sensors to its move and on while it
+  // drives straight.
+  std::vector<robot::HeadingTrig> trig(n);
   std::vector<const robot::World*> lane_world(n);
   std::vector<robot::LapFitness> fitness;
   std::vector<SplitMix64> noise;
@@ -185,7 +188,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   auto sense = [&](std::size_t l, RegionMasks* regions) {
     int v[4];
     robot::ReadSensors(*lane_world[l], pose[l], kInputSensors.data(), 4, v,
-                       params.noise ? &noise[l] : nullptr);
+                       params.noise ? &noise[l] : nullptr, &trig[l]);
     for (int slot = 0; slot < 4; ++slot) {
       const int s = ScaleSensor(v[slot]);
       if (l == 0) scaled0[static_cast<std::size_t>(slot)] = s;
@@ -233,7 +236,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     const int speed_left = MotorSpeed(left_out), speed_right = MotorSpeed(right_out);
     if (extras.tracks) (*extras.tracks)[l].push_back({pose[l], {speed_left, speed_right}});
     const bool crashed = robot::Move(*lane_world[l], &pose[l], speed_left, speed_right,
-                                     params.noise ? &noise[l] : nullptr);
+                                     params.noise ? &noise[l] : nullptr, &trig[l]);
     bool done = false;
     if (crashed) {
       r.end = EpisodeEnd::kCrash;

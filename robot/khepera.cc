@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace codi::robot {
 
@@ -127,9 +128,35 @@ int ReadSensor(const World& world, const Pose& pose, int index, SplitMix64* nois
   return Read(world, pose, std::cos(pose.heading), std::sin(pose.heading), index, noise);
 }
 
+void HeadingTrig::Get(double angle, double* c, double* s) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &angle, sizeof bits);
+  if (!valid_ || bits != bits_) {
+    valid_ = true;
+    bits_ = bits;
+    sincos(angle, &s_, &c_);  // glibc's, as GCC calls for std::cos and std::sin of one angle
+  }
+  *c = c_;
+  *s = s_;
+}
+
+namespace {
+
+void CosSin(double angle, HeadingTrig* trig, double* c, double* s) {
+  if (trig != nullptr) {
+    trig->Get(angle, c, s);
+  } else {
+    *c = std::cos(angle);
+    *s = std::sin(angle);
+  }
+}
+
+}  // namespace
+
 void ReadSensors(const World& world, const Pose& pose, const int* indices, int count, int* out,
-                 SplitMix64* noise) {
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+                 SplitMix64* noise, HeadingTrig* trig) {
+  double c, s;
+  CosSin(pose.heading, trig, &c, &s);
   for (int i0 = 0; i0 < count; i0 += kSensorCount) {
     ReadBatch(world, pose, c, s, indices + i0, std::min(kSensorCount, count - i0), out + i0, noise);
   }
@@ -139,7 +166,8 @@ void ReadSensors(const World& world, const Pose& pose, const int* indices, int c
 constexpr double kBodyRadiusSquared = kBodyRadius * kBodyRadius;
 static_assert(kBodyRadiusSquared == 756.25);
 
-bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise) {
+bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise,
+          HeadingTrig* trig) {
   double travel = (left + right) / 4.0;
   double turn = (right - left) / 200.0;  // half the step's rotation
   if (noise != nullptr) {
@@ -147,7 +175,9 @@ bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise
     turn *= 0.95 + 0.1 * noise->uniform();
   }
   const double mid = pose->heading + turn;
-  const Vec2 p = pose->p + travel * Vec2(std::cos(mid), std::sin(mid));
+  double c, s;
+  CosSin(mid, trig, &c, &s);
+  const Vec2 p = pose->p + travel * Vec2(c, s);
   for (int i : world.NearBody(p)) {
     if (SegmentDistanceSquared(p, world.segments()[static_cast<std::size_t>(i)]) <=
         kBodyRadiusSquared) {

@@ -4,6 +4,7 @@
 #define CODI_ROBOT_KHEPERA_H_
 
 #include <array>
+#include <cstdint>
 
 #include "common/random.h"
 #include "robot/body.h"
@@ -35,16 +36,32 @@ extern const std::array<RayResponse, 3> kRays;
 // Reads sensor `index` (0..1023; 0 nothing seen, 1023 touching) at pose. With noise (not
 // null): +-10 % on the value, and readings under 7 become a uniform 0..6.
 int ReadSensor(const World& world, const Pose& pose, int index, SplitMix64* noise);
-// out[i] = the reading of sensor indices[i], i < count, drawing noise in that order.
+// The cosine and sine of the last angle it was given, so that a robot whose heading stays the
+// same from one step to the next (driving straight or standing) does not compute them again.
+// Exact: Get gives std::cos and std::sin of its angle bit for bit, since an angle counts as the
+// last one only with the same bits (so 0 and -0, whose sines differ, are two angles).
+class HeadingTrig {
+ public:
+  void Get(double angle, double* c, double* s);
+
+ private:
+  bool valid_ = false;
+  std::uint64_t bits_ = 0;
+  double c_ = 0, s_ = 0;
+};
+
+// out[i] = the reading of sensor indices[i], i < count, drawing noise in that order. trig (if
+// not null) keeps the heading's cosine and sine for the next call or Move.
 void ReadSensors(const World& world, const Pose& pose, const int* indices, int count, int* out,
-                 SplitMix64* noise);
+                 SplitMix64* noise, HeadingTrig* trig = nullptr);
 
 // One simulation step with motor values left, right in -10..10: forward travel (L+R)/4 mm
 // and rotation (R-L)/100 rad, half the rotation before the translation and half after. With
 // noise (not null): the travel is scaled by U[0.9, 1.1) and the rotation by U[0.95, 1.05).
 // A step that would make the body touch a wall leaves the pose unchanged and returns true
-// (crashed).
-bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise);
+// (crashed). trig as for ReadSensors (the heading halfway through the step's rotation).
+bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise,
+          HeadingTrig* trig = nullptr);
 
 // A heading in degrees, 0 <= d < 360 (counter-clockwise from +x).
 double HeadingDegrees(double radians);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -245,6 +247,74 @@ TEST(Kinematics, StraightRunSpinAndArcMatchClosedForm) {
   EXPECT_NEAR(arc.p.x(), 300 + 1.25 * k * std::cos(a + n * q / 2), 1e-9);
   EXPECT_NEAR(arc.p.y(), 400 + 1.25 * k * std::sin(a + n * q / 2), 1e-9);
   EXPECT_NEAR(arc.heading, a + n * q, 1e-12);
+}
+
+// The same bits, not just equal values (0 and -0 compare equal; their sines do not have the
+// same bits).
+bool SameBits(double a, double b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+// HeadingTrig gives std::cos and std::sin of every angle it is given, whether it is the last one
+// again, one equal to it with other bits, or a new one.
+TEST(Kinematics, HeadingTrigGivesTheCosineAndSineOfEveryAngle) {
+  const double angles[] = {0.3,  0.3,      -0.0, 0.0,       0.0, -0.0, 1e-300, -7.5,
+                           -7.5, 1234.5,   M_PI, -M_PI,     2.4, 2.4,  1e17,   -1e17,
+                           0.3,  INFINITY, 0.3,  -INFINITY, NAN, NAN,  0.3};
+  HeadingTrig trig;
+  for (const double a : angles) {
+    double c = 0, s = 0;
+    trig.Get(a, &c, &s);
+    const double want_c = std::cos(a), want_s = std::sin(a);
+    if (std::isnan(want_c)) {
+      EXPECT_TRUE(std::isnan(c) && std::isnan(s)) << a;
+    } else {
+      EXPECT_TRUE(SameBits(c, want_c) && SameBits(s, want_s)) << "angle " << a;
+    }
+  }
+}
+
+// Sensors and moves with a HeadingTrig kept from step to step give the poses and readings they
+// give without one, driving straight (the heading kept), turning, standing and crashing, with and
+// without noise.
+TEST(Kinematics, KeepingTheHeadingsTrigChangesNoStep) {
+  const int four[] = {0, 2, 3, 5};
+  const int speeds[] = {-5, 0, 5};
+  SplitMix64 rng(11);
+  long kept = 0;
+  for (const World& w : ManyWalls()) {
+    for (int run = 0; run < 40; ++run) {
+      const Pose start = RandomPose(w, &rng);
+      for (bool noisy : {false, true}) {
+        Pose a = start, b = start;
+        SplitMix64 na(static_cast<std::uint64_t>(run)), nb = na;
+        HeadingTrig trig;
+        int left = 5, right = 5;
+        for (int step = 0; step < 300; ++step) {
+          if (rng.below(4) == 0) {  // runs of the same wheel speeds, some of them straight
+            left = speeds[rng.below(3)];
+            right = rng.below(2) == 0 ? left : speeds[rng.below(3)];
+          }
+          int ra[4], rb[4];
+          ReadSensors(w, a, four, 4, ra, noisy ? &na : nullptr, &trig);
+          ReadSensors(w, b, four, 4, rb, noisy ? &nb : nullptr);
+          for (int i = 0; i < 4; ++i) ASSERT_EQ(ra[i], rb[i]) << "step " << step;
+          const double heading = a.heading;
+          const bool ca = Move(w, &a, left, right, noisy ? &na : nullptr, &trig);
+          const bool cb = Move(w, &b, left, right, noisy ? &nb : nullptr);
+          ASSERT_EQ(ca, cb) << "step " << step;
+          ASSERT_TRUE(SameBits(a.p.x(), b.p.x()) && SameBits(a.p.y(), b.p.y()) &&
+                      SameBits(a.heading, b.heading))
+              << "step " << step;
+          kept += SameBits(heading, a.heading) ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(kept, 10000);  // many steps keep the heading, so the kept values are used
 }
 
 TEST(Kinematics, MotorNoiseIsSeededAndBounded) {

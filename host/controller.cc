@@ -244,8 +244,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     } else {
       fitness[l].Update(pose[l].p);
     }
-    r.fitness = fitness[l].fitness();
-    if (!crashed && r.fitness >= 1.0) {
+    if (!crashed && fitness[l].lapped()) {
       r.end = EpisodeEnd::kLap;
       done = true;
     }
@@ -261,6 +260,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
       done = true;
       ++*early;
     }
+    if (done) r.fitness = fitness[l].fitness();  // it changes only with the angle
     return done;
   };
   // The lanes are independent (each its own robot, world and noise stream). Each 64-lane word

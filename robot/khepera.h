@@ -4,6 +4,7 @@
 #define CODI_ROBOT_KHEPERA_H_
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "common/random.h"
@@ -74,6 +75,12 @@ class LapFitness {
   void Update(const Vec2& p);
   double angle() const { return angle_; }  // radians, clockwise positive
   double fitness() const;                  // clamp(angle / 2 pi, 0, 1)
+  // fitness() == 1, without the division.
+  bool lapped() const { return Laps(angle_); }
+  // Whether a clockwise angle is a lap: angle / 2 pi rounds to 1 or more exactly when angle
+  // >= 2 pi (below it the quotient is at least 2^-50 / 2 pi under 1, 2^-50 being the spacing of
+  // doubles at 2 pi, which is more than 2^-54, half their spacing just below 1).
+  static bool Laps(double angle) { return angle >= 2 * M_PI; }
 
  private:
   Vec2 centre_;

@@ -2,6 +2,7 @@
 // lap fitness and world files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -400,6 +401,36 @@ TEST(Collisions, TheBodysListsHoldEveryWallItCanTouch) {
   }
   EXPECT_GT(crashes, 10000);
   EXPECT_GT(moves, 10000);
+}
+
+// lapped() is fitness() == 1 without the division: the quotient by 2 pi of every double near
+// 2 pi rounds to 1 or more exactly when it is 2 pi or more, and along random walks round the
+// centre the two agree at every step.
+TEST(Fitness, LappedIsAFitnessOfOne) {
+  double a = 2 * M_PI;
+  for (int i = 0; i < 40; ++i) a = std::nextafter(a, 0.0);
+  for (int i = 0; i < 80; ++i, a = std::nextafter(a, 10.0)) {
+    EXPECT_EQ(LapFitness::Laps(a), std::clamp(a / (2 * M_PI), 0.0, 1.0) >= 1.0) << i;
+  }
+  SplitMix64 rng(5);
+  long laps = 0;
+  for (int walk = 0; walk < 50; ++walk) {
+    const Vec2 centre(500, 500);
+    Vec2 p(500 + 200 * rng.uniform() - 100, 800);
+    LapFitness f(centre, p);
+    for (int step = 0; step < 4200; ++step) {
+      // Mostly clockwise round the centre, with random steps back and forth.
+      const double bearing =
+          std::atan2(p.y() - 500, p.x() - 500) - 0.005 * rng.uniform() + 0.002 * rng.uniform();
+      const double r = 200 + 20 * rng.uniform();
+      p = centre + r * Vec2(std::cos(bearing), std::sin(bearing));
+      f.Update(p);
+      ASSERT_EQ(f.lapped(), f.fitness() >= 1.0) << "walk " << walk << " step " << step;
+    }
+    laps += f.lapped() ? 1 : 0;
+  }
+  EXPECT_GT(laps, 10);
+  EXPECT_LT(laps, 50);
 }
 
 TEST(Fitness, ClockwiseLapAcrossTheWrapAndCounterClockwiseScoresZero) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -262,9 +263,11 @@ bool SameBits(double a, double b) {
 // HeadingTrig gives std::cos and std::sin of every angle it is given, whether it is the last one
 // again, one equal to it with other bits, or a new one.
 TEST(Kinematics, HeadingTrigGivesTheCosineAndSineOfEveryAngle) {
-  const double angles[] = {0.3,  0.3,      -0.0, 0.0,       0.0, -0.0, 1e-300, -7.5,
-                           -7.5, 1234.5,   M_PI, -M_PI,     2.4, 2.4,  1e17,   -1e17,
-                           0.3,  INFINITY, 0.3,  -INFINITY, NAN, NAN,  0.3};
+  const double kInf = std::numeric_limits<double>::infinity();
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double angles[] = {0.3,  0.3,    -0.0, 0.0,   0.0,  -0.0, 1e-300, -7.5,
+                           -7.5, 1234.5, M_PI, -M_PI, 2.4,  2.4,  1e17,   -1e17,
+                           0.3,  kInf,   0.3,  -kInf, kNaN, kNaN, 0.3};
   HeadingTrig trig;
   for (const double a : angles) {
     double c = 0, s = 0;

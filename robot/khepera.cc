@@ -131,8 +131,7 @@ int ReadSensor(const World& world, const Pose& pose, int index, SplitMix64* nois
 void HeadingTrig::Get(double angle, double* c, double* s) {
   std::uint64_t bits;
   std::memcpy(&bits, &angle, sizeof bits);
-  if (!valid_ || bits != bits_) {
-    valid_ = true;
+  if (bits != bits_) {
     bits_ = bits;
     sincos(angle, &s_, &c_);  // glibc's, as GCC calls for std::cos and std::sin of one angle
   }
@@ -140,23 +139,11 @@ void HeadingTrig::Get(double angle, double* c, double* s) {
   *s = s_;
 }
 
-namespace {
-
-void CosSin(double angle, HeadingTrig* trig, double* c, double* s) {
-  if (trig != nullptr) {
-    trig->Get(angle, c, s);
-  } else {
-    *c = std::cos(angle);
-    *s = std::sin(angle);
-  }
-}
-
-}  // namespace
-
 void ReadSensors(const World& world, const Pose& pose, const int* indices, int count, int* out,
                  SplitMix64* noise, HeadingTrig* trig) {
+  HeadingTrig fresh;
   double c, s;
-  CosSin(pose.heading, trig, &c, &s);
+  (trig != nullptr ? *trig : fresh).Get(pose.heading, &c, &s);
   for (int i0 = 0; i0 < count; i0 += kSensorCount) {
     ReadBatch(world, pose, c, s, indices + i0, std::min(kSensorCount, count - i0), out + i0, noise);
   }
@@ -175,8 +162,9 @@ bool Move(const World& world, Pose* pose, int left, int right, SplitMix64* noise
     turn *= 0.95 + 0.1 * noise->uniform();
   }
   const double mid = pose->heading + turn;
+  HeadingTrig fresh;
   double c, s;
-  CosSin(mid, trig, &c, &s);
+  (trig != nullptr ? *trig : fresh).Get(mid, &c, &s);
   const Vec2 p = pose->p + travel * Vec2(c, s);
   for (int i : world.NearBody(p)) {
     if (SegmentDistanceSquared(p, world.segments()[static_cast<std::size_t>(i)]) <=

@@ -40,15 +40,15 @@ int ReadSensor(const World& world, const Pose& pose, int index, SplitMix64* nois
 // The cosine and sine of the last angle it was given, so that a robot whose heading stays the
 // same from one step to the next (driving straight or standing) does not compute them again.
 // Exact: Get gives std::cos and std::sin of its angle bit for bit, since an angle counts as the
-// last one only with the same bits (so 0 and -0, whose sines differ, are two angles).
+// last one only with the same bits (so 0 and -0, whose sines differ, are two angles). It starts
+// with those of +0: 1 and +0.
 class HeadingTrig {
  public:
   void Get(double angle, double* c, double* s);
 
  private:
-  bool valid_ = false;
-  std::uint64_t bits_ = 0;
-  double c_ = 0, s_ = 0;
+  std::uint64_t bits_ = 0;  // +0's
+  double c_ = 1, s_ = 0;
 };
 
 // out[i] = the reading of sensor indices[i], i < count, drawing noise in that order. trig (if

@@ -41,7 +41,7 @@ struct Setup {
   int threads = 1;
   std::string isa = "auto";
   std::string layout = "cells";
-  std::string signaling = "tree";
+  std::string signaling = "mux";
 };
 
 std::unique_ptr<Engine> Made(const Setup& s, int n) {
@@ -126,8 +126,8 @@ void Register() {
                       {"packed", 512, threads, "auto", "planes"}});
   }
   for (int threads : {1, 2}) {
-    setups.push_back({"packed-adders/lanes:512/threads:" + std::to_string(threads),
-                      {"packed", 512, threads, "auto", "cells", "adders"}});
+    setups.push_back({"packed-tree/lanes:512/threads:" + std::to_string(threads),
+                      {"packed", 512, threads, "auto", "cells", "tree"}});
   }
   // The other kernels this CPU runs, at 512 lanes on one thread.
   for (const std::string& isa : PackedIsas()) {
@@ -186,7 +186,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::fprintf(out, "peak logic: %.3g bit-operations/s (512-bit vpternlog on every thread)\n",
                  peak_);
     std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %8s %9s\n", "benchmark", "G/s", "x CBM",
-                 "x CAM-8", "/verilator", "/reference", "/planes", "/adders", "peak/upd");
+                 "x CAM-8", "/verilator", "/reference", "/planes", "/tree", "peak/upd");
     for (const auto& [name, rate] : rate_) {
       const std::string op = name.substr(0, name.find('/'));
       const std::string size = name.substr(name.rfind('/'));
@@ -199,8 +199,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const std::string cells = op + "/packed/lanes:512/";
       if (name.rfind(cells, 0) == 0) {
         vs_p = Ratio(rate, op + "/packed-planes/lanes:512/" + name.substr(cells.size()), 2);
-        // The tree signaling logic against the adders, the same layout, lanes and threads.
-        vs_a = Ratio(rate, op + "/packed-adders/lanes:512/" + name.substr(cells.size()), 2);
+        // The mux signaling logic against the tree, the same layout, lanes and threads.
+        vs_a = Ratio(rate, op + "/packed-tree/lanes:512/" + name.substr(cells.size()), 2);
       }
       std::string per = "-";
       if (peak_ > 0 && rate > 0) {

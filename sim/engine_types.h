@@ -29,10 +29,11 @@ struct EngineOptions {
   // stay in the first-level cache at the controller's sizes, or "planes", blocks of up to 512
   // lanes of K-word vectors per cell on the padded grid.
   std::string layout = "cells";
-  // Packed engine signaling logic (packed_kernel.h): "tree", one carry-save adder tree over a
-  // neuron's counter and inputs, or "adders", the previous kernel's input counts, then an adder
-  // and a subtractor.
-  std::string signaling = "tree";
+  // Packed engine signaling logic (packed_kernel.h): "mux", each input one multiplexer of its
+  // signal between two record bits, then one carry-save adder tree over them and the counter;
+  // "tree", the previous kernel, the same tree over the excitatory and complemented inhibitory
+  // inputs; or "adders", the one before, input counts, then an adder and a subtractor.
+  std::string signaling = "mux";
   // Verilator engine: 0, the registers power up zero; otherwise the model built with
   // --x-initial unique (CODI_VERILATOR_XINIT_SIZES), every register powering up random from
   // this seed before the reset, as real hardware's would.

@@ -134,13 +134,25 @@ class PackedEngine : public Engine {
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
-    config_.tree = options.signaling == "tree";
+    config_.logic = options.signaling == "mux"    ? packed::SignalLogic::kMux
+                    : options.signaling == "tree" ? packed::SignalLogic::kTree
+                                                  : packed::SignalLogic::kAdders;
   }
 
   const MachineParams& params() const override { return params_; }
   std::string name() const override { return "packed"; }
   std::string layout() const { return cells_ ? "cells" : "planes"; }
-  std::string signaling() const { return config_.tree ? "tree" : "adders"; }
+  std::string signaling() const {
+    switch (config_.logic) {
+      case packed::SignalLogic::kMux:
+        return "mux";
+      case packed::SignalLogic::kTree:
+        return "tree";
+      case packed::SignalLogic::kAdders:
+        break;
+    }
+    return "adders";
+  }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
   int block_lanes() const { return 64 * words_; }
@@ -783,9 +795,9 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
     throw std::invalid_argument("unknown layout '" + options.layout +
                                 "' (expected cells or planes)");
   }
-  if (options.signaling != "tree" && options.signaling != "adders") {
+  if (options.signaling != "mux" && options.signaling != "tree" && options.signaling != "adders") {
     throw std::invalid_argument("unknown signaling logic '" + options.signaling +
-                                "' (expected tree or adders)");
+                                "' (expected mux, tree or adders)");
   }
   return std::make_unique<PackedEngine>(params, options, Kernels(isa));
 }

@@ -25,7 +25,7 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params, const Engi
 std::string PackedIsaOf(const Engine& engine);
 // The layout a packed engine's blocks use ("cells" or "planes"); "" for other engines.
 std::string PackedLayoutOf(const Engine& engine);
-// The signaling logic of a packed engine ("tree" or "adders"); "" for other engines.
+// The signaling logic of a packed engine ("mux", "tree" or "adders"); "" for other engines.
 std::string PackedSignalingOf(const Engine& engine);
 // The lanes of one of a packed engine's blocks (64, 128, 256 or 512); 0 for other engines.
 int PackedBlockLanes(const Engine& engine);

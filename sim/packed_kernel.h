@@ -246,15 +246,57 @@ inline V GrowVector(const V& T0, const V& T1, const V& G0, const V& G1, const V&
   return grown;
 }
 
+// Adds one to the bit-sliced count c (three bits) in the lanes of x.
+template <class V>
+inline void CountUp(V x, V c[3]) {
+  const V c0 = c[0] & x;
+  c[0] ^= x;
+  c[2] |= c[1] & c0;
+  c[1] ^= c0;
+}
+
+// The constant inputs and bias of a neuron's record (packed_layout.h): the mux logic adds, for
+// each direction d, the bit s_d ? pass_d : inhibit_d, which is the signal for an excitatory
+// input, its complement 1 - s_d for an inhibitory one, 0 for no input and 1 for a constant
+// one (both bits set), so that the sum is pe - pn + nI + nC with nI inhibitory and nC constant
+// inputs. This sets nC and the bias bit (worth 2) so that nI + nC + 2 bias = 4 in every neuron
+// lane: bias where the neuron has three or more excitatory inputs (then at most one is
+// inhibitory), and then the lowest free directions (those it takes nothing from) constant until
+// the sum is 4. There are always enough: a neuron takes inputs from at most the four directions
+// off its axon axis, so with nP excitatory inputs and bias 0 (nP <= 2) it has 6 - nP - nI >=
+// 4 - nI free directions, with bias 1 (3 <= nP <= 4) 6 - nP - nI >= 2 - nI. pass and inhibit
+// are updated in place; returns the bias lanes.
+template <class V>
+inline V BalanceInputs(V neuron, V pass[6], V inhibit[6]) {
+  const V zero = neuron ^ neuron;
+  V np[3] = {zero, zero, zero}, h[3] = {zero, zero, zero};
+  for (int d = 0; d < 6; ++d) {
+    CountUp(pass[d] & neuron, np);
+    CountUp(inhibit[d], h);
+  }
+  const V bias = neuron & (np[2] | (np[1] & np[0]));
+  h[2] |= h[1] & bias;  // h += 2 bias (h <= 1 where bias is set)
+  h[1] ^= bias;
+  for (int d = 0; d < 6; ++d) {
+    const V take = neuron & ~(pass[d] | inhibit[d]) & ~h[2];  // free, and h < 4
+    pass[d] |= take;
+    inhibit[d] |= take;
+    CountUp(take, h);
+  }
+  return bias;
+}
+
 // Spec 6, the structural part, for one vector of cells: the lanes in which the cell takes its
 // neighbour's signal. A neighbour n sends toward c when it is an AXON, a DENDRITE whose gate
 // points at c, or a NEURON with c on its axon axis; c takes the signal from d when it is an AXON
 // with gate d, a DENDRITE with gate other than d, or a NEURON with d off its axon axis. Nb and
-// Inside as for GrowVector; Put(k, v) stores record vector k.
+// Inside as for GrowVector; Put(k, v) stores record vector k. The neuron's constant inputs and
+// bias as BalanceInputs.
 template <class V, class NbF, class InsideF, class PutF>
 inline void BuildVector(V T0, V T1, V G0, V G1, V G2, const V* M, NbF Nb, InsideF Inside,
                         PutF Put) {
   const V axon = T1 & ~T0, dend = T1 & T0, neuron = T0 & ~T1;
+  V pass[6], inhibit[6];
 #pragma GCC unroll 6
   for (int d = 0; d < 6; ++d) {
     const int e = d ^ 1;
@@ -266,10 +308,16 @@ inline void BuildVector(V T0, V T1, V G0, V G1, V G2, const V* M, NbF Nb, Inside
     const V gate_d = GateIs(d, G0, G1, G2);
     const V takes = (axon & gate_d) | (dend & ~gate_d) | (neuron & ~AxisIs(d >> 1, G1, G2));
     const V recv = sends & takes;
-    Put(kPass + d, recv & (~neuron | M[d]));
-    Put(kInhibit + d, recv & neuron & ~M[d]);
+    pass[d] = recv & (~neuron | M[d]);
+    inhibit[d] = recv & neuron & ~M[d];
+  }
+  const V bias = BalanceInputs(neuron, pass, inhibit);
+  for (int d = 0; d < 6; ++d) {
+    Put(kPass + d, pass[d]);
+    Put(kInhibit + d, inhibit[d]);
   }
   Put(kNeuron, neuron);
+  Put(kBias, bias);
 }
 
 // Spec 6 and 7, the signaling step for one vector of cells: AXON copies its parent, DENDRITE
@@ -333,16 +381,17 @@ inline V SignalVector(const V* s, RecF Rec, V* acc, V tb0, V tb1, V tb2) {
   return Mux(neuron, fire, comb);
 }
 
-// The threshold of the tree kernel below: Fires(y) gives the lanes whose five-bit sum y is at
-// least T + 15 (the counter's new value y - 14 exceeds T). ConstThreshold has T compiled in,
-// which turns the compare into at most four operations (none for T = 1);
+// The threshold of the tree and mux logics below, whose five-bit sum y is the counter's new
+// value s plus kBase: Fires(y) gives the lanes with s > T, that is y >= T + kBase + 1.
+// ConstThreshold has T compiled in, which turns the compare into at most four operations;
 // VecThreshold takes it at run time as all-ones or all-zero vectors (five operations).
-template <int kT>
+template <int kT, int kBase>
 struct ConstThreshold {
   explicit ConstThreshold(int threshold) { (void)threshold; }  // == kT (the caller's choice)
   template <class V>
   V Fires(const V* y) const {
-    constexpr int k = kT + 15;
+    constexpr int k = kT + kBase + 1;
+    static_assert(k > 0 && k < 32, "the compare needs a five-bit constant");
     int i = 0;
     while (i < 5 && !((k >> i) & 1)) ++i;  // below k's lowest set bit every y is at least k
     V g = y[i++];
@@ -363,12 +412,12 @@ struct ConstThreshold {
     return g;
   }
 };
-template <class V>
+template <class V, int kBase>
 struct VecThreshold {
-  V kb[5];  // the bits of T + 14
+  V kb[5];  // the bits of T + kBase
   explicit VecThreshold(int threshold) {
     const V zero = V{} ^ V {};
-    for (int i = 0; i < 5; ++i) kb[i] = (((threshold + 14) >> i) & 1) ? ~zero : zero;
+    for (int i = 0; i < 5; ++i) kb[i] = (((threshold + kBase) >> i) & 1) ? ~zero : zero;
   }
   V Fires(const V* y) const {
     V gt = y[0] & ~kb[0];
@@ -436,6 +485,45 @@ inline V SignalVectorTree(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   return Mux(neuron, fire, comb);
 }
 
+// The same signaling step with fewer operations again (33 at T = 2 against the tree's 49):
+// each input is one multiplexer, b_d = s_d ? kPass + d : kInhibit + d, that is s_d for an
+// excitatory (or plain) input, 1 - s_d for an inhibitory one and 1 for a constant one, so that
+// with the record's bias (BalanceInputs) y = (acc + 8) + sum b_d + 2 bias = s + 12, s = acc +
+// pe - pn, from one carry-save tree of seven full adders and a half adder; the counter's sign
+// bit enters inverted (acc + 8). The inputs of the other cells are plain, so the first two
+// adders' sums also give the XOR of a DENDRITE's inputs, and with their carries the OR. y stays
+// in 0..23 (s in -12..11 while the counter is at most 7).
+template <bool kOr, class V, class RecF, class ThrF>
+inline V SignalVectorMux(const V* s, RecF Rec, V* acc, const ThrF& thr) {
+  V b[6];
+#pragma GCC unroll 6
+  for (int d = 0; d < 6; ++d) b[d] = Mux(s[d], Rec(kPass + d), Rec(kInhibit + d));
+  V s1, c1, s2, c2, c3, s4, c4, c5, c6, y[5];
+  // Weight 1: b0..b5, acc0.
+  FullAdd(b[0], b[1], b[2], &s1, &c1);
+  FullAdd(b[3], b[4], b[5], &s2, &c2);
+  const V comb = kOr ? Or3(s1, c1, s2 | c2) : s1 ^ s2;
+  FullAdd(s1, s2, acc[0], &y[0], &c3);
+  // Weight 2: c1, c2, c3, acc1, bias.
+  FullAdd(c1, c2, c3, &s4, &c4);
+  FullAdd(s4, acc[1], Rec(kBias), &y[1], &c5);
+  // Weight 4: c4, c5, acc2; weight 8: c6, ~acc3, whose carry is weight 16.
+  FullAdd(c4, c5, acc[2], &y[2], &c6);
+  y[3] = Xnor(acc[3], c6);
+  y[4] = c6 & ~acc[3];
+  // A neuron fires when s > T; it saturates at -8 when s < -8, that is y < 4; else its new
+  // counter is s = y - 12 = y + 4 (mod 16).
+  const V neuron = Rec(kNeuron);
+  const V fire = thr.Fires(y);
+  const V keep = neuron & ~fire;
+  const V at_least_4 = Or3(y[4], y[3], y[2]);
+  acc[0] = And3(keep, at_least_4, y[0]);
+  acc[1] = And3(keep, at_least_4, y[1]);
+  acc[2] = AndNotAnd(keep, y[2], at_least_4);
+  acc[3] = AndOrNot(keep, at_least_4, y[3] ^ y[2]);
+  return Mux(neuron, fire, comb);
+}
+
 // The threshold's bits as all-ones or all-zero vectors.
 template <class V>
 void ThresholdBits(int threshold, V tb[3]) {
@@ -443,8 +531,9 @@ void ThresholdBits(int threshold, V tb[3]) {
   for (int k = 0; k < 3; ++k) tb[k] = ((threshold >> k) & 1) ? ~zero : zero;
 }
 
-// A kernel's signaling logic for vectors V: the adders (SignalVector, the previous kernel) or
-// the tree (SignalVectorTree) with a threshold Thr; built from the threshold once per call.
+// A kernel's signaling logic for vectors V: the adders (SignalVector), the tree
+// (SignalVectorTree) or the mux (SignalVectorMux), the last two with a threshold Thr; built
+// from the threshold once per call.
 template <bool kOr, class V>
 struct Adders {
   V tb[3];
@@ -452,6 +541,15 @@ struct Adders {
   template <class RecF>
   V operator()(const V* s, RecF rec, V* acc) const {
     return SignalVector<kOr>(s, rec, acc, tb[0], tb[1], tb[2]);
+  }
+};
+template <bool kOr, class V, class Thr>
+struct MuxTree {
+  Thr thr;
+  explicit MuxTree(int threshold) : thr(threshold) {}
+  template <class RecF>
+  V operator()(const V* s, RecF rec, V* acc) const {
+    return SignalVectorMux<kOr>(s, rec, acc, thr);
   }
 };
 template <bool kOr, class V, class Thr>
@@ -564,11 +662,17 @@ template <int K>
 void SignalRows(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                 const std::uint64_t* sig, std::uint64_t* out) {
   using V = typename VecOf<K>::type;
-  if (c.tree) {
+  if (c.logic == SignalLogic::kMux) {
     if (c.dendrite_or) {
-      SignalRowsT<K, Tree<true, V, VecThreshold<V>>>(b, g, c, row0, row1, sig, out);
+      SignalRowsT<K, MuxTree<true, V, VecThreshold<V, 12>>>(b, g, c, row0, row1, sig, out);
     } else {
-      SignalRowsT<K, Tree<false, V, VecThreshold<V>>>(b, g, c, row0, row1, sig, out);
+      SignalRowsT<K, MuxTree<false, V, VecThreshold<V, 12>>>(b, g, c, row0, row1, sig, out);
+    }
+  } else if (c.logic == SignalLogic::kTree) {
+    if (c.dendrite_or) {
+      SignalRowsT<K, Tree<true, V, VecThreshold<V, 14>>>(b, g, c, row0, row1, sig, out);
+    } else {
+      SignalRowsT<K, Tree<false, V, VecThreshold<V, 14>>>(b, g, c, row0, row1, sig, out);
     }
   } else if (c.dendrite_or) {
     SignalRowsT<K, Adders<true, V>>(b, g, c, row0, row1, sig, out);
@@ -767,7 +871,15 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
       s[d] = x;
     }
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
-    auto rec = [r](int k) { return At(r + 8 * k); };
+    // The neuron vector and the counter bits are held in registers as well: the mux logic
+    // reads each twice, and GCC would load each twice.
+    auto rec = [r](int k) {
+      V8 x = At(r + 8 * k);
+#if defined(__AVX512F__)
+      if (k == kNeuron || k >= kAcc) asm("" : "+v"(x));
+#endif
+      return x;
+    };
     V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};
     At(out + p) = logic(s, rec, acc);
     for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) = acc[k];
@@ -800,11 +912,11 @@ void WithThreshold(int t, F f) {
   }
   f(std::integral_constant<int, kT>{});
 }
-// Calls f(LogicTag<L>{}) with the signaling logic L of c: the tree with the threshold compiled
-// in (T = 0..7), or the adders.
+// Calls f(LogicTag<L>{}) with the signaling logic L of c: the mux or the tree with the
+// threshold compiled in (T = 0..7), or the adders.
 template <class F>
 void WithCellLogic(const SignalConfig& c, F f) {
-  if (!c.tree) {
+  if (c.logic == SignalLogic::kAdders) {
     if (c.dendrite_or) {
       f(LogicTag<Adders<true, V8>>{});
     } else {
@@ -812,15 +924,21 @@ void WithCellLogic(const SignalConfig& c, F f) {
     }
     return;
   }
-  auto tree = [&](auto t) {
+  auto compiled = [&](auto t) {
     constexpr int kT = decltype(t)::value;
-    if (c.dendrite_or) {
-      f(LogicTag<Tree<true, V8, ConstThreshold<kT>>>{});
+    if (c.logic == SignalLogic::kMux) {
+      if (c.dendrite_or) {
+        f(LogicTag<MuxTree<true, V8, ConstThreshold<kT, 12>>>{});
+      } else {
+        f(LogicTag<MuxTree<false, V8, ConstThreshold<kT, 12>>>{});
+      }
+    } else if (c.dendrite_or) {
+      f(LogicTag<Tree<true, V8, ConstThreshold<kT, 14>>>{});
     } else {
-      f(LogicTag<Tree<false, V8, ConstThreshold<kT>>>{});
+      f(LogicTag<Tree<false, V8, ConstThreshold<kT, 14>>>{});
     }
   };
-  WithThreshold<0>(c.threshold, tree);
+  WithThreshold<0>(c.threshold, compiled);
 }
 
 void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
@@ -830,8 +948,8 @@ void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int
 }
 
 // steps signaling steps of the whole block. A block whose records fit a core's second-level
-// cache (the controller's 5x5x5 block, 17 KB, fits the first) runs them one after another. A
-// larger one (24x24x24: 1.9 MB) runs them in waves, each taking up to `depth` steps through the
+// cache (the controller's 5x5x5 block, 18 KB, fits the first) runs them one after another. A
+// larger one (24x24x24: 2.0 MB) runs them in waves, each taking up to `depth` steps through the
 // block in one pass: the vectors in chunks of a slice and one vector (as far as a signal
 // reaches in a step), step j of a wave on chunk w - j while step j - 1 has reached chunk
 // w - j + 1, so that the records of the `depth` chunks in use stay in the cache and come from

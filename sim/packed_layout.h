@@ -84,17 +84,23 @@ enum Plane : int {
 };
 
 // The cell record (in the cells layout, kRecord vectors of eight cells per group of eight): what
-// the signaling step reads and writes of a cell besides the signals, kept
-// together so that one pointer reaches all of it. The first 13 vectors are derived from the
-// grown structure (spec 6) before signaling: kPass + d, the lanes in which the cell takes the
-// signal from direction d and, for a neuron, as excitatory; kInhibit + d, the neuron lanes with
-// an inhibitory input from d (a neighbour that sends to it); kNeuron, the lanes in which the cell
-// is a NEURON. kAcc + k: bit k of the activation counter (two's complement).
+// the signaling step reads and writes of a cell besides the signals, kept together so that one
+// pointer reaches all of it. The first 14 vectors are derived from the grown structure (spec 6)
+// before signaling: kPass + d, the lanes in which the cell takes the signal from direction d
+// and, for a neuron, as excitatory; kInhibit + d, the neuron lanes with an inhibitory input from
+// d (a neighbour that sends to it); kNeuron, the lanes in which the cell is a NEURON. A neuron
+// lane also has both kPass + d and kInhibit + d set in some directions it takes nothing from
+// (its constant inputs), and kBias set or not, so that its number of inhibitory inputs plus its
+// constant inputs plus 2 kBias is 4 (BalanceInputs in packed_kernel.h): the mux logic adds each
+// input as one bit and needs no other correction; the tree and adders logics count such a
+// direction once as excitatory and once as inhibitory, which cancels. kAcc + k: bit k of the
+// activation counter (two's complement).
 inline constexpr int kPass = 0;
 inline constexpr int kInhibit = 6;
 inline constexpr int kNeuron = 12;
-inline constexpr int kAcc = 13;
-inline constexpr int kRecord = 17;
+inline constexpr int kBias = 13;
+inline constexpr int kAcc = 14;
+inline constexpr int kRecord = 18;
 
 // A cache line or more each, so that the lists one thread changes every step are never in a line
 // another thread's block reads.
@@ -110,12 +116,17 @@ struct alignas(64) Block {
   bool fixed_ready = false;  // the lists above are already sorted and `fixed` is set from them
 };
 
+enum class SignalLogic { kMux, kTree, kAdders };
+
 struct SignalConfig {
   int threshold = 2;
   bool dendrite_or = false;
-  // The signaling logic: one carry-save tree over the counter and the inputs (true), or the
-  // previous kernel's input counts, then an adder and a subtractor (false). Same results.
-  bool tree = true;
+  // The signaling logic (packed_kernel.h), all with the same results: kMux, each input one
+  // multiplexer of the signal between two record bits, then one carry-save tree over them and
+  // the counter; kTree, the previous kernel, the same tree over the excitatory and the
+  // complemented inhibitory inputs; kAdders, the one before, input counts, then an adder and a
+  // subtractor.
+  SignalLogic logic = SignalLogic::kMux;
 };
 
 // One instruction set's kernels, for K = 1, 2, 4, 8 (index log2 K). Rows are the x-rows of the

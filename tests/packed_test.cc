@@ -28,7 +28,7 @@ struct Case {
   int threshold;
   std::uint64_t seed;
   int signal_steps;
-  std::string signaling = "tree";
+  std::string signaling = "mux";
   int max_repeat = 3;  // signaling steps per call: 1..max_repeat
 };
 
@@ -162,13 +162,17 @@ std::vector<Case> Cases() {
       out.push_back({layout, isa, 66, 1, {3, 2, 1}, Dendrite::kOr, 1, seed++, 10});
       out.push_back({layout, isa, 65, 1, {8, 1, 3}, Dendrite::kXor, 0, seed++, 20});
       out.push_back({layout, isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
-      // The tree kernel is compiled once per threshold in the cells layout: the others.
+      // The mux and tree kernels are compiled once per threshold in the cells layout: the
+      // others.
       for (int t : {3, 4, 5}) {
         const Dendrite d = t == 4 ? Dendrite::kOr : Dendrite::kXor;
         out.push_back({layout, isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
       }
-      // The previous signaling logic.
+      // The previous signaling logics.
       for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+        out.push_back({layout, isa, 130, 2, {5, 5, 5}, d, 2, seed++, 40, "tree"});
+        out.push_back(
+            {layout, isa, 70, 1, {7, 3, 5}, d, d == Dendrite::kOr ? 6 : 0, seed++, 40, "tree"});
         out.push_back({layout, isa, 130, 2, {5, 5, 5}, d, 2, seed++, 40, "adders"});
         out.push_back(
             {layout, isa, 70, 1, {7, 3, 5}, d, d == Dendrite::kOr ? 0 : 6, seed++, 40, "adders"});
@@ -184,7 +188,7 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
          std::to_string(c.threads) + "_" + std::to_string(c.size.x) + "x" +
          std::to_string(c.size.y) + "x" + std::to_string(c.size.z) +
          (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold) +
-         (c.signaling == "tree" ? "" : "_" + c.signaling);
+         (c.signaling == "mux" ? "" : "_" + c.signaling);
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
@@ -205,7 +209,7 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
   o.layout = "cells";
   EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 64);
   EXPECT_EQ(PackedLayoutOf(*MakeEngine("packed", p, EngineOptions{})), "cells");
-  EXPECT_EQ(PackedSignalingOf(*MakeEngine("packed", p, EngineOptions{})), "tree");
+  EXPECT_EQ(PackedSignalingOf(*MakeEngine("packed", p, EngineOptions{})), "mux");
   EXPECT_EQ(PackedSignalingOf(*MakeEngine("reference", p)), "");
   p.size = {11, 11, 11};  // the smallest cube whose step is long enough to share its rows
   o.threads = 2;
@@ -232,13 +236,13 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
 // steps in waves, several steps per pass (packed_kernel.h): against the reference in every
 // lane, with runs of up to 40 steps per call (waves of 16 and what remains), whole blocks per
 // thread (two blocks, two threads; two blocks on one thread) and blocks shared by the threads
-// (three blocks, two threads), both signaling logics.
+// (three blocks, two threads), each signaling logic.
 TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
   const std::string isa = PackedIsas().front();
   Case c{"cells", isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90};
   c.max_repeat = 40;
   RunLockstep(c, "reference");
-  c = {"cells", isa, 100, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70};
+  c = {"cells", isa, 100, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70, "tree"};
   c.max_repeat = 40;
   RunLockstep(c, "reference");
   c = {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"};
@@ -269,7 +273,7 @@ TEST(PackedEngine, EveryKernelAndLayoutGivesTheSameBits) {
   std::vector<std::vector<CellWord>> first;
   for (const std::string& isa : PackedIsas()) {
     for (const std::string layout : {"cells", "planes"}) {
-      for (const std::string signaling : {"tree", "adders"}) {
+      for (const std::string signaling : {"mux", "tree", "adders"}) {
         EngineOptions o;
         o.lanes = 200;
         o.isa = isa;
@@ -307,7 +311,7 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
   o.layout = "cells";
   o.signaling = "fast";
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.signaling = "tree";
+  o.signaling = "mux";
   o.isa = "auto";
   o.lanes = 0;
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);

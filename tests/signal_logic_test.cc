@@ -1,8 +1,10 @@
-// The packed kernels' two signaling logics (sim/packed_kernel.h) on every one-cell input a grown
-// machine can give them, against the rule written as plain arithmetic (spec 6 and 7): the tree
-// (one carry-save adder over the counter and the inputs) and the adders (counts, then an adder
-// and a subtractor), for every threshold and both dendrite modes. 64 inputs per word, one per
-// bit; the generic build of the kernel header, whose logic is the same bitwise formulas the
+// The packed kernels' three signaling logics (sim/packed_kernel.h) on every one-cell input a
+// grown machine can give them, against the rule written as plain arithmetic (spec 6 and 7): the
+// mux (one multiplexer per input, then one carry-save adder over them and the counter), the tree
+// (one carry-save adder over the counter and the masked inputs) and the adders (counts, then an
+// adder and a subtractor), for every threshold and both dendrite modes, on the records the
+// engine builds (with a neuron's constant inputs and bias, BalanceInputs). 64 inputs per word, one
+// per bit; the generic build of the kernel header, whose logic is the same bitwise formulas the
 // other instruction sets compute with wider registers.
 #define CODI_KERNEL_NS signal_logic_test
 #define CODI_KERNEL_ISA "test"
@@ -67,26 +69,41 @@ void Rule(const Input& in, int threshold, bool dendrite_or, int* sig, int* acc) 
   *acc = s > threshold ? 0 : (s < -8 ? -8 : s);
 }
 
+// Inputs [base, base + 64) as one word per record vector (one input per bit), the links
+// balanced as the engine's records are (BalanceInputs) when `balanced`.
+struct Words {
+  W s[6] = {}, rec[kRecord] = {}, acc[4] = {};
+};
+Words Pack(const std::vector<Input>& inputs, std::size_t base, bool balanced) {
+  Words w;
+  const std::size_t n = std::min<std::size_t>(64, inputs.size() - base);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Input& in = inputs[base + j];
+    const std::uint64_t bit = std::uint64_t{1} << j;
+    for (int d = 0; d < 6; ++d) {
+      if ((in.sig >> d) & 1) w.s[d][0] |= bit;
+      if ((in.pass >> d) & 1) w.rec[kPass + d][0] |= bit;
+      if ((in.inhibit >> d) & 1) w.rec[kInhibit + d][0] |= bit;
+    }
+    if (in.neuron) w.rec[kNeuron][0] |= bit;
+    for (int k = 0; k < 4; ++k) {
+      if ((in.acc >> k) & 1) w.acc[k][0] |= bit;
+    }
+  }
+  if (balanced) w.rec[kBias] = BalanceInputs(w.rec[kNeuron], w.rec + kPass, w.rec + kInhibit);
+  return w;
+}
+
 template <class Logic>
 void Check(const Logic& logic, const std::vector<Input>& inputs, int threshold, bool dendrite_or,
-           const char* name) {
+           const char* name, bool balanced = true) {
   int wrong = 0;
   for (std::size_t base = 0; base < inputs.size(); base += 64) {
-    W s[6] = {}, rec[kRecord] = {}, acc[4] = {};
+    Words w = Pack(inputs, base, balanced);
+    W* s = w.s;
+    W* rec = w.rec;
+    W* acc = w.acc;
     const std::size_t n = std::min<std::size_t>(64, inputs.size() - base);
-    for (std::size_t j = 0; j < n; ++j) {
-      const Input& in = inputs[base + j];
-      const std::uint64_t bit = std::uint64_t{1} << j;
-      for (int d = 0; d < 6; ++d) {
-        if ((in.sig >> d) & 1) s[d][0] |= bit;
-        if ((in.pass >> d) & 1) rec[kPass + d][0] |= bit;
-        if ((in.inhibit >> d) & 1) rec[kInhibit + d][0] |= bit;
-      }
-      if (in.neuron) rec[kNeuron][0] |= bit;
-      for (int k = 0; k < 4; ++k) {
-        if ((in.acc >> k) & 1) acc[k][0] |= bit;
-      }
-    }
     const W out = logic(
         s, [&rec](int k) { return rec[k]; }, acc);
     for (std::size_t j = 0; j < n && wrong < 5; ++j) {
@@ -108,24 +125,64 @@ void Check(const Logic& logic, const std::vector<Input>& inputs, int threshold, 
   }
 }
 
-TEST(SignalLogic, BothLogicsFollowTheRuleOnEveryInput) {
+// A neuron's constant inputs lie in directions it takes nothing from, every link stays, and
+// inhibitory plus constant inputs plus twice the bias make 4; other cells are unchanged.
+TEST(SignalLogic, BalancingAddsConstantInputsUntilTheInhibitoryCountIsFour) {
+  const std::vector<Input> inputs = AllInputs();
+  int wrong = 0;
+  for (std::size_t base = 0; base < inputs.size() && wrong < 5; base += 64) {
+    const Words w = Pack(inputs, base, true);
+    const std::size_t n = std::min<std::size_t>(64, inputs.size() - base);
+    for (std::size_t j = 0; j < n; ++j) {
+      const Input& in = inputs[base + j];
+      auto bit = [&](int k) { return static_cast<int>((w.rec[k][0] >> j) & 1); };
+      int pass = 0, inhibit = 0;
+      for (int d = 0; d < 6; ++d) {
+        pass |= bit(kPass + d) << d;
+        inhibit |= bit(kInhibit + d) << d;
+      }
+      const int constant = pass & inhibit;
+      const int sum = __builtin_popcount(static_cast<unsigned>(in.inhibit)) +
+                      __builtin_popcount(static_cast<unsigned>(constant)) + 2 * bit(kBias);
+      const bool ok =
+          in.neuron ? ((constant & (in.pass | in.inhibit)) == 0 && (pass & ~constant) == in.pass &&
+                       (inhibit & ~constant) == in.inhibit && sum == 4)
+                    : (pass == in.pass && inhibit == 0 && bit(kBias) == 0);
+      if (!ok) {
+        ADD_FAILURE() << "neuron " << in.neuron << " pass " << in.pass << " inhibit " << in.inhibit
+                      << ": balanced to pass " << pass << " inhibit " << inhibit << " bias "
+                      << bit(kBias);
+        ++wrong;
+      }
+    }
+  }
+}
+
+TEST(SignalLogic, EveryLogicFollowsTheRuleOnEveryInput) {
   const std::vector<Input> inputs = AllInputs();
   ASSERT_EQ(inputs.size(), 64u * (64 + 3 * 81 * 16));
   for (int t = 0; t <= 6; ++t) {
     Check(Adders<false, W>(t), inputs, t, false, "adders");
     Check(Adders<true, W>(t), inputs, t, true, "adders");
-    Check(Tree<false, W, VecThreshold<W>>(t), inputs, t, false, "tree (threshold at run time)");
-    Check(Tree<true, W, VecThreshold<W>>(t), inputs, t, true, "tree (threshold at run time)");
+    Check(Adders<false, W>(t), inputs, t, false, "adders (unbalanced)", false);
+    Check(Tree<false, W, VecThreshold<W, 14>>(t), inputs, t, false, "tree (threshold at run time)");
+    Check(Tree<true, W, VecThreshold<W, 14>>(t), inputs, t, true, "tree (threshold at run time)");
+    Check(Tree<false, W, VecThreshold<W, 14>>(t), inputs, t, false, "tree (unbalanced)", false);
+    Check(MuxTree<false, W, VecThreshold<W, 12>>(t), inputs, t, false,
+          "mux (threshold at run time)");
+    Check(MuxTree<true, W, VecThreshold<W, 12>>(t), inputs, t, true, "mux (threshold at run time)");
   }
 }
 
 template <int kT>
 void CheckCompiled(const std::vector<Input>& inputs) {
-  Check(Tree<false, W, ConstThreshold<kT>>(kT), inputs, kT, false, "tree");
-  Check(Tree<true, W, ConstThreshold<kT>>(kT), inputs, kT, true, "tree");
+  Check(Tree<false, W, ConstThreshold<kT, 14>>(kT), inputs, kT, false, "tree");
+  Check(Tree<true, W, ConstThreshold<kT, 14>>(kT), inputs, kT, true, "tree");
+  Check(MuxTree<false, W, ConstThreshold<kT, 12>>(kT), inputs, kT, false, "mux");
+  Check(MuxTree<true, W, ConstThreshold<kT, 12>>(kT), inputs, kT, true, "mux");
 }
 
-TEST(SignalLogic, TheTreeWithEachCompiledThresholdFollowsTheRule) {
+TEST(SignalLogic, TheTreeAndMuxWithEachCompiledThresholdFollowTheRule) {
   const std::vector<Input> inputs = AllInputs();
   CheckCompiled<0>(inputs);
   CheckCompiled<1>(inputs);

@@ -152,6 +152,24 @@ inline V AndOrNot(V a, V b, V c) {
   return TernOp<0xB0>(a, b, c, &r) ? r : a & (~b | c);
 }
 
+// b & (c | a), b | (c & a): AndOr and OrAnd with the operand written last first.
+template <class V>
+inline V AndOrLast(V a, V b, V c) {
+  V r;
+  return TernOp<0xC8>(a, b, c, &r) ? r : b & (c | a);
+}
+template <class V>
+inline V OrAndLast(V a, V b, V c) {
+  V r;
+  return TernOp<0xEC>(a, b, c, &r) ? r : b | (c & a);
+}
+// ~a & b & c
+template <class V>
+inline V NotAndAnd(V a, V b, V c) {
+  V r;
+  return TernOp<0x08>(a, b, c, &r) ? r : ~a & b & c;
+}
+
 // ~a & ~b & c, ~(a | b | c), (a ^ b) & ~c
 template <class V>
 inline V NorAnd(V a, V b, V c) {
@@ -395,17 +413,18 @@ struct ConstThreshold {
     int i = 0;
     while (i < 5 && !((k >> i) & 1)) ++i;  // below k's lowest set bit every y is at least k
     V g = y[i++];
-    // Two bits at a time: g becomes "y's bits up to i + 1 are at least k's".
+    // Two bits at a time: g becomes "y's bits up to i + 1 are at least k's". g is the first
+    // operand, which vpternlog overwrites, so that the y's stay for the counter's update.
     for (; i + 1 < 5; i += 2) {
       const bool k0 = (k >> i) & 1, k1 = (k >> (i + 1)) & 1;
       if (!k0 && !k1) {
-        g = Or3(y[i + 1], y[i], g);
+        g = Or3(g, y[i + 1], y[i]);
       } else if (!k0) {
-        g = AndOr(y[i + 1], y[i], g);
+        g = AndOrLast(g, y[i + 1], y[i]);
       } else if (!k1) {
-        g = OrAnd(y[i + 1], y[i], g);
+        g = OrAndLast(g, y[i + 1], y[i]);
       } else {
-        g = And3(y[i + 1], y[i], g);
+        g = And3(g, y[i + 1], y[i]);
       }
     }
     if (i < 5) g = ((k >> i) & 1) ? (y[i] & g) : (y[i] | g);
@@ -509,18 +528,20 @@ inline V SignalVectorMux(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   FullAdd(s4, acc[1], Rec(kBias), &y[1], &c5);
   // Weight 4: c4, c5, acc2; weight 8: c6, ~acc3, whose carry is weight 16.
   FullAdd(c4, c5, acc[2], &y[2], &c6);
-  y[3] = Xnor(acc[3], c6);
   y[4] = c6 & ~acc[3];
+  y[3] = Xnor(acc[3], c6);
   // A neuron fires when s > T; it saturates at -8 when s < -8, that is y < 4; else its new
   // counter is s = y - 12 = y + 4 (mod 16).
   const V neuron = Rec(kNeuron);
   const V fire = thr.Fires(y);
   const V keep = neuron & ~fire;
   const V at_least_4 = Or3(y[4], y[3], y[2]);
-  acc[0] = And3(keep, at_least_4, y[0]);
-  acc[1] = And3(keep, at_least_4, y[1]);
-  acc[2] = AndNotAnd(keep, y[2], at_least_4);
-  acc[3] = AndOrNot(keep, at_least_4, y[3] ^ y[2]);
+  // Each y first (the operand vpternlog overwrites), keep last where it is no longer needed.
+  const V carry_8 = y[3] ^ y[2];
+  acc[0] = And3(y[0], keep, at_least_4);
+  acc[1] = And3(y[1], keep, at_least_4);
+  acc[2] = NotAndAnd(y[2], keep, at_least_4);
+  acc[3] = AndOrNot(keep, at_least_4, carry_8);
   return Mux(neuron, fire, comb);
 }
 
@@ -832,7 +853,23 @@ void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
   }
 }
 
-template <class Logic>
+#if defined(__AVX512F__)
+// Words k..k + 7 of the 16 in (lo, hi), lo's first: one valignq, written as the instruction
+// (see CellSignalT).
+template <int k>
+inline V8 AlignQ(V8 lo, V8 hi) {
+  V8 r;
+  asm("valignq %3, %1, %2, %0" : "=v"(r) : "v"(lo), "v"(hi), "i"(k));
+  return r;
+}
+#endif
+
+// One signaling step of vectors [v0, v1) from the signal plane sig into out. kRow and kSlice:
+// 0, or a geometry compiled in (AVX-512 only) whose row x = kRow is shorter than a vector and
+// whose slice x * y = kSlice is not a whole number of vectors (the controller's 5x5x5): then
+// the y and z neighbours are lane shifts of aligned vectors as the x neighbours are, instead of
+// unaligned loads that each cross a cache line (measured 1.08x at 5x5x5 on a Zen 5).
+template <class Logic, int kRow = 0, int kSlice = 0>
 inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeometry& g,
                                                        const SignalConfig& cfg, int v0, int v1,
                                                        const std::uint64_t* sig,
@@ -847,6 +884,16 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
   // otherwise GCC loads it again for its second use (the inhibitory input of the tree).
 #if defined(__AVX512F__)
   V8 before = LoadA(sig + g.halo + 8 * v0 - 8), own = LoadA(sig + g.halo + 8 * v0);
+  // The compiled geometry's z neighbours: cells c + kSlice.. lie in the vectors kUp and kUp + 1
+  // after the cell's own, at word kSlice % 8 of the first; cells c - kSlice.. in the vectors
+  // kUp + 1 and kUp before it.
+  constexpr int kUp = kSlice / 8, kShift = kSlice % 8;
+  [[maybe_unused]] V8 up_lo{}, down_lo{};
+  if constexpr (kRow > 0) {
+    static_assert(kRow < 8 && kShift != 0, "a row within a vector, a slice across two");
+    up_lo = LoadA(sig + g.halo + 8 * (v0 + kUp));
+    down_lo = LoadA(sig + g.halo + 8 * (v0 - kUp - 1));
+  }
 #endif
   for (int v = v0; v < v1; ++v) {
     const int p = g.halo + 8 * v;
@@ -856,19 +903,30 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
     const V8 after = LoadA(sp + 8);
     asm("valignq $1, %1, %2, %0" : "=v"(s[0]) : "v"(own), "v"(after));
     asm("valignq $7, %1, %2, %0" : "=v"(s[1]) : "v"(before), "v"(own));
+    if constexpr (kRow > 0) {
+      s[2] = AlignQ<kRow>(own, after);
+      s[3] = AlignQ<8 - kRow>(before, own);
+      const V8 up_hi = LoadA(sp + 8 * (kUp + 1)), down_hi = LoadA(sp - 8 * kUp);
+      s[4] = AlignQ<kShift>(up_lo, up_hi);
+      s[5] = AlignQ<8 - kShift>(down_lo, down_hi);
+      up_lo = up_hi;
+      down_lo = down_hi;
+    }
     before = own;
     own = after;
 #else
     s[0] = LoadU(sp + 1);
     s[1] = LoadU(sp - 1);
 #endif
+    if constexpr (kRow == 0) {
 #pragma GCC unroll 4
-    for (int d = 2; d < 6; ++d) {
-      V8 x = LoadU(sp + g.offset[d]);
+      for (int d = 2; d < 6; ++d) {
+        V8 x = LoadU(sp + g.offset[d]);
 #if defined(__AVX512F__)
-      asm("" : "+v"(x));
+        asm("" : "+v"(x));
 #endif
-      s[d] = x;
+        s[d] = x;
+      }
     }
     std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     // The neuron vector and the counter bits are held in registers as well: the mux logic
@@ -898,6 +956,18 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
     o = (o | fire) & ~off;
     for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) &= ~(fire | off);
   }
+}
+
+// CellSignalT with the controller's geometry compiled in where it applies.
+template <class Logic>
+inline __attribute__((always_inline)) void CellSignalOf(Block& b, const CellGeometry& g,
+                                                        const SignalConfig& cfg, int v0, int v1,
+                                                        const std::uint64_t* sig,
+                                                        std::uint64_t* out) {
+#if defined(__AVX512F__)
+  if (g.x == 5 && g.y == 5) return CellSignalT<Logic, 5, 25>(b, g, cfg, v0, v1, sig, out);
+#endif
+  CellSignalT<Logic>(b, g, cfg, v0, v1, sig, out);
 }
 
 template <class L>
@@ -944,7 +1014,7 @@ void WithCellLogic(const SignalConfig& c, F f) {
 void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
                      const std::uint64_t* sig, std::uint64_t* out) {
   WithCellLogic(
-      c, [&](auto tag) { CellSignalT<typename decltype(tag)::type>(b, g, c, v0, v1, sig, out); });
+      c, [&](auto tag) { CellSignalOf<typename decltype(tag)::type>(b, g, c, v0, v1, sig, out); });
 }
 
 // steps signaling steps of the whole block. A block whose records fit a core's second-level
@@ -974,15 +1044,15 @@ void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int step
     for (int done = 0; done < steps;) {
       const int k = std::min(depth, steps - done);
       if (k == 1) {
-        CellSignalT<L>(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
+        CellSignalOf<L>(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
       } else {
         std::uint64_t* plane[2] = {b.plane[kSig], b.plane[kSigNext]};
         for (int w = 0; w < chunks + k - 1; ++w) {
           for (int j = 0; j < k; ++j) {
             const int ch = w - j;
             if (ch < 0 || ch >= chunks) continue;
-            CellSignalT<L>(b, g, c, ch * chunk, std::min(g.vectors, (ch + 1) * chunk), plane[j % 2],
-                           plane[(j + 1) % 2]);
+            CellSignalOf<L>(b, g, c, ch * chunk, std::min(g.vectors, (ch + 1) * chunk),
+                            plane[j % 2], plane[(j + 1) % 2]);
           }
         }
       }

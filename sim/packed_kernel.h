@@ -202,6 +202,19 @@ inline void FullAdd(V a, V b, V c, V* sum, V* carry) {
   *carry = MajNot(a, *sum, b);
 }
 
+// Any three-input function by its truth table Imm (bit 4a + 2b + c): one vpternlog with
+// AVX-512, else the OR of its minterms.
+template <int Imm, class V>
+inline V Tern(V a, V b, V c) {
+  V r;
+  if (TernOp<Imm>(a, b, c, &r)) return r;
+  r = a ^ a;
+  for (int i = 0; i < 8; ++i) {
+    if ((Imm >> i) & 1) r |= ((i & 4) ? a : ~a) & ((i & 2) ? b : ~b) & ((i & 1) ? c : ~c);
+  }
+  return r;
+}
+
 // The lanes whose gate (g2 g1 g0) equals the constant direction e.
 template <class V>
 inline V GateIs(int e, V g0, V g1, V g2) {
@@ -430,6 +443,34 @@ struct ConstThreshold {
     if (i < 5) g = ((k >> i) & 1) ? (y[i] & g) : (y[i] | g);
     return g;
   }
+  // The same from y's low three bits and, for its top two, the last adder's carry c and the
+  // counter's sign bit a3 (y4 y3 = c + ~a3): two operations, "y's low bits are at least k's"
+  // and then the compare of the top bits with that as the tie-break.
+  template <class V>
+  V FiresTop(V y0, V y1, V y2, V c, V a3) const {
+    constexpr int k = kT + kBase + 1, lo = k & 7, hi = k >> 3;
+    static_assert(k > 0 && k < 32, "the compare needs a five-bit constant");
+    constexpr int kLow = LowAtLeast(lo);
+    constexpr int kTop = TopAtLeast(hi);
+    return Tern<kTop>(c, a3, Tern<kLow>(y2, y1, y0));
+  }
+
+ private:
+  // The truth table of "(y2 y1 y0) >= lo" over (y2, y1, y0).
+  static constexpr int LowAtLeast(int lo) {
+    int imm = 0;
+    for (int i = 0; i < 8; ++i) imm |= (i >= lo ? 1 : 0) << i;
+    return imm;
+  }
+  // The truth table over (c, a3, g) of "c + ~a3 > hi, or == hi and g".
+  static constexpr int TopAtLeast(int hi) {
+    int imm = 0;
+    for (int i = 0; i < 8; ++i) {
+      const int top = ((i >> 2) & 1) + (1 - ((i >> 1) & 1));
+      imm |= (top > hi || (top == hi && (i & 1)) ? 1 : 0) << i;
+    }
+    return imm;
+  }
 };
 template <class V, int kBase>
 struct VecThreshold {
@@ -442,6 +483,10 @@ struct VecThreshold {
     V gt = y[0] & ~kb[0];
     for (int i = 1; i < 5; ++i) gt = MajNot(y[i], kb[i], gt);
     return gt;
+  }
+  V FiresTop(V y0, V y1, V y2, V c, V a3) const {
+    const V y[5] = {y0, y1, y2, Xnor(a3, c), c & ~a3};
+    return Fires(y);
   }
 };
 
@@ -504,44 +549,48 @@ inline V SignalVectorTree(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   return Mux(neuron, fire, comb);
 }
 
-// The same signaling step with fewer operations again (33 at T = 2 against the tree's 49):
-// each input is one multiplexer, b_d = s_d ? kPass + d : kInhibit + d, that is s_d for an
-// excitatory (or plain) input, 1 - s_d for an inhibitory one and 1 for a constant one, so that
-// with the record's bias (BalanceInputs) y = (acc + 8) + sum b_d + 2 bias = s + 12, s = acc +
-// pe - pn, from one carry-save tree of seven full adders and a half adder; the counter's sign
-// bit enters inverted (acc + 8). The inputs of the other cells are plain, so the first two
-// adders' sums also give the XOR of a DENDRITE's inputs, and with their carries the OR. y stays
-// in 0..23 (s in -12..11 while the counter is at most 7).
+// The same signaling step with fewer operations again (28 at every T against the tree's 49 at
+// T = 2): each input is one multiplexer, b_d = s_d ? kPass + d : kInhibit + d, that is s_d for
+// an excitatory (or plain) input, 1 - s_d for an inhibitory one and 1 for a constant one, so
+// that with the record's bias (BalanceInputs) y = (acc + 8) + sum b_d + 2 bias = s + 12, s =
+// acc + pe - pn, from one carry-save tree of six full adders; the counter's sign bit enters
+// inverted (acc + 8) and, with the last carry, stands for y's top two bits. y stays in 0..23
+// (s in -12..11 while the counter is at most 7). Every cell that is not a NEURON keeps its
+// counter at zero (each logic writes zero there), so its y gives its XOR or OR at once.
 template <bool kOr, class V, class RecF, class ThrF>
 inline V SignalVectorMux(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   V b[6];
 #pragma GCC unroll 6
   for (int d = 0; d < 6; ++d) b[d] = Mux(s[d], Rec(kPass + d), Rec(kInhibit + d));
-  V s1, c1, s2, c2, c3, s4, c4, c5, c6, y[5];
+  V s1, c1, s2, c2, c3, s4, c4, c5, c6, y[3];
   // Weight 1: b0..b5, acc0.
   FullAdd(b[0], b[1], b[2], &s1, &c1);
   FullAdd(b[3], b[4], b[5], &s2, &c2);
-  const V comb = kOr ? Or3(s1, c1, s2 | c2) : s1 ^ s2;
   FullAdd(s1, s2, acc[0], &y[0], &c3);
   // Weight 2: c1, c2, c3, acc1, bias.
   FullAdd(c1, c2, c3, &s4, &c4);
   FullAdd(s4, acc[1], Rec(kBias), &y[1], &c5);
-  // Weight 4: c4, c5, acc2; weight 8: c6, ~acc3, whose carry is weight 16.
+  // Weight 4: c4, c5, acc2; weight 8: c6 and ~acc3, so that y's top bits are y4 y3 = c6 +
+  // ~acc3, which every operation below reads as (c6, acc3) without computing them.
   FullAdd(c4, c5, acc[2], &y[2], &c6);
-  y[4] = c6 & ~acc[3];
-  y[3] = Xnor(acc[3], c6);
+  const V a3 = acc[3];
+  // A DENDRITE's (or AXON's) counter is zero, and it has neither constant inputs nor bias, so
+  // its y is 8 plus the number of its inputs that fire (at most 5): y0 is their XOR, and one
+  // fires when y's low three bits are not all zero.
+  const V comb = kOr ? Or3(y[0], y[1], y[2]) : y[0];
   // A neuron fires when s > T; it saturates at -8 when s < -8, that is y < 4; else its new
-  // counter is s = y - 12 = y + 4 (mod 16).
+  // counter is s = y - 12 = y + 4 (mod 16): bits y0, y1, ~y2 and y3 ^ y2.
   const V neuron = Rec(kNeuron);
-  const V fire = thr.Fires(y);
+  const V fire = thr.FiresTop(y[0], y[1], y[2], c6, a3);
   const V keep = neuron & ~fire;
-  const V at_least_4 = Or3(y[4], y[3], y[2]);
+  const V at_least_4 = Tern<0xFB>(c6, a3, y[2]);  // c6 | ~a3 | y2
+  // The new bit 3 where y >= 4, else 1 (-8): ~at_least_4 | (y3 ^ y2).
+  const V bit_3 = Tern<0x6D>(c6, a3, y[2]);
   // Each y first (the operand vpternlog overwrites), keep last where it is no longer needed.
-  const V carry_8 = y[3] ^ y[2];
   acc[0] = And3(y[0], keep, at_least_4);
   acc[1] = And3(y[1], keep, at_least_4);
   acc[2] = NotAndAnd(y[2], keep, at_least_4);
-  acc[3] = AndOrNot(keep, at_least_4, carry_8);
+  acc[3] = keep & bit_3;
   return Mux(neuron, fire, comb);
 }
 

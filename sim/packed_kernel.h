@@ -549,13 +549,13 @@ inline V SignalVectorTree(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   return Mux(neuron, fire, comb);
 }
 
-// The same signaling step with fewer operations again (28 at every T against the tree's 49 at
-// T = 2): each input is one multiplexer, b_d = s_d ? kPass + d : kInhibit + d, that is s_d for
-// an excitatory (or plain) input, 1 - s_d for an inhibitory one and 1 for a constant one, so
-// that with the record's bias (BalanceInputs) y = (acc + 8) + sum b_d + 2 bias = s + 12, s =
-// acc + pe - pn, from one carry-save tree of six full adders; the counter's sign bit enters
-// inverted (acc + 8) and, with the last carry, stands for y's top two bits. y stays in 0..23
-// (s in -12..11 while the counter is at most 7). Every cell that is not a NEURON keeps its
+// The same signaling step with fewer operations again (28 at every T with XOR dendrites, 29
+// with OR, against the tree's 49 and 50 at T = 2): each input is one multiplexer, b_d = s_d ? kPass
+// + d : kInhibit + d, that is s_d for an excitatory (or plain) input, 1 - s_d for an inhibitory one
+// and 1 for a constant one, so that with the record's bias (BalanceInputs) y = (acc + 8) + sum b_d
+// + 2 bias = s + 12, s = acc + pe - pn, from one carry-save tree of six full adders; the counter's
+// sign bit enters inverted (acc + 8) and, with the last carry, stands for y's top two bits. y stays
+// in 0..23 (s in -12..11 while the counter is at most 7). Every cell that is not a NEURON keeps its
 // counter at zero (each logic writes zero there), so its y gives its XOR or OR at once.
 template <bool kOr, class V, class RecF, class ThrF>
 inline V SignalVectorMux(const V* s, RecF Rec, V* acc, const ThrF& thr) {

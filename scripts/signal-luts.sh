@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Maps one cell's signaling step (bench/lut/signal_step.v) to 3-input LUTs with Yosys and ABC
-# (bench/lut/abc.script: rounds of dc2, then dch, if -K 3 and mfs2) and prints the LUT count for
-# each threshold and dendrite mode: each 3-input LUT is one vpternlog, so the count is what a
+# Maps one cell's signaling step to 3-input LUTs with Yosys and ABC (bench/lut/abc.script:
+# rounds of dc2, then dch, if -K 3 and mfs2), from the tree logic's record (bench/lut/
+# signal_step.v) and from the mux logic's (signal_step_mux.v), and prints the LUT count for
+# each threshold, dendrite mode and record: each 3-input LUT is one vpternlog, so the count is what a
 # kernel generated from the rule would compute, to set against the hand-written kernels'
 # operations (bench/README.md). Usage: scripts/signal-luts.sh [T...] (default: 2).
 set -euo pipefail
@@ -14,14 +15,18 @@ for t in "${thresholds[@]}"; do
     [0-6]) ;;
     *) echo "signal-luts.sh: threshold '$t': expected 0..6" >&2; exit 2 ;;
   esac
-  for mode in xor or; do
-    or=0
-    [ "$mode" = or ] && or=1
-    log=$(yosys -p "read_verilog bench/lut/signal_step.v; chparam -set T $t -set OR $or signal_step;
-      synth -flatten -top signal_step; abc -lut 3 -script bench/lut/abc.script; opt_clean; stat" 2>&1) ||
-      { echo "$log" | tail -5 >&2; exit 1; }
-    luts=$(echo "$log" | awk '/\$lut/ {n = $2} END {print n + 0}')
-    [ "$luts" -gt 0 ] || { echo "signal-luts.sh: no LUTs in Yosys's output" >&2; exit 1; }
-    echo "T=$t $mode: $luts LUTs"
+  for module in signal_step signal_step_mux; do
+    for mode in xor or; do
+      or=0
+      [ "$mode" = or ] && or=1
+      log=$(yosys -p "read_verilog bench/lut/$module.v; chparam -set T $t -set OR $or $module;
+        synth -flatten -top $module; abc -lut 3 -script bench/lut/abc.script; opt_clean; stat" 2>&1) ||
+        { echo "$log" | tail -5 >&2; exit 1; }
+      luts=$(echo "$log" | awk '/\$lut/ {n = $2} END {print n + 0}')
+      [ "$luts" -gt 0 ] || { echo "signal-luts.sh: no LUTs in Yosys's output" >&2; exit 1; }
+      record=tree
+      [ "$module" = signal_step_mux ] && record=mux
+      echo "T=$t $mode, the $record logic's record: $luts LUTs"
+    done
   done
 done

@@ -74,21 +74,12 @@ std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   return e;
 }
 
-// Signaling steps back to back, no inject: the machine's steady state, 64 steps per call.
-void BM_Signal(benchmark::State& state, const Setup& s) {
+// Signaling steps back to back, no inject: the machine's steady state, `steps` per call (64;
+// BM_SignalLong 1024, a call's fork and join of the threads and its setup spread over 16 times
+// as many steps, so that the figure is the kernels' own rate).
+void BM_Signal(benchmark::State& state, const Setup& s, int steps) {
   const int n = static_cast<int>(state.range(0));
   auto e = Grown(s, n);
-  const int steps = 64;
-  for (auto _ : state) e->SignalSteps(steps);
-  state.SetItemsProcessed(state.iterations() * steps * n * n * n * s.lanes);
-}
-
-// The same with 1024 steps per call: a call's fork and join of the threads (and its setup)
-// spread over 16 times as many steps, so that the figure is the kernels' own rate.
-void BM_SignalLong(benchmark::State& state, const Setup& s) {
-  const int n = static_cast<int>(state.range(0));
-  auto e = Grown(s, n);
-  const int steps = 1024;
   for (auto _ : state) e->SignalSteps(steps);
   state.SetItemsProcessed(state.iterations() * steps * n * n * n * s.lanes);
 }
@@ -147,14 +138,15 @@ void Register() {
   }
   for (const auto& [label, setup] : setups) {
     for (int n : {5, 24}) {
-      benchmark::RegisterBenchmark(("BM_Signal/" + label).c_str(), BM_Signal, setup)->Arg(n);
+      benchmark::RegisterBenchmark(("BM_Signal/" + label).c_str(), BM_Signal, setup, 64)->Arg(n);
     }
   }
   // The long calls for the packed engine at 512 lanes and 5x5x5 (where a 64-step call lasts
   // tens of microseconds; at 24x24x24 it lasts tens of milliseconds), with the previous logic.
   for (const auto& [label, setup] : setups) {
     if (label.rfind("packed/lanes:512/", 0) != 0 && label.rfind("packed-tree/", 0) != 0) continue;
-    benchmark::RegisterBenchmark(("BM_SignalLong/" + label).c_str(), BM_SignalLong, setup)->Arg(5);
+    benchmark::RegisterBenchmark(("BM_SignalLong/" + label).c_str(), BM_Signal, setup, 1024)
+        ->Arg(5);
   }
   for (const auto& [label, setup] : setups) {
     for (int n : {5, 24}) {

@@ -20,13 +20,7 @@ module signal_step_mux #(
     output wire       out,
     output wire [3:0] acc_next
 );
-  function automatic [2:0] count6(input [5:0] v);
-    integer k;
-    begin
-      count6 = 3'd0;
-      for (k = 0; k < 6; k = k + 1) count6 = count6 + {2'b00, v[k]};
-    end
-  endfunction
+  `include "count6.vh"
   localparam signed [5:0] Threshold = T[5:0];
   wire [5:0] b = (sig & pass) | (~sig & inhibit);
   wire signed [5:0] s = $signed({{2{acc[3]}}, acc}) + $signed({3'b000, count6(b)}) +

@@ -202,17 +202,28 @@ inline void FullAdd(V a, V b, V c, V* sum, V* carry) {
   *carry = MajNot(a, *sum, b);
 }
 
-// Any three-input function by its truth table Imm (bit 4a + 2b + c): one vpternlog with
-// AVX-512, else the OR of its minterms.
-template <int Imm, class V>
-inline V Tern(V a, V b, V c) {
+// Whether TernOp is one instruction for vectors V.
+template <class V>
+constexpr bool HasTernOp() {
+#if defined(__AVX512VL__)
+  if (sizeof(V) == 16 || sizeof(V) == 32) return true;
+#endif
+#if defined(__AVX512F__)
+  if (sizeof(V) == 64) return true;
+#endif
+  return false;
+}
+
+// c | ~a3 | y2 and ~(c | ~a3 | y2) | (~(c ^ a3) ^ y2), for the mux logic below.
+template <class V>
+inline V OrNotOr(V c, V a3, V y2) {
   V r;
-  if (TernOp<Imm>(a, b, c, &r)) return r;
-  r = a ^ a;
-  for (int i = 0; i < 8; ++i) {
-    if ((Imm >> i) & 1) r |= ((i & 4) ? a : ~a) & ((i & 2) ? b : ~b) & ((i & 1) ? c : ~c);
-  }
-  return r;
+  return TernOp<0xFB>(c, a3, y2, &r) ? r : c | ~a3 | y2;
+}
+template <class V>
+inline V SaturatedOrBit3(V c, V a3, V y2) {
+  V r;
+  return TernOp<0x6D>(c, a3, y2, &r) ? r : ~(c | ~a3 | y2) | (~(c ^ a3) ^ y2);
 }
 
 // The lanes whose gate (g2 g1 g0) equals the constant direction e.
@@ -446,13 +457,20 @@ struct ConstThreshold {
   // The same from y's low three bits and, for its top two, the last adder's carry c and the
   // counter's sign bit a3 (y4 y3 = c + ~a3): two operations, "y's low bits are at least k's"
   // and then the compare of the top bits with that as the tie-break.
+  // Without vpternlog, the same from y's top bits themselves.
   template <class V>
   V FiresTop(V y0, V y1, V y2, V c, V a3) const {
     constexpr int k = kT + kBase + 1, lo = k & 7, hi = k >> 3;
     static_assert(k > 0 && k < 32, "the compare needs a five-bit constant");
-    constexpr int kLow = LowAtLeast(lo);
-    constexpr int kTop = TopAtLeast(hi);
-    return Tern<kTop>(c, a3, Tern<kLow>(y2, y1, y0));
+    if constexpr (HasTernOp<V>()) {
+      V low, r;
+      TernOp<LowAtLeast(lo)>(y2, y1, y0, &low);
+      TernOp<TopAtLeast(hi)>(c, a3, low, &r);
+      return r;
+    } else {
+      const V y[5] = {y0, y1, y2, Xnor(a3, c), c & ~a3};
+      return Fires(y);
+    }
   }
 
  private:
@@ -583,9 +601,9 @@ inline V SignalVectorMux(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   const V neuron = Rec(kNeuron);
   const V fire = thr.FiresTop(y[0], y[1], y[2], c6, a3);
   const V keep = neuron & ~fire;
-  const V at_least_4 = Tern<0xFB>(c6, a3, y[2]);  // c6 | ~a3 | y2
+  const V at_least_4 = OrNotOr(c6, a3, y[2]);
   // The new bit 3 where y >= 4, else 1 (-8): ~at_least_4 | (y3 ^ y2).
-  const V bit_3 = Tern<0x6D>(c6, a3, y[2]);
+  const V bit_3 = SaturatedOrBit3(c6, a3, y[2]);
   // Each y first (the operand vpternlog overwrites), keep last where it is no longer needed.
   acc[0] = And3(y[0], keep, at_least_4);
   acc[1] = And3(y[1], keep, at_least_4);
@@ -1007,14 +1025,21 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
   }
 }
 
-// CellSignalT with the controller's geometry compiled in where it applies.
+// CellSignalT with the controller's geometry compiled in where it applies, for the mux logic
+// (the default; the previous logics keep one loop each, which halves what the kernels compile).
+template <class L>
+struct IsMux : std::false_type {};
+template <bool kOr, class V, class Thr>
+struct IsMux<MuxTree<kOr, V, Thr>> : std::true_type {};
 template <class Logic>
 inline __attribute__((always_inline)) void CellSignalOf(Block& b, const CellGeometry& g,
                                                         const SignalConfig& cfg, int v0, int v1,
                                                         const std::uint64_t* sig,
                                                         std::uint64_t* out) {
 #if defined(__AVX512F__)
-  if (g.x == 5 && g.y == 5) return CellSignalT<Logic, 5, 25>(b, g, cfg, v0, v1, sig, out);
+  if constexpr (IsMux<Logic>::value) {
+    if (g.x == 5 && g.y == 5) return CellSignalT<Logic, 5, 25>(b, g, cfg, v0, v1, sig, out);
+  }
 #endif
   CellSignalT<Logic>(b, g, cfg, v0, v1, sig, out);
 }
@@ -1032,7 +1057,8 @@ void WithThreshold(int t, F f) {
   f(std::integral_constant<int, kT>{});
 }
 // Calls f(LogicTag<L>{}) with the signaling logic L of c: the mux or the tree with the
-// threshold compiled in (T = 0..7), or the adders.
+// threshold compiled in (T = 0..7) where vpternlog makes that pay (AVX-512), else taken at run
+// time (which compiles a sixteenth as much), or the adders.
 template <class F>
 void WithCellLogic(const SignalConfig& c, F f) {
   if (c.logic == SignalLogic::kAdders) {
@@ -1043,21 +1069,35 @@ void WithCellLogic(const SignalConfig& c, F f) {
     }
     return;
   }
-  auto compiled = [&](auto t) {
-    constexpr int kT = decltype(t)::value;
+  if constexpr (!HasTernOp<V8>()) {
     if (c.logic == SignalLogic::kMux) {
       if (c.dendrite_or) {
-        f(LogicTag<MuxTree<true, V8, ConstThreshold<kT, 12>>>{});
+        f(LogicTag<MuxTree<true, V8, VecThreshold<V8, 12>>>{});
       } else {
-        f(LogicTag<MuxTree<false, V8, ConstThreshold<kT, 12>>>{});
+        f(LogicTag<MuxTree<false, V8, VecThreshold<V8, 12>>>{});
       }
     } else if (c.dendrite_or) {
-      f(LogicTag<Tree<true, V8, ConstThreshold<kT, 14>>>{});
+      f(LogicTag<Tree<true, V8, VecThreshold<V8, 14>>>{});
     } else {
-      f(LogicTag<Tree<false, V8, ConstThreshold<kT, 14>>>{});
+      f(LogicTag<Tree<false, V8, VecThreshold<V8, 14>>>{});
     }
-  };
-  WithThreshold<0>(c.threshold, compiled);
+  } else {
+    auto compiled = [&](auto t) {
+      constexpr int kT = decltype(t)::value;
+      if (c.logic == SignalLogic::kMux) {
+        if (c.dendrite_or) {
+          f(LogicTag<MuxTree<true, V8, ConstThreshold<kT, 12>>>{});
+        } else {
+          f(LogicTag<MuxTree<false, V8, ConstThreshold<kT, 12>>>{});
+        }
+      } else if (c.dendrite_or) {
+        f(LogicTag<Tree<true, V8, ConstThreshold<kT, 14>>>{});
+      } else {
+        f(LogicTag<Tree<false, V8, ConstThreshold<kT, 14>>>{});
+      }
+    };
+    WithThreshold<0>(c.threshold, compiled);
+  }
 }
 
 void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,

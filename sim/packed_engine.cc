@@ -43,6 +43,23 @@ CellGeometry::CellGeometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
 
 namespace {
 
+// The signaling logics by their names in EngineOptions::signaling.
+struct NamedLogic {
+  const char* name;
+  packed::SignalLogic logic;
+};
+constexpr NamedLogic kSignalLogics[] = {{"mux", packed::SignalLogic::kMux},
+                                        {"tree", packed::SignalLogic::kTree},
+                                        {"adders", packed::SignalLogic::kAdders}};
+// The logic named name; an unknown name is an error.
+packed::SignalLogic LogicNamed(const std::string& name) {
+  for (const NamedLogic& l : kSignalLogics) {
+    if (name == l.name) return l.logic;
+  }
+  throw std::invalid_argument("unknown signaling logic '" + name +
+                              "' (expected mux, tree or adders)");
+}
+
 using packed::Block;
 using packed::CellGeometry;
 using packed::Geometry;
@@ -134,24 +151,17 @@ class PackedEngine : public Engine {
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
-    config_.logic = options.signaling == "mux"    ? packed::SignalLogic::kMux
-                    : options.signaling == "tree" ? packed::SignalLogic::kTree
-                                                  : packed::SignalLogic::kAdders;
+    config_.logic = LogicNamed(options.signaling);
   }
 
   const MachineParams& params() const override { return params_; }
   std::string name() const override { return "packed"; }
   std::string layout() const { return cells_ ? "cells" : "planes"; }
   std::string signaling() const {
-    switch (config_.logic) {
-      case packed::SignalLogic::kMux:
-        return "mux";
-      case packed::SignalLogic::kTree:
-        return "tree";
-      case packed::SignalLogic::kAdders:
-        break;
+    for (const NamedLogic& l : kSignalLogics) {
+      if (l.logic == config_.logic) return l.name;
     }
-    return "adders";
+    return "";
   }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
@@ -795,10 +805,7 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
     throw std::invalid_argument("unknown layout '" + options.layout +
                                 "' (expected cells or planes)");
   }
-  if (options.signaling != "mux" && options.signaling != "tree" && options.signaling != "adders") {
-    throw std::invalid_argument("unknown signaling logic '" + options.signaling +
-                                "' (expected mux, tree or adders)");
-  }
+  LogicNamed(options.signaling);  // throws for an unknown name
   return std::make_unique<PackedEngine>(params, options, Kernels(isa));
 }
 

@@ -152,24 +152,6 @@ inline V AndOrNot(V a, V b, V c) {
   return TernOp<0xB0>(a, b, c, &r) ? r : a & (~b | c);
 }
 
-// b & (c | a), b | (c & a): AndOr and OrAnd with the operand written last first.
-template <class V>
-inline V AndOrLast(V a, V b, V c) {
-  V r;
-  return TernOp<0xC8>(a, b, c, &r) ? r : b & (c | a);
-}
-template <class V>
-inline V OrAndLast(V a, V b, V c) {
-  V r;
-  return TernOp<0xEC>(a, b, c, &r) ? r : b | (c & a);
-}
-// ~a & b & c
-template <class V>
-inline V NotAndAnd(V a, V b, V c) {
-  V r;
-  return TernOp<0x08>(a, b, c, &r) ? r : ~a & b & c;
-}
-
 // ~a & ~b & c, ~(a | b | c), (a ^ b) & ~c
 template <class V>
 inline V NorAnd(V a, V b, V c) {
@@ -212,6 +194,17 @@ constexpr bool HasTernOp() {
   if (sizeof(V) == 64) return true;
 #endif
   return false;
+}
+
+// The mux logic's five-bit sum y from its low three bits and, for the top two, the last
+// adder's carry c and the counter's sign bit a3: y4 y3 = c + ~a3.
+template <class V>
+inline void SumOf(V y0, V y1, V y2, V c, V a3, V y[5]) {
+  y[0] = y0;
+  y[1] = y1;
+  y[2] = y2;
+  y[3] = Xnor(a3, c);
+  y[4] = c & ~a3;
 }
 
 // c | ~a3 | y2 and ~(c | ~a3 | y2) | (~(c ^ a3) ^ y2), for the mux logic below.
@@ -437,18 +430,17 @@ struct ConstThreshold {
     int i = 0;
     while (i < 5 && !((k >> i) & 1)) ++i;  // below k's lowest set bit every y is at least k
     V g = y[i++];
-    // Two bits at a time: g becomes "y's bits up to i + 1 are at least k's". g is the first
-    // operand, which vpternlog overwrites, so that the y's stay for the counter's update.
+    // Two bits at a time: g becomes "y's bits up to i + 1 are at least k's".
     for (; i + 1 < 5; i += 2) {
       const bool k0 = (k >> i) & 1, k1 = (k >> (i + 1)) & 1;
       if (!k0 && !k1) {
-        g = Or3(g, y[i + 1], y[i]);
+        g = Or3(y[i + 1], y[i], g);
       } else if (!k0) {
-        g = AndOrLast(g, y[i + 1], y[i]);
+        g = AndOr(y[i + 1], y[i], g);
       } else if (!k1) {
-        g = OrAndLast(g, y[i + 1], y[i]);
+        g = OrAnd(y[i + 1], y[i], g);
       } else {
-        g = And3(g, y[i + 1], y[i]);
+        g = And3(y[i + 1], y[i], g);
       }
     }
     if (i < 5) g = ((k >> i) & 1) ? (y[i] & g) : (y[i] | g);
@@ -468,7 +460,8 @@ struct ConstThreshold {
       TernOp<TopAtLeast(hi)>(c, a3, low, &r);
       return r;
     } else {
-      const V y[5] = {y0, y1, y2, Xnor(a3, c), c & ~a3};
+      V y[5];
+      SumOf(y0, y1, y2, c, a3, y);
       return Fires(y);
     }
   }
@@ -503,7 +496,8 @@ struct VecThreshold {
     return gt;
   }
   V FiresTop(V y0, V y1, V y2, V c, V a3) const {
-    const V y[5] = {y0, y1, y2, Xnor(a3, c), c & ~a3};
+    V y[5];
+    SumOf(y0, y1, y2, c, a3, y);
     return Fires(y);
   }
 };
@@ -604,10 +598,9 @@ inline V SignalVectorMux(const V* s, RecF Rec, V* acc, const ThrF& thr) {
   const V at_least_4 = OrNotOr(c6, a3, y[2]);
   // The new bit 3 where y >= 4, else 1 (-8): ~at_least_4 | (y3 ^ y2).
   const V bit_3 = SaturatedOrBit3(c6, a3, y[2]);
-  // Each y first (the operand vpternlog overwrites), keep last where it is no longer needed.
   acc[0] = And3(y[0], keep, at_least_4);
   acc[1] = And3(y[1], keep, at_least_4);
-  acc[2] = NotAndAnd(y[2], keep, at_least_4);
+  acc[2] = AndNotAnd(keep, y[2], at_least_4);
   acc[3] = keep & bit_3;
   return Mux(neuron, fire, comb);
 }
@@ -618,6 +611,10 @@ void ThresholdBits(int threshold, V tb[3]) {
   const V zero = V{} ^ V {};
   for (int k = 0; k < 3; ++k) tb[k] = ((threshold >> k) & 1) ? ~zero : zero;
 }
+
+// The offsets of the tree's and the mux's sums: y = s + kTreeBase, s + kMuxBase.
+inline constexpr int kTreeBase = 14;
+inline constexpr int kMuxBase = 12;
 
 // A kernel's signaling logic for vectors V: the adders (SignalVector), the tree
 // (SignalVectorTree) or the mux (SignalVectorMux), the last two with a threshold Thr; built
@@ -649,6 +646,27 @@ struct Tree {
     return SignalVectorTree<kOr>(s, rec, acc, thr);
   }
 };
+
+template <class L>
+struct LogicTag {
+  using type = L;
+};
+// Calls f(LogicTag<L>{}) with the signaling logic L of c on vectors V, the mux's and the tree's
+// thresholds MuxThr and TreeThr.
+template <class V, class MuxThr, class TreeThr, class F>
+void WithLogic(const SignalConfig& c, F f) {
+  switch (c.logic) {
+    case SignalLogic::kMux:
+      return c.dendrite_or ? f(LogicTag<MuxTree<true, V, MuxThr>>{})
+                           : f(LogicTag<MuxTree<false, V, MuxThr>>{});
+    case SignalLogic::kTree:
+      return c.dendrite_or ? f(LogicTag<Tree<true, V, TreeThr>>{})
+                           : f(LogicTag<Tree<false, V, TreeThr>>{});
+    case SignalLogic::kAdders:
+      break;
+  }
+  return c.dendrite_or ? f(LogicTag<Adders<true, V>>{}) : f(LogicTag<Adders<false, V>>{});
+}
 
 // The planes layout (packed_layout.h, Block with K-word vectors on the padded grid).
 
@@ -750,23 +768,9 @@ template <int K>
 void SignalRows(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
                 const std::uint64_t* sig, std::uint64_t* out) {
   using V = typename VecOf<K>::type;
-  if (c.logic == SignalLogic::kMux) {
-    if (c.dendrite_or) {
-      SignalRowsT<K, MuxTree<true, V, VecThreshold<V, 12>>>(b, g, c, row0, row1, sig, out);
-    } else {
-      SignalRowsT<K, MuxTree<false, V, VecThreshold<V, 12>>>(b, g, c, row0, row1, sig, out);
-    }
-  } else if (c.logic == SignalLogic::kTree) {
-    if (c.dendrite_or) {
-      SignalRowsT<K, Tree<true, V, VecThreshold<V, 14>>>(b, g, c, row0, row1, sig, out);
-    } else {
-      SignalRowsT<K, Tree<false, V, VecThreshold<V, 14>>>(b, g, c, row0, row1, sig, out);
-    }
-  } else if (c.dendrite_or) {
-    SignalRowsT<K, Adders<true, V>>(b, g, c, row0, row1, sig, out);
-  } else {
-    SignalRowsT<K, Adders<false, V>>(b, g, c, row0, row1, sig, out);
-  }
+  WithLogic<V, VecThreshold<V, kMuxBase>, VecThreshold<V, kTreeBase>>(c, [&](auto tag) {
+    SignalRowsT<K, typename decltype(tag)::type>(b, g, c, row0, row1, sig, out);
+  });
 }
 
 // steps signaling steps of the whole block, swapping the signal planes after each.
@@ -968,8 +972,8 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
     V8 s[6];
 #if defined(__AVX512F__)
     const V8 after = LoadA(sp + 8);
-    asm("valignq $1, %1, %2, %0" : "=v"(s[0]) : "v"(own), "v"(after));
-    asm("valignq $7, %1, %2, %0" : "=v"(s[1]) : "v"(before), "v"(own));
+    s[0] = AlignQ<1>(own, after);
+    s[1] = AlignQ<7>(before, own);
     if constexpr (kRow > 0) {
       s[2] = AlignQ<kRow>(own, after);
       s[3] = AlignQ<8 - kRow>(before, own);
@@ -1044,10 +1048,6 @@ inline __attribute__((always_inline)) void CellSignalOf(Block& b, const CellGeom
   CellSignalT<Logic>(b, g, cfg, v0, v1, sig, out);
 }
 
-template <class L>
-struct LogicTag {
-  using type = L;
-};
 // Calls f(std::integral_constant<int, t>) for t = kT..7 (7 for anything above).
 template <int kT, class F>
 void WithThreshold(int t, F f) {
@@ -1061,42 +1061,13 @@ void WithThreshold(int t, F f) {
 // time (which compiles a sixteenth as much), or the adders.
 template <class F>
 void WithCellLogic(const SignalConfig& c, F f) {
-  if (c.logic == SignalLogic::kAdders) {
-    if (c.dendrite_or) {
-      f(LogicTag<Adders<true, V8>>{});
-    } else {
-      f(LogicTag<Adders<false, V8>>{});
-    }
-    return;
-  }
   if constexpr (!HasTernOp<V8>()) {
-    if (c.logic == SignalLogic::kMux) {
-      if (c.dendrite_or) {
-        f(LogicTag<MuxTree<true, V8, VecThreshold<V8, 12>>>{});
-      } else {
-        f(LogicTag<MuxTree<false, V8, VecThreshold<V8, 12>>>{});
-      }
-    } else if (c.dendrite_or) {
-      f(LogicTag<Tree<true, V8, VecThreshold<V8, 14>>>{});
-    } else {
-      f(LogicTag<Tree<false, V8, VecThreshold<V8, 14>>>{});
-    }
+    WithLogic<V8, VecThreshold<V8, kMuxBase>, VecThreshold<V8, kTreeBase>>(c, f);
   } else {
-    auto compiled = [&](auto t) {
+    WithThreshold<0>(c.threshold, [&](auto t) {
       constexpr int kT = decltype(t)::value;
-      if (c.logic == SignalLogic::kMux) {
-        if (c.dendrite_or) {
-          f(LogicTag<MuxTree<true, V8, ConstThreshold<kT, 12>>>{});
-        } else {
-          f(LogicTag<MuxTree<false, V8, ConstThreshold<kT, 12>>>{});
-        }
-      } else if (c.dendrite_or) {
-        f(LogicTag<Tree<true, V8, ConstThreshold<kT, 14>>>{});
-      } else {
-        f(LogicTag<Tree<false, V8, ConstThreshold<kT, 14>>>{});
-      }
-    };
-    WithThreshold<0>(c.threshold, compiled);
+      WithLogic<V8, ConstThreshold<kT, kMuxBase>, ConstThreshold<kT, kTreeBase>>(c, f);
+    });
   }
 }
 

@@ -37,6 +37,6 @@ fi
 if [ "$which" = all ] || [ "$which" = tsan ]; then
   cmake -S . -B build-tsan "${common[@]}" -DCODI_SANITIZE=thread -DCODI_VERILATOR_XINIT_SIZES= \
     >/dev/null
-  cmake --build build-tsan -j "$jobs" --target packed_test episode_threads_test
-  (cd build-tsan && ctest -j "$jobs" --output-on-failure -R 'Packed|^EpisodeThreads\.')
+  cmake --build build-tsan -j "$jobs" --target packed_test episode_threads_test worker_pool_test
+  (cd build-tsan && ctest -j "$jobs" --output-on-failure -R 'Packed|^EpisodeThreads\.|^WorkerPool\.')
 fi

@@ -305,7 +305,7 @@ class PackedEngine : public Engine {
       int tasks;
       const std::function<void(int)>& task;
     } job{{0}, tasks, task};
-    // One captured pointer, so that the pool's std::function needs no allocation.
+    // One captured pointer, so that the pool's job line holds the task itself.
     pool_.Run(std::min(tasks, pool_.threads()), [j = &job](int) {
       for (int i = j->next.fetch_add(1, std::memory_order_relaxed); i < j->tasks;
            i = j->next.fetch_add(1, std::memory_order_relaxed)) {
@@ -557,31 +557,37 @@ class PackedEngine : public Engine {
     int row0, row1;
   };
 
-  // The shares of a job of `steps` steps: a block each, or, when there are fewer blocks than
-  // threads and a step of a block is long enough to repay a barrier, a block's rows split
-  // between the threads.
+  // The shares of a job of `steps` steps: a block each, or, when ShareRows, a block's rows
+  // split between the threads. Parts are block-major, one per thread.
   std::vector<Part> Parts(int steps) const {
     const int rows = cells_ ? cgeo_.vectors : geo_.y * geo_.z;
     const int threads = pool_.threads();
+    const bool share = ShareRows(steps);
     std::vector<Part> parts;
-    // The cells layout shares every block's rows when a block's step is long enough and the
-    // blocks do not divide evenly between the threads: then each thread keeps its share of the
-    // block's records in its own cache (a 24x24x24 block's 1.9 MB does not fit one core's
-    // second-level cache, half of it does), the blocks one after another. When they divide,
-    // each thread runs whole blocks, a large block in waves of several steps per pass
-    // (packed_kernel.h, CellSignal). Parts are block-major, one per thread.
-    const long split_work = cells_ ? kMinSplitCells : kMinSplitWork;
-    const bool uneven = blocks_.size() % static_cast<std::size_t>(threads) != 0;
-    if ((cells_ ? uneven : blocks_.size() == 1) && threads > 1 && Work(1) >= split_work &&
-        Work(steps) >= kMinParallelWork) {
-      for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      if (share) {
         for (int t = 0; t < threads; ++t)
           parts.push_back({b, rows * t / threads, rows * (t + 1) / threads});
+      } else {
+        parts.push_back({b, 0, rows});
       }
-    } else {
-      for (std::size_t b = 0; b < blocks_.size(); ++b) parts.push_back({b, 0, rows});
     }
     return parts;
+  }
+  // Whether the threads share each block's rows in a job of `steps` steps: when there are
+  // fewer blocks than threads and a step of a block is long enough to repay a barrier. The
+  // cells layout shares every block's rows when a block's step is long enough and the blocks
+  // do not divide evenly between the threads: then each thread keeps its share of the block's
+  // records in its own cache (a 24x24x24 block's 1.9 MB does not fit one core's second-level
+  // cache, half of it does), the blocks one after another. When they divide, each thread runs
+  // whole blocks, a large block in waves of several steps per pass (packed_kernel.h,
+  // CellSignal).
+  bool ShareRows(int steps) const {
+    const int threads = pool_.threads();
+    const long split_work = cells_ ? kMinSplitCells : kMinSplitWork;
+    const bool uneven = blocks_.size() % static_cast<std::size_t>(threads) != 0;
+    return (cells_ ? uneven : blocks_.size() == 1) && threads > 1 && Work(1) >= split_work &&
+           Work(steps) >= kMinParallelWork;
   }
   bool Split(const std::vector<Part>& parts) const { return parts.size() > blocks_.size(); }
   // Words of one block's planes x steps: the work of a job of `steps` steps on one block.
@@ -589,21 +595,24 @@ class PackedEngine : public Engine {
     return static_cast<long>(steps) * (cells_ ? cgeo_.stride : geo_.padded) * words_;
   }
 
-  // Runs task on every part (a job of `steps` steps): on the worker threads when there is
-  // enough work to repay waking them, else on this thread.
-  void RunParts(const std::vector<Part>& parts, int steps,
-                const std::function<void(const Part&, std::size_t)>& task) {
-    // The planes layout's threshold is per part; the cells layout's blocks are small, so the
-    // whole job counts.
-    const long work = cells_ ? Work(steps) * static_cast<long>(parts.size()) : Work(steps);
-    const long min_work = cells_ ? kMinParallelCells : kMinParallelWork;
-    if (Split(parts) || (parts.size() > 1 && work >= min_work)) {
-      pool_.Run(static_cast<int>(parts.size()), [&](int i) {
+  // Runs task(part, index) on every part (a job of `steps` steps): on the worker threads when
+  // there is enough work to repay waking them, else on this thread.
+  template <class Task>
+  void RunParts(const std::vector<Part>& parts, int steps, const Task& task) {
+    if (Split(parts) || (parts.size() > 1 && Parallel(steps, parts.size()))) {
+      pool_.Run(static_cast<int>(parts.size()), [&parts, &task](int i) {
         task(parts[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
       });
     } else {
       for (std::size_t i = 0; i < parts.size(); ++i) task(parts[i], i);
     }
+  }
+  // Whether a job of `steps` steps on `parts` whole blocks repays waking the workers. The
+  // planes layout's threshold is per part; the cells layout's blocks are small, so the whole
+  // job counts.
+  bool Parallel(int steps, std::size_t parts) const {
+    return cells_ ? Work(steps) * static_cast<long>(parts) >= kMinParallelCells
+                  : Work(steps) >= kMinParallelWork;
   }
   // Padded cells x words x steps of a job below which threads cost more than they save: a
   // handoff to a spinning worker takes about a microsecond (bench/README.md).
@@ -720,9 +729,9 @@ class PackedEngine : public Engine {
       });
       std::fill(built_.begin(), built_.end(), 1);
     }
-    for (Block& b : blocks_) Sorted(b);
-    const std::vector<Part> parts = Parts(steps);
-    if (steps > 0 && Split(parts)) {
+    if (steps > 0 && ShareRows(steps)) {
+      for (Block& b : blocks_) Sorted(b);
+      const std::vector<Part> parts = Parts(steps);
       // The threads share each block's rows, meeting at a barrier after every step; thread t
       // takes part t of every block.
       const int threads = pool_.threads();
@@ -748,16 +757,29 @@ class PackedEngine : public Engine {
       if (steps % 2 == 1) {
         for (Block& b : blocks_) std::swap(b.plane[packed::kSig], b.plane[packed::kSigNext]);
       }
-    } else if (steps > 0) {
-      RunParts(parts, steps, [&](const Part& pt, std::size_t) {
-        if (cells_) {
-          kernels_.cell_signal(blocks_[pt.block], cgeo_, config_, steps);
-        } else {
-          kernels_.signal[level_](blocks_[pt.block], geo_, config_, steps);
-        }
-      });
+      for (Block& b : blocks_) ClearInject(b);
+      return;
     }
-    for (Block& b : blocks_) ClearInject(b);
+    // Whole blocks, each prepared, stepped and cleared by the thread that runs it (the same
+    // thread every call), so that no line of a block moves between the cores between calls.
+    const auto block = [this, steps](int i) {
+      Block& b = blocks_[static_cast<std::size_t>(i)];
+      Sorted(b);
+      if (steps > 0) {
+        if (cells_) {
+          kernels_.cell_signal(b, cgeo_, config_, steps);
+        } else {
+          kernels_.signal[level_](b, geo_, config_, steps);
+        }
+      }
+      ClearInject(b);
+    };
+    const int n = static_cast<int>(blocks_.size());
+    if (n > 1 && steps > 0 && Parallel(steps, blocks_.size())) {
+      pool_.Run(n, block);
+    } else {
+      for (int i = 0; i < n; ++i) block(i);
+    }
   }
 
   MachineParams params_;

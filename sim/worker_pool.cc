@@ -25,65 +25,64 @@ void SpinBarrier::Wait() {
   }
 }
 
-WorkerPool::WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads) {
+WorkerPool::WorkerPool(int threads)
+    : threads_(threads < 1 ? 1 : threads), done_(new Done[static_cast<std::size_t>(threads_)]) {
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { Work(t); });
 }
 
 WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-    generation_.fetch_add(1, std::memory_order_release);
+    job_.stop = true;
+    job_.generation.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
   for (std::thread& w : workers_) w.join();
 }
 
-void WorkerPool::Share(int t) {
-  for (int i = t; i < tasks_; i += threads_) (*task_)(i);
+void WorkerPool::Share(int t) const {
+  for (int i = t; i < job_.tasks; i += threads_) job_.call(job_.ctx, i);
 }
 
-void WorkerPool::Run(int tasks, const std::function<void(int)>& task) {
-  if (threads_ == 1 || tasks <= 1) {
-    for (int i = 0; i < tasks; ++i) task(i);
-    return;
-  }
+void WorkerPool::Start(int tasks) {
+  job_.tasks = tasks;
+  const unsigned generation = job_.generation.load(std::memory_order_relaxed) + 1;
   {
+    // Under the mutex, so that a worker about to sleep either sees the new generation or is
+    // woken by the notification.
     std::lock_guard<std::mutex> lock(mutex_);
-    tasks_ = tasks;
-    task_ = &task;
-    pending_.store(threads_ - 1, std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);
+    job_.generation.store(generation, std::memory_order_release);
   }
   wake_.notify_all();
   Share(0);
-  while (pending_.load(std::memory_order_acquire) != 0) Relax();
+  for (std::size_t t = 1; t < workers_.size() + 1; ++t) {
+    while (done_[t].generation.load(std::memory_order_acquire) != generation) Relax();
+  }
 }
 
-// A job's fields (tasks_, task_, stop_) are written before its generation is published
-// (release) and read after it is seen (acquire), and the next job waits until every worker has
-// finished this one; so a worker that sees the new generation while spinning takes the job
-// without the mutex, which the caller's next Run would otherwise meet (a futex sleep and wake
-// per job). Only a worker that stopped spinning sleeps under it.
+// A worker that sees a new generation while spinning takes the job without the mutex; only a
+// worker that stopped spinning sleeps under it. It reads the job's fields only between seeing
+// its generation (acquire) and reporting it done (release), and the caller changes them only
+// after every worker has reported.
 void WorkerPool::Work(int t) {
   unsigned seen = 0;
   for (;;) {
     int spins = 0;
-    unsigned now = generation_.load(std::memory_order_acquire);
+    unsigned now = job_.generation.load(std::memory_order_acquire);
     while (now == seen && spins < kSpins) {
       Relax();
       ++spins;
-      now = generation_.load(std::memory_order_acquire);
+      now = job_.generation.load(std::memory_order_acquire);
     }
     if (now == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
-      now = generation_.load(std::memory_order_acquire);
+      wake_.wait(lock, [&] { return job_.generation.load(std::memory_order_acquire) != seen; });
+      now = job_.generation.load(std::memory_order_acquire);
     }
     seen = now;
-    if (stop_) return;
+    if (job_.stop) return;
     Share(t);
-    pending_.fetch_sub(1, std::memory_order_acq_rel);
+    done_[static_cast<std::size_t>(t)].generation.store(seen, std::memory_order_release);
   }
 }
 

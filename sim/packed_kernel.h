@@ -1079,46 +1079,91 @@ void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int
 
 // steps signaling steps of the whole block. A block whose records fit a core's second-level
 // cache (the controller's 5x5x5 block, 18 KB, fits the first) runs them one after another. A
-// larger one (24x24x24: 2.0 MB) runs them in waves, each taking up to `depth` steps through the
-// block in one pass: the vectors in chunks of a slice and one vector (as far as a signal
-// reaches in a step), step j of a wave on chunk w - j while step j - 1 has reached chunk
-// w - j + 1, so that the records of the `depth` chunks in use stay in the cache and come from
-// memory once per wave instead of once per step. Two signal planes still suffice: step j's
-// output overwrites step j - 2's on a chunk that step j - 1 has already read around.
+// larger one (24x24x24: 2.0 MB) runs them in waves of up to `depth` steps each, so that the
+// records of the `depth` slices in use stay in the second-level cache and each comes from
+// farther once per wave instead of once per step:
+//
+// - Slice waves: the vectors in chunks of a slice and one vector (as far as a signal reaches in
+//   a step), step j of a wave on chunk w - j while step j - 1 has reached chunk w - j + 1.
+// - Tiled waves, where a slice is whole vectors (x * y a multiple of 8): each slice's vectors in
+//   tiles of `width`, and each tile runs a wave of its own through the slices, step j on slice
+//   w - j, over the tile's vectors moved back by j times the reach within a slice (`reach`,
+//   the vectors a +-x or +-y neighbour lies in); the tiles one after another. Step j then finds
+//   step j - 1's values in this tile's part of the wave or in tiles already done. The tiles are
+//   a slice wide: the first holds all but the last (depth - 1) * reach vectors of a slice, the
+//   second those (narrower tiles, whose records would stay in the first-level cache, measured
+//   slower: bench/README.md).
+//
+// Two signal planes suffice in both: step j's output overwrites step j - 2's on vectors that
+// step j - 1 has already read around, and that no step still to come reads.
 inline constexpr long kCachedRecordBytes = 256 * 1024;  // a block this small steps in place
-inline constexpr long kWaveRecordBytes = 384 * 1024;    // the chunks in use of a wave
+inline constexpr long kWaveRecordBytes = 384 * 1024;    // the chunks in use of a slice wave
 inline constexpr int kMaxWaveDepth = 16;
+
+template <class L>
+void SliceWaves(Block& b, const CellGeometry& g, const SignalConfig& c, int depth, int steps) {
+  const int chunk = std::min(g.vectors, (g.x * g.y + 7) / 8 + 1);
+  const int chunks = (g.vectors + chunk - 1) / chunk;
+  for (int done = 0; done < steps;) {
+    const int k = std::min(depth, steps - done);
+    std::uint64_t* plane[2] = {b.plane[kSig], b.plane[kSigNext]};
+    for (int w = 0; w < chunks + k - 1; ++w) {
+      for (int j = 0; j < k; ++j) {
+        const int ch = w - j;
+        if (ch < 0 || ch >= chunks) continue;
+        CellSignalOf<L>(b, g, c, ch * chunk, std::min(g.vectors, (ch + 1) * chunk), plane[j % 2],
+                        plane[(j + 1) % 2]);
+      }
+    }
+    // The last step's output: plane[k % 2].
+    if (k % 2 == 1) std::swap(b.plane[kSig], b.plane[kSigNext]);
+    done += k;
+  }
+}
+
+template <class L>
+void TiledWaves(Block& b, const CellGeometry& g, const SignalConfig& c, int depth, int steps) {
+  const int slice = g.x * g.y / 8, slices = g.z, width = slice;
+  const int reach = std::max(1, (g.x + 7) / 8);
+  for (int done = 0; done < steps;) {
+    const int k = std::min(depth, steps - done);
+    std::uint64_t* plane[2] = {b.plane[kSig], b.plane[kSigNext]};
+    for (int q0 = 0; q0 - (k - 1) * reach < slice; q0 += width) {
+      for (int w = 0; w < slices + k - 1; ++w) {
+        for (int j = 0; j < k; ++j) {
+          const int s = w - j;
+          const int qa = std::max(0, q0 - j * reach), qb = std::min(slice, q0 + width - j * reach);
+          if (s < 0 || s >= slices || qa >= qb) continue;
+          CellSignalOf<L>(b, g, c, s * slice + qa, s * slice + qb, plane[j % 2],
+                          plane[(j + 1) % 2]);
+        }
+      }
+    }
+    if (k % 2 == 1) std::swap(b.plane[kSig], b.plane[kSigNext]);
+    done += k;
+  }
+}
 
 void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
   WithCellLogic(c, [&](auto tag) {
     using L = typename decltype(tag)::type;
     const long vector_bytes = 8L * kRecord * 8;
-    const int chunk = std::min(g.vectors, (g.x * g.y + 7) / 8 + 1);
-    const long chunk_bytes = chunk * vector_bytes;
-    int depth = 1;
-    if (g.vectors * vector_bytes > kCachedRecordBytes) {
-      depth = static_cast<int>(
-          std::clamp(kWaveRecordBytes / chunk_bytes, 1L, static_cast<long>(kMaxWaveDepth)));
-    }
-    const int chunks = (g.vectors + chunk - 1) / chunk;
-    for (int done = 0; done < steps;) {
-      const int k = std::min(depth, steps - done);
-      if (k == 1) {
+    if (g.vectors * vector_bytes <= kCachedRecordBytes) {
+      for (int i = 0; i < steps; ++i) {
         CellSignalOf<L>(b, g, c, 0, g.vectors, b.plane[kSig], b.plane[kSigNext]);
-      } else {
-        std::uint64_t* plane[2] = {b.plane[kSig], b.plane[kSigNext]};
-        for (int w = 0; w < chunks + k - 1; ++w) {
-          for (int j = 0; j < k; ++j) {
-            const int ch = w - j;
-            if (ch < 0 || ch >= chunks) continue;
-            CellSignalOf<L>(b, g, c, ch * chunk, std::min(g.vectors, (ch + 1) * chunk),
-                            plane[j % 2], plane[(j + 1) % 2]);
-          }
-        }
+        std::swap(b.plane[kSig], b.plane[kSigNext]);
       }
-      // The last step's output: plane[k % 2].
-      if (k % 2 == 1) std::swap(b.plane[kSig], b.plane[kSigNext]);
-      done += k;
+      return;
+    }
+    // The vectors a step's signals reach: a slice, and one more where slices share a vector.
+    const bool whole = (g.x * g.y) % 8 == 0;
+    const long chunk_bytes = ((g.x * g.y + 7) / 8 + (whole ? 0 : 1)) * vector_bytes;
+    const int depth = static_cast<int>(
+        std::clamp(kWaveRecordBytes / chunk_bytes, 1L, static_cast<long>(kMaxWaveDepth)));
+    if (whole) {
+      TiledWaves<L>(b, g, c, depth, steps);
+    } else {
+      SliceWaves<L>(b, g, c, depth, steps);
     }
   });
 }

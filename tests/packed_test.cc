@@ -236,7 +236,9 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
 // steps in waves, several steps per pass (packed_kernel.h): against the reference in every
 // lane, with runs of up to 40 steps per call (waves of 16 and what remains), whole blocks per
 // thread (two blocks, two threads; two blocks on one thread) and blocks shared by the threads
-// (three blocks, two threads), each signaling logic.
+// (three blocks, two threads), each signaling logic. Slices of whole vectors step in tiled
+// waves: 16x8x16 (rows of two vectors) and 12x10x16 (rows across vectors), whose waves of up
+// to 16 steps move the tiles back by more than a slice.
 TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
   const std::string isa = PackedIsas().front();
   Case c{"cells", isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90};
@@ -246,6 +248,12 @@ TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
   c.max_repeat = 40;
   RunLockstep(c, "reference");
   c = {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"};
+  c.max_repeat = 40;
+  RunLockstep(c, "reference");
+  c = {"cells", isa, 128, 2, {16, 8, 16}, Dendrite::kXor, 2, 903, 70};
+  c.max_repeat = 40;
+  RunLockstep(c, "reference");
+  c = {"cells", isa, 64, 1, {12, 10, 16}, Dendrite::kOr, 1, 904, 70, "tree"};
   c.max_repeat = 40;
   RunLockstep(c, "reference");
 }

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -163,12 +164,46 @@ void Register() {
   }
 }
 
+// The time a cache line takes to go from one core to another and back: two threads hand an
+// atomic counter to each other, best of three runs of 20,000 round trips, in ns; 0 with one
+// hardware thread. A handoff of work to the engine's second thread and back costs about one
+// (a guest's two cores may lie close together or far apart, and move between runs).
+double CoreRoundTripNs() {
+  if (std::thread::hardware_concurrency() < 2) return 0;
+  double best = 0;
+  for (int run = 0; run < 3; ++run) {
+    constexpr int kTrips = 20000;
+    alignas(64) std::atomic<int> ball{0};
+    std::thread other([&ball] {
+      for (int i = 0; i < kTrips; ++i) {
+        while (ball.load(std::memory_order_acquire) != 2 * i + 1) {
+        }
+        ball.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kTrips; ++i) {
+      ball.store(2 * i + 1, std::memory_order_release);
+      while (ball.load(std::memory_order_acquire) != 2 * i + 2) {
+      }
+    }
+    const double ns =
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+        kTrips;
+    other.join();
+    best = run == 0 ? ns : std::min(best, ns);
+  }
+  return best;
+}
+
 // The console output, then the summary of ratios.
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
   // Colours only on a terminal, so that saved output is plain text.
-  explicit SummaryReporter(double peak)
-      : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular), peak_(peak) {}
+  SummaryReporter(double peak, double round_trip_ns)
+      : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular),
+        peak_(peak),
+        round_trip_ns_(round_trip_ns) {}
 
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
@@ -193,6 +228,10 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::fprintf(out, "\nSummary (cell updates/s; ratios from this run)\n");
     std::fprintf(out, "peak logic: %.3g bit-operations/s (512-bit vpternlog on every thread)\n",
                  peak_);
+    std::fprintf(out,
+                 "core-to-core round trip: %.0f ns before the runs, %.0f ns after (a cache line; "
+                 "a call on two threads pays about one)\n",
+                 round_trip_ns_, CoreRoundTripNs());
     std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %8s %9s\n", "benchmark", "G/s", "x CBM",
                  "x CAM-8", "/verilator", "/reference", "/planes", "/tree", "peak/upd");
     for (const auto& [name, rate] : rate_) {
@@ -236,6 +275,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   }
 
   double peak_;
+  double round_trip_ns_;
   std::map<std::string, double> rate_;
   std::set<std::string> has_median_;
 };
@@ -322,8 +362,12 @@ int main(int argc, char** argv) {
   char peak_text[32];
   std::snprintf(peak_text, sizeof peak_text, "%.4g", peak);
   benchmark::AddCustomContext("peak_logic_bit_operations_per_second", peak_text);
+  const double round_trip = codi::CoreRoundTripNs();
+  char round_trip_text[32];
+  std::snprintf(round_trip_text, sizeof round_trip_text, "%.0f", round_trip);
+  benchmark::AddCustomContext("core_round_trip_ns", round_trip_text);
   codi::Register();
-  codi::SummaryReporter reporter(peak);
+  codi::SummaryReporter reporter(peak, round_trip);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

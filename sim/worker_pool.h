@@ -85,7 +85,8 @@ class WorkerPool {
   int threads_;
   Job job_;
   std::unique_ptr<Done[]> done_;
-  std::mutex mutex_;
+  // In a line of its own: the caller locks it for every job, and the workers read done_.
+  alignas(64) std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<std::thread> workers_;
 };

@@ -802,6 +802,17 @@ inline V8 LoadA(const std::uint64_t* p) { return *reinterpret_cast<const V8*>(p)
 // compiled in for 5x5x5 and 24x24x24, all displacements constant, measured the same speed:
 // bench/README.md.)
 
+#if defined(__AVX512F__)
+// Words k..k + 7 of the 16 in (lo, hi), lo's first: one valignq, written as the instruction
+// (see CellSignalT).
+template <int k>
+inline V8 AlignQ(V8 lo, V8 hi) {
+  V8 r;
+  asm("valignq %3, %1, %2, %0" : "=v"(r) : "v"(lo), "v"(hi), "i"(k));
+  return r;
+}
+#endif
+
 // Growth on the cells layout: GrowthSentVector writes the growth signals each cell sends toward
 // each direction (planes kSentAxon + e, kSentDendrite + e), zero toward the outside of the
 // grid; GrowVectorInPlace reads them at the neighbours and updates the type and gate planes in
@@ -863,6 +874,27 @@ inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f,
                             &pl(kT1), &pl(kG0), &pl(kG1), &pl(kG2)));
 }
 
+#if defined(__AVX512F__)
+// GrowVectorInPlace with what the +-x neighbours send (axon, dendrite for d = 0, then for d = 1)
+// given: lane shifts of aligned vectors (CellGrowBlock), not loads across a cache line.
+inline __attribute__((always_inline)) bool GrowVectorShifted(const GrowFrame& f, int v,
+                                                             const V8 x[4]) {
+  std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
+  auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
+  auto received = [&](int d, V8* a, V8* dd) {
+    if (d < 2) {
+      *a = x[2 * d];
+      *dd = x[2 * d + 1];
+      return;
+    }
+    *a = LoadU(q + (kSentAxon + (d ^ 1)) * f.stride + f.offset[d]);
+    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
+  };
+  return AnyLane(GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0),
+                            &pl(kT1), &pl(kG0), &pl(kG1), &pl(kG2)));
+}
+#endif
+
 void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
   const GrowFrame f(b, g);
   for (int v = v0; v < v1; ++v) GrowthSentVector(f, v);
@@ -897,8 +929,31 @@ void CellGrowBlock(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* ch
   for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
   const int lag = (reach + 7) / 8;
   bool any = false;
+#if defined(__AVX512F__)
+  // A cell's +x neighbour sends through plane 1 of each kind (axon, dendrite), its -x
+  // neighbour through plane 0: the vector's own and the next of plane 1, the previous and its
+  // own of plane 0, each loaded once (aligned) and kept for the next vector. A vector is resent
+  // only after the next has grown (lag >= 1), so what is kept is what a load would read.
+  const std::uint64_t* up[2] = {f.q0 + (kSentAxon + 1) * f.stride,
+                                f.q0 + (kSentDendrite + 1) * f.stride};
+  const std::uint64_t* down[2] = {f.q0 + kSentAxon * f.stride, f.q0 + kSentDendrite * f.stride};
+  V8 up_own[2] = {LoadA(up[0]), LoadA(up[1])};
+  V8 down_before[2] = {LoadA(down[0] - 8), LoadA(down[1] - 8)};
+#endif
   for (int v = 0; v < g.vectors; ++v) {
+#if defined(__AVX512F__)
+    V8 x[4];
+    for (int k = 0; k < 2; ++k) {
+      const V8 after = LoadA(up[k] + 8 * v + 8), own = LoadA(down[k] + 8 * v);
+      x[k] = AlignQ<1>(up_own[k], after);
+      x[2 + k] = AlignQ<7>(down_before[k], own);
+      up_own[k] = after;
+      down_before[k] = own;
+    }
+    const bool gv = GrowVectorShifted(f, v, x);
+#else
     const bool gv = GrowVectorInPlace(f, v);
+#endif
     grew[v] = gv ? 1 : 0;
     any |= gv;
     const int u = v - lag;
@@ -923,17 +978,6 @@ void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
     BuildVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), m, nb, inside, put);
   }
 }
-
-#if defined(__AVX512F__)
-// Words k..k + 7 of the 16 in (lo, hi), lo's first: one valignq, written as the instruction
-// (see CellSignalT).
-template <int k>
-inline V8 AlignQ(V8 lo, V8 hi) {
-  V8 r;
-  asm("valignq %3, %1, %2, %0" : "=v"(r) : "v"(lo), "v"(hi), "i"(k));
-  return r;
-}
-#endif
 
 // One signaling step of vectors [v0, v1) from the signal plane sig into out. kRow and kSlice:
 // 0, or a geometry compiled in (AVX-512 only) whose row x = kRow is shorter than a vector and

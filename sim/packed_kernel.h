@@ -875,14 +875,16 @@ inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f,
 }
 
 #if defined(__AVX512F__)
-// GrowVectorInPlace with what the +-x neighbours send (axon, dendrite for d = 0, then for d = 1)
-// given: lane shifts of aligned vectors (CellGrowBlock), not loads across a cache line.
+// GrowVectorInPlace with what the neighbours in directions 0..kGiven - 1 send given (axon and
+// dendrite of each, x[2 d] and x[2 d + 1]): lane shifts of aligned vectors (CellGrowBlock), not
+// loads across a cache line.
+template <int kGiven>
 inline __attribute__((always_inline)) bool GrowVectorShifted(const GrowFrame& f, int v,
-                                                             const V8 x[4]) {
+                                                             const V8* x) {
   std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
   auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
   auto received = [&](int d, V8* a, V8* dd) {
-    if (d < 2) {
+    if (d < kGiven) {
       *a = x[2 * d];
       *dd = x[2 * d + 1];
       return;
@@ -923,34 +925,68 @@ void CellGrow(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* gre
 // `lag` vectors of u on either side (lag = ceil(x * y / 8), the z displacement), so u is resent
 // after vector u + lag has grown and before vector u + lag + 1, the first that does not read u,
 // reads anything.
-void CellGrowBlock(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed) {
+//
+// With AVX-512 what a cell's +x neighbour sends comes from plane 1 of each kind (axon,
+// dendrite) at the vector's own and the next, its -x neighbour's from plane 0 at the previous
+// and its own: lane shifts of aligned vectors, each loaded once and kept for the next vector.
+// With the controller's geometry compiled in (kRow = 5, kSlice = 25: rows and slices across
+// vectors) the +-y and +-z neighbours' are shifts of kept vectors too (kUp and kUp + 1 vectors
+// away). A vector is resent only after every vector that reads it has grown, so what is kept
+// is what a load would read.
+template <int kRow = 0, int kSlice = 0>
+void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed) {
   const GrowFrame f(b, g);
   int reach = 0;
   for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
   const int lag = (reach + 7) / 8;
   bool any = false;
 #if defined(__AVX512F__)
-  // A cell's +x neighbour sends through plane 1 of each kind (axon, dendrite), its -x
-  // neighbour through plane 0: the vector's own and the next of plane 1, the previous and its
-  // own of plane 0, each loaded once (aligned) and kept for the next vector. A vector is resent
-  // only after the next has grown (lag >= 1), so what is kept is what a load would read.
-  const std::uint64_t* up[2] = {f.q0 + (kSentAxon + 1) * f.stride,
-                                f.q0 + (kSentDendrite + 1) * f.stride};
-  const std::uint64_t* down[2] = {f.q0 + kSentAxon * f.stride, f.q0 + kSentDendrite * f.stride};
-  V8 up_own[2] = {LoadA(up[0]), LoadA(up[1])};
-  V8 down_before[2] = {LoadA(down[0] - 8), LoadA(down[1] - 8)};
+  constexpr int kGiven = kRow > 0 ? 6 : 2;
+  constexpr int kUp = kSlice / 8, kShift = kSlice % 8;
+  // plane[d]: the planes (axon, dendrite) direction d's neighbour sends through.
+  const std::uint64_t* plane[6][2];
+  for (int d = 0; d < 6; ++d) {
+    plane[d][0] = f.q0 + (kSentAxon + (d ^ 1)) * f.stride;
+    plane[d][1] = f.q0 + (kSentDendrite + (d ^ 1)) * f.stride;
+  }
+  // kept[d][k]: the lower of the two vectors direction d's shift reads, for the next vector.
+  V8 kept[6][2];
+  for (int k = 0; k < 2; ++k) {
+    kept[0][k] = LoadA(plane[0][k]);
+    kept[1][k] = LoadA(plane[1][k] - 8);
+    if constexpr (kRow > 0) {
+      kept[2][k] = LoadA(plane[2][k]);
+      kept[3][k] = LoadA(plane[3][k] - 8);
+      kept[4][k] = LoadA(plane[4][k] + 8 * kUp);
+      kept[5][k] = LoadA(plane[5][k] - 8 * (kUp + 1));
+    }
+  }
 #endif
   for (int v = 0; v < g.vectors; ++v) {
 #if defined(__AVX512F__)
-    V8 x[4];
+    V8 x[12];
+    const std::ptrdiff_t c = 8 * static_cast<std::ptrdiff_t>(v);
     for (int k = 0; k < 2; ++k) {
-      const V8 after = LoadA(up[k] + 8 * v + 8), own = LoadA(down[k] + 8 * v);
-      x[k] = AlignQ<1>(up_own[k], after);
-      x[2 + k] = AlignQ<7>(down_before[k], own);
-      up_own[k] = after;
-      down_before[k] = own;
+      const V8 next = LoadA(plane[0][k] + c + 8), own = LoadA(plane[1][k] + c);
+      x[k] = AlignQ<1>(kept[0][k], next);
+      x[2 + k] = AlignQ<7>(kept[1][k], own);
+      kept[0][k] = next;
+      kept[1][k] = own;
+      if constexpr (kRow > 0) {
+        const V8 y_next = LoadA(plane[2][k] + c + 8), y_own = LoadA(plane[3][k] + c);
+        x[4 + k] = AlignQ<kRow>(kept[2][k], y_next);
+        x[6 + k] = AlignQ<8 - kRow>(kept[3][k], y_own);
+        kept[2][k] = y_next;
+        kept[3][k] = y_own;
+        const V8 z_up = LoadA(plane[4][k] + c + 8 * (kUp + 1));
+        const V8 z_down = LoadA(plane[5][k] + c - 8 * kUp);
+        x[8 + k] = AlignQ<kShift>(kept[4][k], z_up);
+        x[10 + k] = AlignQ<8 - kShift>(kept[5][k], z_down);
+        kept[4][k] = z_up;
+        kept[5][k] = z_down;
+      }
     }
-    const bool gv = GrowVectorShifted(f, v, x);
+    const bool gv = GrowVectorShifted<kGiven>(f, v, x);
 #else
     const bool gv = GrowVectorInPlace(f, v);
 #endif
@@ -963,6 +999,13 @@ void CellGrowBlock(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* ch
     if (grew[u]) GrowthSentVector(f, u);
   }
   *changed = any;
+}
+
+void CellGrowBlock(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed) {
+#if defined(__AVX512F__)
+  if (g.x == 5 && g.y == 5) return CellGrowBlockT<5, 25>(b, g, grew, changed);
+#endif
+  CellGrowBlockT<>(b, g, grew, changed);
 }
 
 void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {

@@ -181,14 +181,14 @@ class PackedEngine : public Engine {
   // The cells layout with whole blocks per task: each block runs its steps while it sits in
   // the core's cache, with no wait for the other blocks between steps.
   bool GrowUntilStable(int max_steps) override {
-    const std::vector<Part> parts = Parts(1);
-    if (!cells_ || Split(parts)) return Engine::GrowUntilStable(max_steps);
+    if (!cells_ || ShareRows(1)) return Engine::GrowUntilStable(max_steps);
     Unbuilt();
-    std::vector<char> stable(parts.size(), 0);
-    RunParts(parts, kGrowSteps * kGrowPhaseSteps, [&](const Part& pt, std::size_t i) {
+    std::vector<char> stable(blocks_.size(), 0);
+    RunBlocks(kGrowSteps * kGrowPhaseSteps, [&](int i) {
+      const std::size_t bi = static_cast<std::size_t>(i);
       bool done = false;  // kept here and stored once: the flags share a cache line
-      for (int step = 0; step < max_steps && !done; ++step) done = !GrowBlock(pt.block);
-      stable[i] = done ? 1 : 0;
+      for (int step = 0; step < max_steps && !done; ++step) done = !GrowBlock(bi);
+      stable[bi] = done ? 1 : 0;
     });
     return std::find(stable.begin(), stable.end(), 0) == stable.end();
   }
@@ -211,8 +211,10 @@ class PackedEngine : public Engine {
         std::swap(b.plane[packed::kG2], b.plane[packed::kNextG2]);
       }
     } else if (!Split(parts)) {
-      RunParts(parts, kGrowSteps,
-               [&](const Part& pt, std::size_t i) { changed[i] = GrowBlock(pt.block) ? 1 : 0; });
+      RunBlocks(kGrowSteps, [&](int i) {
+        const std::size_t bi = static_cast<std::size_t>(i);
+        changed[bi] = GrowBlock(bi) ? 1 : 0;
+      });
     } else {
       // The threads share a block: each pass ends for every part before the next begins (a
       // part's vectors receive what the neighbouring parts' vectors sent).
@@ -607,6 +609,19 @@ class PackedEngine : public Engine {
       for (std::size_t i = 0; i < parts.size(); ++i) task(parts[i], i);
     }
   }
+  // Runs task(i) for every block i, a job of `steps` steps on each: on the worker threads when
+  // there is enough work to repay waking them, thread t taking blocks t, t + threads, ... (the
+  // same blocks every job, so that a block's lines stay in one core's cache), else on this
+  // thread.
+  template <class Task>
+  void RunBlocks(int steps, const Task& task) {
+    const int n = static_cast<int>(blocks_.size());
+    if (n > 1 && Parallel(steps, blocks_.size())) {
+      pool_.Run(n, task);
+    } else {
+      for (int i = 0; i < n; ++i) task(i);
+    }
+  }
   // Whether a job of `steps` steps on `parts` whole blocks repays waking the workers. The
   // planes layout's threshold is per part; the cells layout's blocks are small, so the whole
   // job counts.
@@ -762,7 +777,7 @@ class PackedEngine : public Engine {
     }
     // Whole blocks, each prepared, stepped and cleared by the thread that runs it (the same
     // thread every call), so that no line of a block moves between the cores between calls.
-    const auto block = [this, steps](int i) {
+    RunBlocks(steps, [this, steps](int i) {
       Block& b = blocks_[static_cast<std::size_t>(i)];
       Sorted(b);
       if (steps > 0) {
@@ -773,13 +788,7 @@ class PackedEngine : public Engine {
         }
       }
       ClearInject(b);
-    };
-    const int n = static_cast<int>(blocks_.size());
-    if (n > 1 && steps > 0 && Parallel(steps, blocks_.size())) {
-      pool_.Run(n, block);
-    } else {
-      for (int i = 0; i < n; ++i) block(i);
-    }
+    });
   }
 
   MachineParams params_;

@@ -862,25 +862,12 @@ inline bool AnyLane(V8 v) {
 
 // GrowVector for one vector of eight cells, in place, from the growth signals its neighbours
 // send (GrowthSentVector). Returns whether any lane grew. The planes are written either way (no
-// branch: a phase of random modules grows some lane of most vectors at most steps).
-inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v) {
-  std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
-  auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
-  auto received = [&](int d, V8* a, V8* dd) {
-    *a = LoadU(q + (kSentAxon + (d ^ 1)) * f.stride + f.offset[d]);
-    *dd = LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
-  };
-  return AnyLane(GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0),
-                            &pl(kT1), &pl(kG0), &pl(kG1), &pl(kG2)));
-}
-
-#if defined(__AVX512F__)
-// GrowVectorInPlace with what the neighbours in directions 0..kGiven - 1 send given (axon and
-// dendrite of each, x[2 d] and x[2 d + 1]): lane shifts of aligned vectors (CellGrowBlock), not
-// loads across a cache line.
-template <int kGiven>
-inline __attribute__((always_inline)) bool GrowVectorShifted(const GrowFrame& f, int v,
-                                                             const V8* x) {
+// branch: a phase of random modules grows some lane of most vectors at most steps). What the
+// neighbours in directions 0..kGiven - 1 send may be given instead (axon and dendrite of each,
+// x[2 d] and x[2 d + 1]: lane shifts of aligned vectors, CellGrowBlockT), the others loaded.
+template <int kGiven = 0>
+inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v,
+                                                             const V8* x = nullptr) {
   std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
   auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
   auto received = [&](int d, V8* a, V8* dd) {
@@ -895,7 +882,6 @@ inline __attribute__((always_inline)) bool GrowVectorShifted(const GrowFrame& f,
   return AnyLane(GrowVector(pl(kT0), pl(kT1), pl(kG0), pl(kG1), pl(kG2), received, &pl(kT0),
                             &pl(kT1), &pl(kG0), &pl(kG1), &pl(kG2)));
 }
-#endif
 
 void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
   const GrowFrame f(b, g);
@@ -986,7 +972,7 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
         kept[5][k] = z_down;
       }
     }
-    const bool gv = GrowVectorShifted<kGiven>(f, v, x);
+    const bool gv = GrowVectorInPlace<kGiven>(f, v, x);
 #else
     const bool gv = GrowVectorInPlace(f, v);
 #endif
@@ -1187,6 +1173,8 @@ inline constexpr long kCachedRecordBytes = 256 * 1024;  // a block this small st
 inline constexpr long kWaveRecordBytes = 384 * 1024;    // the chunks in use of a slice wave
 inline constexpr int kMaxWaveDepth = 16;
 
+// SliceWaves and TiledWaves each keep their loop over waves: one helper for both measured 0.98x
+// at 24x24x24 on two threads (how GCC lays out the tiled loop, bench/README.md).
 template <class L>
 void SliceWaves(Block& b, const CellGeometry& g, const SignalConfig& c, int depth, int steps) {
   const int chunk = std::min(g.vectors, (g.x * g.y + 7) / 8 + 1);

@@ -55,7 +55,7 @@ void WorkerPool::Start(int tasks) {
   }
   wake_.notify_all();
   Share(0);
-  for (std::size_t t = 1; t < workers_.size() + 1; ++t) {
+  for (std::size_t t = 1; t < static_cast<std::size_t>(threads_); ++t) {
     while (done_[t].generation.load(std::memory_order_acquire) != generation) Relax();
   }
 }

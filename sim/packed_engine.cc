@@ -483,7 +483,12 @@ class PackedEngine : public Engine {
             g2 |= std::uint64_t{k == 3} << j;
           }
           const std::size_t word = Index(Padded(i), w);
-          for (int d = 0; d < 6; ++d) b.plane[packed::kM0 + d][word] = m[d];
+          for (int d = 0; d < 6; ++d) {
+            // The cells layout keeps only the mask bits toward a neighbour (GrowthResendVector).
+            const bool inside =
+                !cells_ || cgeo_.inside[static_cast<std::size_t>(d * cgeo_.span() + i)];
+            b.plane[packed::kM0 + d][word] = inside ? m[d] : 0;
+          }
           b.plane[packed::kT0][word] = t0;
           b.plane[packed::kT1][word] = 0;
           b.plane[packed::kG0][word] = 0;

@@ -851,6 +851,24 @@ inline __attribute__((always_inline)) void GrowthSentVector(const GrowFrame& f, 
   }
 }
 
+// GrowthSentVector again for a vector after a growth step, from what it sent before: a lane
+// that grew was BLANK (which sends nothing) and is now AXON or DENDRITE (which sends along its
+// mask), and nothing else changes, so the new axon and dendrite growth toward e are the old ones
+// with the AXON and DENDRITE lanes' mask bit e added. The cells layout's mask planes hold only
+// the directions in which a cell has a neighbour (LoadBlocks), so no inside mask is needed.
+inline __attribute__((always_inline)) void GrowthResendVector(const GrowFrame& f, int v) {
+  std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
+  auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
+  const V8 T0 = pl(kT0), T1 = pl(kT1);
+  const V8 axon = T1 & ~T0, dendrite = T1 & T0;
+#pragma GCC unroll 6
+  for (int e = 0; e < 6; ++e) {
+    const V8 m = pl(kM0 + e);
+    pl(kSentAxon + e) = OrAnd(pl(kSentAxon + e), axon, m);
+    pl(kSentDendrite + e) = OrAnd(pl(kSentDendrite + e), dendrite, m);
+  }
+}
+
 inline bool AnyLane(V8 v) {
 #if defined(__AVX512F__)
   const __m512i x = reinterpret_cast<__m512i>(v);
@@ -891,7 +909,7 @@ void CellGrowthSent(Block& b, const CellGeometry& g, int v0, int v1) {
 void CellGrowthResend(Block& b, const CellGeometry& g, int v0, int v1, const std::uint8_t* grew) {
   const GrowFrame f(b, g);
   for (int v = v0; v < v1; ++v) {
-    if (grew[v]) GrowthSentVector(f, v);
+    if (grew[v]) GrowthResendVector(f, v);
   }
 }
 
@@ -979,10 +997,10 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
     grew[v] = gv ? 1 : 0;
     any |= gv;
     const int u = v - lag;
-    if (u >= 0 && grew[u]) GrowthSentVector(f, u);
+    if (u >= 0 && grew[u]) GrowthResendVector(f, u);
   }
   for (int u = std::max(0, g.vectors - lag); u < g.vectors; ++u) {
-    if (grew[u]) GrowthSentVector(f, u);
+    if (grew[u]) GrowthResendVector(f, u);
   }
   *changed = any;
 }

@@ -65,7 +65,7 @@ enum Plane : int {
   kM2,
   kM3,
   kM4,
-  kM5,  // gene mask M, bit d in plane kM0 + d
+  kM5,  // gene mask M, bit d in plane kM0 + d (cells layout: 0 where d leaves the grid)
   kNextT0,
   kNextT1,
   kNextG0,

@@ -19,6 +19,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #if defined(__x86_64__)
@@ -200,8 +201,9 @@ double CoreRoundTripNs() {
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
   // Colours only on a terminal, so that saved output is plain text.
-  SummaryReporter(double peak, double round_trip_ns)
+  SummaryReporter(std::string cpu, double peak, double round_trip_ns)
       : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular),
+        cpu_(std::move(cpu)),
         peak_(peak),
         round_trip_ns_(round_trip_ns) {}
 
@@ -226,6 +228,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::Finalize();
     std::FILE* out = stdout;
     std::fprintf(out, "\nSummary (cell updates/s; ratios from this run)\n");
+    std::fprintf(out, "machine: %s, %u hardware threads\n", cpu_.c_str(),
+                 std::thread::hardware_concurrency());
     std::fprintf(out, "peak logic: %.3g bit-operations/s (512-bit vpternlog on every thread)\n",
                  peak_);
     std::fprintf(out,
@@ -274,6 +278,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     return buf;
   }
 
+  std::string cpu_;
   double peak_;
   double round_trip_ns_;
   std::map<std::string, double> rate_;
@@ -335,13 +340,19 @@ double PeakLogic() {
 #endif
 }
 
+// The first CPU's model name, family and model number (/proc/cpuinfo): a guest's model name
+// may be only the vendor's product line, and the numbers tell its generations apart.
 std::string CpuModel() {
   std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  std::string line, name = "unknown", family, model;
+  auto value = [&line] { return line.substr(line.find(':') + 2); };
+  while (std::getline(in, line) && !line.empty()) {
+    if (line.rfind("model name", 0) == 0) name = value();
+    if (line.rfind("cpu family", 0) == 0) family = value();
+    if (line.rfind("model", 0) == 0 && line.rfind("model name", 0) != 0) model = value();
   }
-  return "unknown";
+  if (family.empty() || model.empty()) return name;
+  return name + " (family " + family + ", model " + model + ")";
 }
 
 }  // namespace
@@ -367,7 +378,7 @@ int main(int argc, char** argv) {
   std::snprintf(round_trip_text, sizeof round_trip_text, "%.0f", round_trip);
   benchmark::AddCustomContext("core_round_trip_ns", round_trip_text);
   codi::Register();
-  codi::SummaryReporter reporter(peak, round_trip);
+  codi::SummaryReporter reporter(codi::CpuModel(), peak, round_trip);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

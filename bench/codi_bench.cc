@@ -363,7 +363,8 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   std::string kernels;
   for (const std::string& k : codi::PackedIsas()) kernels += (kernels.empty() ? "" : ",") + k;
-  benchmark::AddCustomContext("cpu_model", codi::CpuModel());
+  const std::string cpu = codi::CpuModel();
+  benchmark::AddCustomContext("cpu_model", cpu);
   benchmark::AddCustomContext("packed_kernels", kernels);
   benchmark::AddCustomContext("cbm_cell_updates_per_second", "130e9");
   benchmark::AddCustomContext("cam8_cell_updates_per_second", "200e6");
@@ -378,7 +379,7 @@ int main(int argc, char** argv) {
   std::snprintf(round_trip_text, sizeof round_trip_text, "%.0f", round_trip);
   benchmark::AddCustomContext("core_round_trip_ns", round_trip_text);
   codi::Register();
-  codi::SummaryReporter reporter(codi::CpuModel(), peak, round_trip);
+  codi::SummaryReporter reporter(cpu, peak, round_trip);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

@@ -34,11 +34,10 @@ struct EngineOptions {
   // "tree", the previous kernel, the same tree over the excitatory and complemented inhibitory
   // inputs; or "adders", the one before, input counts, then an adder and a subtractor.
   std::string signaling = "mux";
-  // Packed engine growth data in the cells layout (packed_kernel.h): "sent", the growth signals
-  // each cell sends toward each direction; "sources", what each cell can receive from each
-  // direction and what its neighbours are; "auto", sources on grids of the controller's rows
-  // and slices (5 and 25 cells, which the AVX-512 kernel has compiled in) and sent elsewhere,
-  // the faster of the two there (bench/README.md). The planes layout has one form.
+  // Packed engine growth data in the cells layout (packed_kernel.h): "sources", what each cell
+  // can receive from each direction and what its neighbours are; "sent", the previous form, the
+  // growth signals each cell sends toward each direction; "auto", sources, whose growth phases
+  // are the faster on every grid measured (bench/README.md). The planes layout has one form.
   std::string growth = "auto";
   // Verilator engine: 0, the registers power up zero; otherwise the model built with
   // --x-initial unique (CODI_VERILATOR_XINIT_SIZES), every register powering up random from

@@ -37,22 +37,27 @@ CellGeometry::CellGeometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
       inside[static_cast<std::size_t>(d * span() + c)] = has[d] ? ~std::uint64_t{0} : 0;
     }
   }
+  inside_bits.assign(static_cast<std::size_t>(8 * vectors), 0);
+  for (int c = 0; c < cells; ++c) {
+    for (int d = 0; d < 6; ++d) {
+      if (inside[static_cast<std::size_t>(d * span() + c)] != 0) {
+        inside_bits[static_cast<std::size_t>(8 * (c / 8) + d)] |=
+            static_cast<std::uint8_t>(1 << (c % 8));
+      }
+    }
+  }
 }
 
 }  // namespace packed
 
 namespace {
 
-// The cells layout's growth form for EngineOptions::growth on a grid of this size; an unknown
-// name is an error.
-packed::GrowthForm GrowthFormNamed(const std::string& name, const Size& size) {
+// The cells layout's growth form for EngineOptions::growth; an unknown name is an error.
+packed::GrowthForm GrowthFormNamed(const std::string& name) {
   if (name == "sent") return packed::GrowthForm::kSent;
-  if (name == "sources") return packed::GrowthForm::kSources;
-  if (name != "auto") {
-    throw std::invalid_argument("unknown growth form '" + name +
-                                "' (expected auto, sent or sources)");
-  }
-  return size.x == 5 && size.y == 5 ? packed::GrowthForm::kSources : packed::GrowthForm::kSent;
+  if (name == "sources" || name == "auto") return packed::GrowthForm::kSources;
+  throw std::invalid_argument("unknown growth form '" + name +
+                              "' (expected auto, sent or sources)");
 }
 
 // The signaling logics by their names in EngineOptions::signaling.
@@ -109,7 +114,7 @@ class PackedEngine : public Engine {
         cells_(options.layout == "cells"),
         geo_(params.size.x, params.size.y, params.size.z),
         cgeo_(params.size.x, params.size.y, params.size.z),
-        form_(GrowthFormNamed(options.growth, params.size)),
+        form_(GrowthFormNamed(options.growth)),
         kernels_(kernels),
         pool_(options.threads) {
     // Blocks as wide as the lanes allow, up to 8 words (512 lanes): wider vectors cost the same
@@ -861,8 +866,8 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
     throw std::invalid_argument("unknown layout '" + options.layout +
                                 "' (expected cells or planes)");
   }
-  LogicNamed(options.signaling);                 // throws for an unknown name
-  GrowthFormNamed(options.growth, params.size);  // throws for an unknown name
+  LogicNamed(options.signaling);    // throws for an unknown name
+  GrowthFormNamed(options.growth);  // throws for an unknown name
   return std::make_unique<PackedEngine>(params, options, Kernels(isa));
 }
 

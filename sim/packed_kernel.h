@@ -824,19 +824,24 @@ inline V8 AlignQ(V8 lo, V8 hi) {
 // the whole block once after loading and then, after each step, again for the vectors that grew
 // (GrowthResendVector): twelve stores for each.
 //
-// kSources: what a cell receives from its neighbour in direction d is split into a part fixed
-// during growth, which GrowthSourcesVector writes once after loading at the receiving cell (the
-// lanes that take axon growth from d when the neighbour there is an AXON or a NEURON, and
-// dendrite growth when it is a DENDRITE or a NEURON, zero where the cell has no neighbour in
-// direction d), and what the neighbour is (planes kSendsAxon and kSendsDendrite, read there).
-// The fixed part lies in the memory of the sent planes, the twelve vectors of a group of eight
-// cells together (GrowFrame::From). A vector that grew is written again in two planes
-// (GrowthSeenVector), not twelve, but every step reads twelve vectors more and masks twelve
-// signals. On a Zen 5 (bench/README.md), against kSent: a whole growth phase 1.44-1.48x at
-// 5x5x5 x 512 lanes (the controller's geometry compiled in, where the neighbours are lane
-// shifts of kept vectors), and on one 64-lane block 1.28-1.75x from 6x6x6 to 16x16x16 but 0.94x
-// at 24x24x24; a step that grows nothing 0.96x at 5x5x5 x 512 lanes, but 0.69-0.90x from 8x8x8
-// to 24x24x24. So the engine uses it on grids of the controller's rows and slices.
+// kSources: what a cell receives from its neighbour n in direction d is split into a part fixed
+// during growth, which GrowthSourcesVector writes once after loading at the receiving cell, and
+// what n is (planes kSendsAxon, AXON or NEURON, and kSendsDendrite, DENDRITE or NEURON, read
+// there). The fixed part is one vector per direction: the lanes in which n sends growth toward
+// the cell once it is an AXON or a DENDRITE (its mask bit d ^ 1) or as a NEURON (whether d is on
+// its axon axis), zero where the cell has no neighbour in direction d. An AXON or NEURON n then
+// sends axon growth where that bit is set, and a DENDRITE n dendrite growth where it is set, a
+// NEURON n where it is not: for the cells with no neighbour in direction d, which read a NEURON
+// of the grid across a row or a slice, the dendrite growth is masked (AVX-512: by a lane mask of
+// the eight cells, CellGeometry::inside_bits). The fixed part lies in the memory of the sent
+// planes, the six vectors of a group of eight cells together (GrowFrame::From). A vector that
+// grew is written again in two planes (GrowthSeenVector), not twelve; every step reads six
+// vectors and two planes where kSent reads twelve planes. On a Zen 5 (bench/README.md), against
+// kSent: a whole growth phase 1.19-2.15x from 6x6x6 to 24x24x24 (64 and 512 lanes, one thread);
+// a step that grows nothing 0.89-1.24x with 512 lanes, 0.73-0.95x on one 64-lane block from
+// 6x6x6 to 20x20x20 (whose data stays in the first two cache levels) and 1.24x at 24x24x24.
+// AVX2: a phase 1.10-1.27x, a step 0.98-1.02x; the generic kernels 1.06-1.13x and 0.79-0.83x.
+// So the engine uses it unless told otherwise.
 //
 // In both, GrowVectorInPlace updates the type and gate planes in place, and what the
 // neighbours read of a vector that grew is written again once every vector that reads it has
@@ -851,17 +856,23 @@ struct GrowFrame {
   const std::uint64_t* inside;
   std::ptrdiff_t span;
   std::uint64_t* from;  // kSources: the fixed part, in the memory of the kSent planes
+  const std::uint8_t* inside_bits;
   GrowFrame(Block& b, const CellGeometry& g)
       : q0(b.plane[0] + g.halo),
         stride(g.stride),
         inside(g.inside.data()),
         span(g.span()),
-        from(b.plane[kSentAxon]) {
+        from(b.plane[kSentAxon]),
+        inside_bits(g.inside_bits.data()) {
     for (int d = 0; d < 6; ++d) offset[d] = g.offset[d];
   }
-  // kSources: vector k of vector v's fixed part: axon growth from direction d (k = d), dendrite
-  // growth from d (k = 6 + d).
-  V8& From(int v, int k) const { return At(from + (static_cast<std::ptrdiff_t>(v) * 12 + k) * 8); }
+  // kSources: vector d of vector v's fixed part, what its cells can receive from direction d.
+  V8& From(int v, int d) const { return At(from + (static_cast<std::ptrdiff_t>(v) * 6 + d) * 8); }
+  // Which of cells 8 v.. 8 v + 7 have a neighbour in direction d, bit i for cell 8 v + i: an
+  // AVX-512 lane mask.
+  std::uint8_t Inside(int v, int d) const {
+    return inside_bits[8 * static_cast<std::ptrdiff_t>(v) + d];
+  }
 };
 
 inline __attribute__((always_inline)) void GrowthSentVector(const GrowFrame& f, int v) {
@@ -907,10 +918,9 @@ inline __attribute__((always_inline)) void GrowthSeenVector(const GrowFrame& f, 
 }
 
 // The fixed part of what the cells of vector v receive from each direction d (spec 5), read from
-// the neighbour there: from a NEURON, axon growth when d is on its axon axis (the axis of d ^ 1)
-// and dendrite growth when it is not; from any other cell, which sends only once it is an AXON
-// or a DENDRITE, its mask bit d ^ 1; zero where the cell has no neighbour in direction d. Then
-// GrowthSeenVector.
+// the neighbour there: for a NEURON, whether d is on its axon axis (the axis of d ^ 1); for any
+// other cell, which sends only once it is an AXON or a DENDRITE, its mask bit d ^ 1; zero where
+// the cell has no neighbour in direction d. Then GrowthSeenVector.
 inline __attribute__((always_inline)) void GrowthSourcesVector(const GrowFrame& f, int v) {
   const std::ptrdiff_t c = 8 * static_cast<std::ptrdiff_t>(v);
   std::uint64_t* q = f.q0 + c;
@@ -922,9 +932,42 @@ inline __attribute__((always_inline)) void GrowthSourcesVector(const GrowFrame& 
     const V8 mask = nb(kM0 + (d ^ 1));
     const V8 in = LoadU(f.inside + d * f.span + c);
     f.From(v, d) = Mux(neuron, on_axis, mask) & in;
-    f.From(v, 6 + d) = Mux(neuron, ~on_axis, mask) & in;
   }
   GrowthSeenVector(f, v);
+}
+
+// GrowthSourcesVector for a whole block in two passes: first what each cell sends toward each
+// direction e once it is an AXON or a DENDRITE, or as a NEURON (its mask bit e, or whether e is
+// on its axon axis), from its own planes into the half of the sent planes' memory that the fixed
+// part leaves free (plane kSentDendrite + e); then the fixed part of each cell from those planes
+// at its neighbours. GrowthSourcesVector loads five planes at each of six neighbours, at 5x5x5
+// each load across two cache lines; this loads ten aligned vectors and six at the neighbours.
+// On a Zen 5, 5x5x5 x 512 lanes: 1.5x as fast, a whole growth phase 1.03x (bench/README.md).
+inline void GrowthSourcesBlock(const GrowFrame& f, int vectors) {
+  for (int v = 0; v < vectors; ++v) {
+    std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
+    auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
+    const V8 T0 = pl(kT0), T1 = pl(kT1), G1 = pl(kG1), G2 = pl(kG2);
+    const V8 neuron = T0 & ~T1;
+#pragma GCC unroll 6
+    for (int e = 0; e < 6; ++e)
+      pl(kSentDendrite + e) = Mux(neuron, AxisIs(e >> 1, G1, G2), pl(kM0 + e));
+  }
+  for (int v = 0; v < vectors; ++v) {
+    const std::ptrdiff_t c = 8 * static_cast<std::ptrdiff_t>(v);
+    std::uint64_t* q = f.q0 + c;
+#pragma GCC unroll 6
+    for (int d = 0; d < 6; ++d) {
+      const V8 sends = LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
+#if defined(__AVX512F__)
+      f.From(v, d) = reinterpret_cast<V8>(
+          _mm512_maskz_mov_epi64(f.Inside(v, d), reinterpret_cast<__m512i>(sends)));
+#else
+      f.From(v, d) = sends & LoadU(f.inside + d * f.span + c);
+#endif
+    }
+    GrowthSeenVector(f, v);
+  }
 }
 
 inline bool AnyLane(V8 v) {
@@ -942,8 +985,11 @@ inline bool AnyLane(V8 v) {
 // sixth of a step of a grown machine at 5x5x5 and more than a quarter at 24x24x24, where they
 // also make every line dirty; bench/README.md.) What the neighbours in directions 0..kGiven - 1
 // send or are may be given instead (axon and dendrite of each, x[2 d] and x[2 d + 1]: lane
-// shifts of aligned vectors, CellGrowBlockT), the others loaded.
-template <GrowthForm kForm, int kGiven = 0>
+// shifts of aligned vectors, CellGrowBlockT), the others loaded. kSources masks the dendrite
+// growth from +-x and +-y, and from +-z too where the vector holds cells past the grid's end
+// (kPastEnd: the last vector of a grid whose cells are not whole vectors), whose -z neighbour
+// is a cell of the grid; elsewhere a cell with no neighbour in +-z reads the halo, which is zero.
+template <GrowthForm kForm, int kGiven = 0, bool kPastEnd = true>
 inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v,
                                                              const V8* x = nullptr) {
   std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
@@ -957,8 +1003,23 @@ inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f,
       const V8 axon = d < kGiven ? x[2 * d] : LoadU(q + kSendsAxon * f.stride + f.offset[d]);
       const V8 dendrite =
           d < kGiven ? x[2 * d + 1] : LoadU(q + kSendsDendrite * f.stride + f.offset[d]);
-      *a = f.From(v, d) & axon;
-      *dd = f.From(v, 6 + d) & dendrite;
+      V8 from = f.From(v, d);
+#if defined(__AVX512F__)
+      asm("" : "+v"(from));  // loaded once for its two uses (GCC would fold it into both)
+#endif
+      *a = from & axon;
+      if (d >= 4 && !kPastEnd) {
+        *dd = dendrite & (axon ^ from);
+      } else {
+#if defined(__AVX512F__)
+        *dd = reinterpret_cast<V8>(_mm512_maskz_ternarylogic_epi64(
+            f.Inside(v, d), reinterpret_cast<__m512i>(dendrite), reinterpret_cast<__m512i>(axon),
+            reinterpret_cast<__m512i>(from), 0x60));
+#else
+        *dd = dendrite & (axon ^ from) &
+              LoadU(f.inside + d * f.span + 8 * static_cast<std::ptrdiff_t>(v));
+#endif
+      }
     }
   };
   V8 t0, t1, g0, g1, g2;
@@ -996,6 +1057,9 @@ inline __attribute__((always_inline)) void GrowthAgainVector(const GrowFrame& f,
 template <GrowthForm kForm>
 void CellGrowthSentT(Block& b, const CellGeometry& g, int v0, int v1) {
   const GrowFrame f(b, g);
+  if constexpr (kForm == GrowthForm::kSources) {
+    if (v0 == 0 && v1 == g.vectors) return GrowthSourcesBlock(f, g.vectors);
+  }
   for (int v = v0; v < v1; ++v) GrowthFirstVector<kForm>(f, v);
 }
 
@@ -1024,8 +1088,10 @@ template <GrowthForm kForm>
 void CellGrowT(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* grew, bool* changed) {
   const GrowFrame f(b, g);
   bool any = false;
+  const int past_end = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;  // the vector, if any
   for (int v = v0; v < v1; ++v) {
-    const bool gv = GrowVectorInPlace<kForm>(f, v);
+    const bool gv =
+        v < past_end ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
     grew[v] = gv ? 1 : 0;
     any |= gv;
   }
@@ -1058,6 +1124,7 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
   int reach = 0;
   for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
   const int lag = (reach + 7) / 8;
+  const int past_end = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;  // the vector, if any
   bool any = false;
 #if defined(__AVX512F__)
   constexpr int kGiven = kRow > 0 ? 6 : 2;
@@ -1134,9 +1201,11 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
         kept[5][k] = z_down;
       }
     }
-    const bool gv = GrowVectorInPlace<kForm, kGiven>(f, v, x);
+    const bool gv = v < past_end ? GrowVectorInPlace<kForm, kGiven, false>(f, v, x)
+                                 : GrowVectorInPlace<kForm, kGiven>(f, v, x);
 #else
-    const bool gv = GrowVectorInPlace<kForm>(f, v);
+    const bool gv =
+        v < past_end ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
 #endif
     grew[v] = gv ? 1 : 0;
     any |= gv;

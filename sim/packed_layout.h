@@ -45,6 +45,8 @@ struct CellGeometry {
   // inside[d * span() + c]: all ones when cell c has a neighbour in direction d, else zero
   // (and zero for the cells past the grid's end).
   std::vector<std::uint64_t> inside;
+  // inside_bits[8 * v + d], bit i: inside[d * span() + 8 * v + i] is not zero.
+  std::vector<std::uint8_t> inside_bits;
 
   explicit CellGeometry(int gx = 1, int gy = 1, int gz = 1);
   int span() const { return 8 * vectors; }  // words of a record plane

@@ -33,11 +33,10 @@ struct Case {
   std::string growth = "auto";
 };
 
-// The growth form a packed engine of this layout, size and EngineOptions::growth has.
-std::string GrowthFormOf(const std::string& layout, const Size& size, const std::string& growth) {
+// The growth form a packed engine of this layout and EngineOptions::growth has.
+std::string GrowthFormOf(const std::string& layout, const std::string& growth) {
   if (layout != "cells") return "";
-  if (growth != "auto") return growth;
-  return size.x == 5 && size.y == 5 ? "sources" : "sent";
+  return growth == "auto" ? "sources" : growth;
 }
 
 // Runs both engines from the same genomes and injects, comparing after every step.
@@ -60,7 +59,7 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   ASSERT_EQ(PackedIsaOf(*packed), c.isa);
   ASSERT_EQ(PackedLayoutOf(*packed), c.layout);
   ASSERT_EQ(PackedSignalingOf(*packed), c.signaling);
-  ASSERT_EQ(PackedGrowthOf(*packed), GrowthFormOf(c.layout, c.size, c.growth));
+  ASSERT_EQ(PackedGrowthOf(*packed), GrowthFormOf(c.layout, c.growth));
   SplitMix64 rng(c.seed * 104729 + 3);
   std::vector<Genome> genomes;
   for (int l = 0; l < c.lanes; ++l) {
@@ -188,14 +187,14 @@ std::vector<Case> Cases() {
             {layout, isa, 70, 1, {7, 3, 5}, d, d == Dendrite::kOr ? 0 : 6, seed++, 40, "adders"});
       }
       if (layout == "cells") {
-        // Each growth form where the other is the default: the controller's geometry without
-        // the signals each cell sends, the others with what each cell can receive.
+        // The growth form that is not the default, the signals each cell sends: on the
+        // controller's geometry (compiled into the AVX-512 kernel) and on others.
         Case c{layout, isa, 130, 2, {5, 5, 5}, Dendrite::kXor, 2, seed++, 20};
         c.growth = "sent";
         out.push_back(c);
         for (const Size& size : {Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1}, Size{8, 1, 3}}) {
           c = {layout, isa, 70, 1, size, Dendrite::kOr, 1, seed++, 20};
-          c.growth = "sources";
+          c.growth = "sent";
           out.push_back(c);
         }
       }
@@ -244,7 +243,7 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
   EXPECT_EQ(PackedBlockLanes(*MakeEngine("reference", p)), 0);
   EXPECT_EQ(PackedLayoutOf(*MakeEngine("reference", p)), "");
   EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, o)), "");
-  EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, EngineOptions{})), "sent");
+  EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, EngineOptions{})), "sources");
   std::uint64_t seed = 600;
   for (const std::string& isa : PackedIsas()) {
     for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
@@ -397,7 +396,7 @@ void OneAndTwoThreadsAgree(const std::string& layout, const Size& size, int lane
   one.growth = two.growth = growth;
   auto a = MakeEngine("packed", p, one);
   auto b = MakeEngine("packed", p, two);
-  ASSERT_EQ(PackedGrowthOf(*b), GrowthFormOf(layout, size, growth));
+  ASSERT_EQ(PackedGrowthOf(*b), GrowthFormOf(layout, growth));
   a->LoadLanes(genomes);
   b->LoadLanes(genomes);
   ASSERT_TRUE(GrowInLockstep(*a, *b));
@@ -423,7 +422,7 @@ TEST(PackedEngine, TwoThreadsSharingOneBlockEqualOne) {
   OneAndTwoThreadsAgree("planes", {20, 20, 20}, 256, 4);
   OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5);
   OneAndTwoThreadsAgree("cells", {20, 20, 20}, 130, 5);  // three blocks, each shared
-  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5, "sources");
+  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5, "sent");
 }
 
 TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
@@ -470,8 +469,8 @@ TEST(PackedEngine, LoadingAfterGrowthGrowsTheNewBatchAsANewEngine) {
   ReloadGrowsAsNew({7, 3, 5}, 70, 1);
   ReloadGrowsAsNew({20, 20, 20}, 64, 2);  // the threads share the block: passes in parts
   ReloadGrowsAsNew({5, 5, 5}, 130, 2);
-  ReloadGrowsAsNew({7, 3, 5}, 70, 1, "sources");
-  ReloadGrowsAsNew({20, 20, 20}, 64, 2, "sources");
+  ReloadGrowsAsNew({7, 3, 5}, 70, 1, "sent");
+  ReloadGrowsAsNew({20, 20, 20}, 64, 2, "sent");
 }
 
 // GrowUntilStable runs a whole growth phase at once (the cells layout: each block through its
@@ -519,8 +518,48 @@ TEST(PackedEngine, GrowingUntilStableEqualsGrowingStepByStep) {
   GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2);  // one block, shared: by steps
   GrowsUntilStableAsStepByStep("planes", {5, 5, 5}, 200, 2);
   GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2, "sent");
-  GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1, "sources");
-  GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2, "sources");
+  GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1, "sent");
+  GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2, "sent");
+}
+
+// A grid of neurons only has no cell that can grow, so its first growth step changes nothing.
+// The cells layout's vectors hold eight cells: on these grids the last holds cells past the
+// grid's end, whose neighbour across a slice (the -z one) is a neuron of the grid, as are those
+// across a row and a slice that the kernels read at the grid's edges. Every kernel, both growth
+// forms, with and without a whole block's pass (GrowUntilStable, Grow).
+TEST(PackedEngine, AGridOfNeuronsGrowsNothing) {
+  for (const Size size :
+       {Size{1, 1, 1}, Size{3, 1, 1}, Size{1, 1, 3}, Size{5, 5, 5}, Size{3, 2, 2}}) {
+    Genome genome(size);
+    for (int i = 0; i < size.cells(); ++i) {
+      // Seeds 1..3 (the three axon axes) and every mask.
+      genome.genes[static_cast<std::size_t>(i)] =
+          static_cast<std::uint8_t>((1 + i % 3) << 6 | (i * 37) % 64);
+    }
+    MachineParams p;
+    p.size = size;
+    for (const std::string& isa : PackedIsas()) {
+      for (const std::string growth : {"sent", "sources"}) {
+        for (const bool phase : {false, true}) {
+          EngineOptions o;
+          o.lanes = 64;
+          o.isa = isa;
+          o.growth = growth;
+          auto e = MakeEngine("packed", p, o);
+          e->Load(genome);
+          const std::vector<CellWord> loaded = e->Dump(0);
+          if (phase) {
+            EXPECT_TRUE(e->GrowUntilStable(1))
+                << isa << " " << growth << " " << size.x << "x" << size.y << "x" << size.z;
+          } else {
+            EXPECT_FALSE(e->Grow())
+                << isa << " " << growth << " " << size.x << "x" << size.y << "x" << size.z;
+          }
+          for (int l = 0; l < 64; l += 21) EXPECT_EQ(e->Dump(l), loaded);
+        }
+      }
+    }
+  }
 }
 
 // Lane groups: each group of the packed engine's lanes (a block) steps alone with

@@ -838,7 +838,7 @@ inline V8 AlignQ(V8 lo, V8 hi) {
 // grew is written again in two planes (GrowthSeenVector), not twelve; every step reads six
 // vectors and two planes where kSent reads twelve planes. On a Zen 5 (bench/README.md), against
 // kSent: a whole growth phase 1.19-2.15x from 6x6x6 to 24x24x24 (64 and 512 lanes, one thread);
-// a step that grows nothing 0.89-1.24x with 512 lanes, 0.73-0.95x on one 64-lane block from
+// a step that grows nothing 0.89-1.22x with 512 lanes, 0.73-0.95x on one 64-lane block from
 // 6x6x6 to 20x20x20 (whose data stays in the first two cache levels) and 1.24x at 24x24x24.
 // AVX2: a phase 1.10-1.27x, a step 0.98-1.02x; the generic kernels 1.06-1.13x and 0.79-0.83x.
 // So the engine uses it unless told otherwise.
@@ -988,7 +988,9 @@ inline bool AnyLane(V8 v) {
 // shifts of aligned vectors, CellGrowBlockT), the others loaded. kSources masks the dendrite
 // growth from +-x and +-y, and from +-z too where the vector holds cells past the grid's end
 // (kPastEnd: the last vector of a grid whose cells are not whole vectors), whose -z neighbour
-// is a cell of the grid; elsewhere a cell with no neighbour in +-z reads the halo, which is zero.
+// is a cell of the grid; elsewhere a cell with no neighbour in +-z reads the halo or a cell past
+// the grid's end, both zero (a cell past the end never grows: its vector is masked in every
+// direction).
 template <GrowthForm kForm, int kGiven = 0, bool kPastEnd = true>
 inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f, int v,
                                                              const V8* x = nullptr) {
@@ -1088,10 +1090,11 @@ template <GrowthForm kForm>
 void CellGrowT(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* grew, bool* changed) {
   const GrowFrame f(b, g);
   bool any = false;
-  const int past_end = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;  // the vector, if any
+  // The vector that holds cells past the grid's end, if any (else g.vectors).
+  const int partial = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;
   for (int v = v0; v < v1; ++v) {
     const bool gv =
-        v < past_end ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
+        v < partial ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
     grew[v] = gv ? 1 : 0;
     any |= gv;
   }
@@ -1124,7 +1127,8 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
   int reach = 0;
   for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
   const int lag = (reach + 7) / 8;
-  const int past_end = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;  // the vector, if any
+  // The vector that holds cells past the grid's end, if any (else g.vectors).
+  const int partial = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;
   bool any = false;
 #if defined(__AVX512F__)
   constexpr int kGiven = kRow > 0 ? 6 : 2;
@@ -1201,11 +1205,11 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
         kept[5][k] = z_down;
       }
     }
-    const bool gv = v < past_end ? GrowVectorInPlace<kForm, kGiven, false>(f, v, x)
-                                 : GrowVectorInPlace<kForm, kGiven>(f, v, x);
+    const bool gv = v < partial ? GrowVectorInPlace<kForm, kGiven, false>(f, v, x)
+                                : GrowVectorInPlace<kForm, kGiven>(f, v, x);
 #else
     const bool gv =
-        v < past_end ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
+        v < partial ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
 #endif
     grew[v] = gv ? 1 : 0;
     any |= gv;

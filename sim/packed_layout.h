@@ -81,7 +81,8 @@ enum Plane : int {
   // The cells layout's growth (GrowthForm below): kSent, the growth signals that each cell
   // sends toward direction e; kSources, the lanes in which the cell is an AXON or a NEURON,
   // and a DENDRITE or a NEURON, as its neighbours read them, and in the memory of the sent
-  // planes what each cell can receive from each direction.
+  // planes what each cell can receive from each direction (six vectors a group of eight cells,
+  // within the first six planes; planes kSentDendrite.. serve as scratch while it is derived).
   kSentAxon = kPlanes,
   kSentDendrite = kSentAxon + 6,
   kSendsAxon = kSentDendrite + 6,

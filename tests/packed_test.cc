@@ -425,6 +425,32 @@ TEST(PackedEngine, TwoThreadsSharingOneBlockEqualOne) {
   OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5, "sent");
 }
 
+// A block whose growth steps the two threads share (more than 32,768 words a plane: each
+// step's passes split between them, every part done before the next pass), on a grid whose
+// cells are not whole vectors, against the reference in every lane, both growth forms.
+TEST(PackedEngine, TwoThreadsSharingALargeBlockGrowAsTheReference) {
+  MachineParams p;
+  p.size = {33, 31, 33};
+  ASSERT_NE(p.size.cells() % 8, 0);
+  std::vector<Genome> genomes;
+  for (int l = 0; l < 64; ++l) {
+    genomes.push_back(RandomGenome(p.size, 4100 + static_cast<std::uint64_t>(l), 0.02 + l * 0.004));
+  }
+  for (const std::string growth : {"sources", "sent"}) {
+    EngineOptions o;
+    o.lanes = 64;
+    o.threads = 2;
+    o.growth = growth;
+    auto packed = MakeEngine("packed", p, o);
+    EngineOptions ro;
+    ro.lanes = 64;
+    auto ref = MakeEngine("reference", p, ro);
+    packed->LoadLanes(genomes);
+    ref->LoadLanes(genomes);
+    EXPECT_TRUE(GrowInLockstep(*ref, *packed)) << growth;
+  }
+}
+
 TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
   for (const std::string layout : {"cells", "planes"}) {
     OneAndTwoThreadsAgree(layout, {5, 5, 5}, 512, 64);
@@ -526,7 +552,7 @@ TEST(PackedEngine, GrowingUntilStableEqualsGrowingStepByStep) {
 // The cells layout's vectors hold eight cells: on these grids the last holds cells past the
 // grid's end, whose neighbour across a slice (the -z one) is a neuron of the grid, as are those
 // across a row and a slice that the kernels read at the grid's edges. Every kernel, both growth
-// forms, with and without a whole block's pass (GrowUntilStable, Grow).
+// forms, through Grow and GrowUntilStable.
 TEST(PackedEngine, AGridOfNeuronsGrowsNothing) {
   for (const Size size :
        {Size{1, 1, 1}, Size{3, 1, 1}, Size{1, 1, 3}, Size{5, 5, 5}, Size{3, 2, 2}}) {

@@ -857,13 +857,15 @@ struct GrowFrame {
   std::ptrdiff_t span;
   std::uint64_t* from;  // kSources: the fixed part, in the memory of the kSent planes
   const std::uint8_t* inside_bits;
+  int partial;  // the vector that holds cells past the grid's end, if any (else the vectors)
   GrowFrame(Block& b, const CellGeometry& g)
       : q0(b.plane[0] + g.halo),
         stride(g.stride),
         inside(g.inside.data()),
         span(g.span()),
         from(b.plane[kSentAxon]),
-        inside_bits(g.inside_bits.data()) {
+        inside_bits(g.inside_bits.data()),
+        partial(g.cells % 8 != 0 ? g.vectors - 1 : g.vectors) {
     for (int d = 0; d < 6; ++d) offset[d] = g.offset[d];
   }
   // kSources: vector d of vector v's fixed part, what its cells can receive from direction d.
@@ -1037,6 +1039,17 @@ inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f,
   return true;
 }
 
+// GrowVectorInPlace with the +-z dendrite growth masked only in the vector that holds cells past
+// the grid's end (kSources; kSent masks nothing).
+template <GrowthForm kForm, int kGiven = 0>
+inline __attribute__((always_inline)) bool GrowVectorAt(const GrowFrame& f, int v,
+                                                        const V8* x = nullptr) {
+  if constexpr (kForm == GrowthForm::kSources) {
+    if (v < f.partial) return GrowVectorInPlace<kForm, kGiven, false>(f, v, x);
+  }
+  return GrowVectorInPlace<kForm, kGiven>(f, v, x);
+}
+
 // The growth data of vector v in form kForm, derived from its loaded cells (First) or written
 // again after a lane in it grew (Again).
 template <GrowthForm kForm>
@@ -1090,11 +1103,8 @@ template <GrowthForm kForm>
 void CellGrowT(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* grew, bool* changed) {
   const GrowFrame f(b, g);
   bool any = false;
-  // The vector that holds cells past the grid's end, if any (else g.vectors).
-  const int partial = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;
   for (int v = v0; v < v1; ++v) {
-    const bool gv =
-        v < partial ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
+    const bool gv = GrowVectorAt<kForm>(f, v);
     grew[v] = gv ? 1 : 0;
     any |= gv;
   }
@@ -1127,8 +1137,6 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
   int reach = 0;
   for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
   const int lag = (reach + 7) / 8;
-  // The vector that holds cells past the grid's end, if any (else g.vectors).
-  const int partial = g.cells % 8 != 0 ? g.vectors - 1 : g.vectors;
   bool any = false;
 #if defined(__AVX512F__)
   constexpr int kGiven = kRow > 0 ? 6 : 2;
@@ -1205,11 +1213,9 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
         kept[5][k] = z_down;
       }
     }
-    const bool gv = v < partial ? GrowVectorInPlace<kForm, kGiven, false>(f, v, x)
-                                : GrowVectorInPlace<kForm, kGiven>(f, v, x);
+    const bool gv = GrowVectorAt<kForm, kGiven>(f, v, x);
 #else
-    const bool gv =
-        v < partial ? GrowVectorInPlace<kForm, 0, false>(f, v) : GrowVectorInPlace<kForm>(f, v);
+    const bool gv = GrowVectorAt<kForm>(f, v);
 #endif
     grew[v] = gv ? 1 : 0;
     any |= gv;

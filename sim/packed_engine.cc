@@ -210,7 +210,12 @@ class PackedEngine : public Engine {
     RunBlocks(kGrowSteps * kGrowPhaseSteps, [&](int i) {
       const std::size_t bi = static_cast<std::size_t>(i);
       bool done = false;  // kept here and stored once: the flags share a cache line
-      for (int step = 0; step < max_steps && !done; ++step) done = !GrowBlock(bi);
+      if (form_ == packed::GrowthForm::kSources) {
+        Derived(bi);
+        done = kernels_.cell_grow_phase(blocks_[bi], cgeo_, max_steps, Grew(bi));
+      } else {
+        for (int step = 0; step < max_steps && !done; ++step) done = !GrowBlock(bi);
+      }
       stable[bi] = done ? 1 : 0;
     });
     return std::find(stable.begin(), stable.end(), 0) == stable.end();
@@ -530,12 +535,17 @@ class PackedEngine : public Engine {
   // One growth step of a whole block in the cells layout, in place: the growth signals its
   // cells send derived first after loading, then again for the vectors that grew. True when a
   // lane grew.
+  // Derives a block's growth data once after loading (not every step: the flags share a cache
+  // line).
+  void Derived(std::size_t block) {
+    if (sent_[block]) return;
+    kernels_.cell_growth_sent(blocks_[block], cgeo_, form_, 0, cgeo_.vectors);
+    sent_[block] = 1;
+  }
+
   bool GrowBlock(std::size_t block) {
     Block& b = blocks_[block];
-    if (!sent_[block]) {  // written once, not every step: the flags share a cache line
-      kernels_.cell_growth_sent(b, cgeo_, form_, 0, cgeo_.vectors);
-      sent_[block] = 1;
-    }
+    Derived(block);
     bool c = false;
     kernels_.cell_grow_block(b, cgeo_, form_, Grew(block), &c);
     return c;

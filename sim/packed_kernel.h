@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -253,6 +254,17 @@ inline void OneOfSix(const V x[6], V* any, V* one) {
   *any = Or3(s1, s2, two);
 }
 
+// The gate of the lanes that grew (new_a: into an AXON, from the one direction a[d] set; new_d:
+// into a DENDRITE, from the one dd[d] set) ORed into the gate (G0, G1, G2), which is zero in
+// those lanes: bit 0 set for the odd directions, bit 1 for the y axis (2, 3), bit 2 for z (4, 5).
+template <class V>
+inline void GrownGate(const V a[6], const V dd[6], V new_a, V new_d, V G0, V G1, V G2, V* ng0,
+                      V* ng1, V* ng2) {
+  *ng0 = OrAnd(OrAnd(G0, new_a, Or3(a[1], a[3], a[5])), new_d, Or3(dd[1], dd[3], dd[5]));
+  *ng1 = OrAnd(OrAnd(G1, new_a, a[2] | a[3]), new_d, dd[2] | dd[3]);
+  *ng2 = OrAnd(OrAnd(G2, new_a, a[4] | a[5]), new_d, dd[4] | dd[5]);
+}
+
 // Spec 5 for one vector of cells: a BLANK lane that receives exactly one axon growth signal
 // becomes AXON, else with no axon signal and exactly one dendrite signal DENDRITE; its gate is
 // the signal's direction. Received(d, &a, &dd) gives the axon and dendrite growth signals that
@@ -274,10 +286,7 @@ inline V GrowVector(const V& T0, const V& T1, const V& G0, const V& G1, const V&
   const V grown = new_a | new_d;
   *n1 = T1 | grown;
   *n0 = T0 | new_d;
-  // The gate: bit 0 set for the odd directions, bit 1 for the y axis (2, 3), bit 2 for z (4, 5).
-  *ng0 = OrAnd(OrAnd(G0, new_a, Or3(a[1], a[3], a[5])), new_d, Or3(dd[1], dd[3], dd[5]));
-  *ng1 = OrAnd(OrAnd(G1, new_a, a[2] | a[3]), new_d, dd[2] | dd[3]);
-  *ng2 = OrAnd(OrAnd(G2, new_a, a[4] | a[5]), new_d, dd[4] | dd[5]);
+  GrownGate(a, dd, new_a, new_d, G0, G1, G2, ng0, ng1, ng2);
   return grown;
 }
 
@@ -981,6 +990,35 @@ inline bool AnyLane(V8 v) {
 #endif
 }
 
+// kSources: the axon and dendrite growth (*a, *dd) that vector v's cells receive from direction
+// d, from its fixed part and what the neighbour there is (x[2 d], x[2 d + 1] for d < given, else
+// loaded from planes kSendsAxon and kSendsDendrite; q: the vector's first cell in plane 0).
+// kPastEnd as for GrowVectorInPlace.
+template <bool kPastEnd>
+inline __attribute__((always_inline)) void SourcesReceived(const GrowFrame& f, int v, int d,
+                                                           const std::uint64_t* q, const V8* x,
+                                                           int given, V8* a, V8* dd) {
+  const V8 axon = d < given ? x[2 * d] : LoadU(q + kSendsAxon * f.stride + f.offset[d]);
+  const V8 dendrite = d < given ? x[2 * d + 1] : LoadU(q + kSendsDendrite * f.stride + f.offset[d]);
+  V8 from = f.From(v, d);
+#if defined(__AVX512F__)
+  asm("" : "+v"(from));  // loaded once for its two uses (GCC would fold it into both)
+#endif
+  *a = from & axon;
+  if (d >= 4 && !kPastEnd) {
+    *dd = dendrite & (axon ^ from);
+  } else {
+#if defined(__AVX512F__)
+    *dd = reinterpret_cast<V8>(_mm512_maskz_ternarylogic_epi64(
+        f.Inside(v, d), reinterpret_cast<__m512i>(dendrite), reinterpret_cast<__m512i>(axon),
+        reinterpret_cast<__m512i>(from), 0x60));
+#else
+    *dd = dendrite & (axon ^ from) &
+          LoadU(f.inside + d * f.span + 8 * static_cast<std::ptrdiff_t>(v));
+#endif
+  }
+}
+
 // GrowVector for one vector of eight cells, in place, from what its neighbours send (kSent) or
 // are (kSources). Returns whether any lane grew; the type and gate planes are written only then,
 // since a vector in which nothing grew keeps them. (Stored every time, the five stores cost a
@@ -1004,26 +1042,7 @@ inline __attribute__((always_inline)) bool GrowVectorInPlace(const GrowFrame& f,
       *dd =
           d < kGiven ? x[2 * d + 1] : LoadU(q + (kSentDendrite + (d ^ 1)) * f.stride + f.offset[d]);
     } else {
-      const V8 axon = d < kGiven ? x[2 * d] : LoadU(q + kSendsAxon * f.stride + f.offset[d]);
-      const V8 dendrite =
-          d < kGiven ? x[2 * d + 1] : LoadU(q + kSendsDendrite * f.stride + f.offset[d]);
-      V8 from = f.From(v, d);
-#if defined(__AVX512F__)
-      asm("" : "+v"(from));  // loaded once for its two uses (GCC would fold it into both)
-#endif
-      *a = from & axon;
-      if (d >= 4 && !kPastEnd) {
-        *dd = dendrite & (axon ^ from);
-      } else {
-#if defined(__AVX512F__)
-        *dd = reinterpret_cast<V8>(_mm512_maskz_ternarylogic_epi64(
-            f.Inside(v, d), reinterpret_cast<__m512i>(dendrite), reinterpret_cast<__m512i>(axon),
-            reinterpret_cast<__m512i>(from), 0x60));
-#else
-        *dd = dendrite & (axon ^ from) &
-              LoadU(f.inside + d * f.span + 8 * static_cast<std::ptrdiff_t>(v));
-#endif
-      }
+      SourcesReceived<kPastEnd>(f, v, d, q, x, kGiven, a, dd);
     }
   };
   V8 t0, t1, g0, g1, g2;
@@ -1117,94 +1136,55 @@ void CellGrow(Block& b, const CellGeometry& g, GrowthForm form, int v0, int v1, 
   CellGrowT<GrowthForm::kSources>(b, g, v0, v1, grew, changed);
 }
 
-// A growth step of the whole block in one pass: what the neighbours read of vector u is written
-// again as soon as the last vector that reads it has grown. The vectors that read u's cells lie
-// within `lag` vectors of u on either side (lag = ceil(x * y / 8), the z displacement), so u is
-// written after vector u + lag has grown and before vector u + lag + 1, the first that does not
-// read u, reads anything.
-//
-// With AVX-512 what a cell's +x neighbour sends comes from plane 1 of each kind (axon,
-// dendrite) at the vector's own and the next, its -x neighbour's from plane 0 at the previous
-// and its own (kSent; kSources: kSendsAxon and kSendsDendrite at the previous, own and next):
-// lane shifts of aligned vectors, each loaded once and kept for the next vectors. With the
-// controller's geometry compiled in (kRow = 5, kSlice = 25: rows and slices across vectors) the
-// +-y and +-z neighbours' are shifts of kept vectors too (the same as +-x for kSources, kUp and
-// kUp + 1 vectors away for +-z). A vector is written again only after every vector that reads
-// it has grown, so what is kept is what a load would read.
-template <GrowthForm kForm, int kRow = 0, int kSlice = 0>
-void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed) {
-  const GrowFrame f(b, g);
-  int reach = 0;
-  for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
-  const int lag = (reach + 7) / 8;
-  bool any = false;
 #if defined(__AVX512F__)
-  constexpr int kGiven = kRow > 0 ? 6 : 2;
-  constexpr int kUp = kSlice / 8, kShift = kSlice % 8;
-  // plane[d][k]: the planes (axon, dendrite) read for direction d: kSent, the ones its neighbour
-  // sends through; kSources, kSendsAxon and kSendsDendrite for every direction. kept[d][k]: the
-  // lower of the two vectors direction d's shift reads, for the next vector (kSources: vectors
-  // v - 1 and v in kept[0] and kept[1], for +-x and +-y alike). kept[4] and kept[5]: the +-z
-  // windows, vectors v + kUp and v - kUp - 1.
+// With AVX-512, what the neighbours of a block's vectors send (SentWindow, kSent) or are
+// (SeenWindow, kSources) in order v = 0, 1, ...: lane shifts of aligned vectors, each loaded once
+// and kept for the next vectors, instead of unaligned loads that cross cache lines. Next(v, x)
+// gives vector v's, x[2 d] and x[2 d + 1] (axon, dendrite) for the directions d < kGiven, and
+// moves on to v + 1. For +-x: kSent, plane 1 of each kind at the vector's own and the next (what
+// the +x neighbour sends), plane 0 at the previous and its own (-x); kSources, kSendsAxon and
+// kSendsDendrite at the previous, own and next. With the controller's geometry compiled in
+// (kRow = 5, kSlice = 25: rows and slices across vectors) +-y and +-z too (the same vectors as +-x
+// for kSources, kUp and kUp + 1 vectors away for +-z). The block's steps write a vector again
+// only after every vector that reads it has grown, so what is kept is what a load would read.
+template <int kRow, int kSlice>
+struct SentWindow {
+  static constexpr int kGiven = kRow > 0 ? 6 : 2;
+  static constexpr int kUp = kSlice / 8, kShift = kSlice % 8;
+  // plane[d][k]: the planes (axon, dendrite) read for direction d, the ones its neighbour sends
+  // through. kept[d][k]: the lower of the two vectors direction d's shift reads.
   const std::uint64_t* plane[6][2];
   V8 kept[6][2];
-  for (int d = 0; d < 6; ++d) {
-    if constexpr (kForm == GrowthForm::kSent) {
+  explicit SentWindow(const GrowFrame& f) {
+    for (int d = 0; d < 6; ++d) {
       plane[d][0] = f.q0 + (kSentAxon + (d ^ 1)) * f.stride;
       plane[d][1] = f.q0 + (kSentDendrite + (d ^ 1)) * f.stride;
-    } else {
-      plane[d][0] = f.q0 + kSendsAxon * f.stride;
-      plane[d][1] = f.q0 + kSendsDendrite * f.stride;
     }
-  }
-  for (int k = 0; k < 2; ++k) {
-    if constexpr (kForm == GrowthForm::kSent) {
+    for (int k = 0; k < 2; ++k) {
       kept[0][k] = LoadA(plane[0][k]);
       kept[1][k] = LoadA(plane[1][k] - 8);
       if constexpr (kRow > 0) {
         kept[2][k] = LoadA(plane[2][k]);
         kept[3][k] = LoadA(plane[3][k] - 8);
+        kept[4][k] = LoadA(plane[4][k] + 8 * kUp);
+        kept[5][k] = LoadA(plane[5][k] - 8 * (kUp + 1));
       }
-    } else {
-      kept[0][k] = LoadA(plane[0][k] - 8);
-      kept[1][k] = LoadA(plane[0][k]);
-    }
-    if constexpr (kRow > 0) {
-      kept[4][k] = LoadA(plane[4][k] + 8 * kUp);
-      kept[5][k] = LoadA(plane[5][k] - 8 * (kUp + 1));
     }
   }
-#endif
-  for (int v = 0; v < g.vectors; ++v) {
-#if defined(__AVX512F__)
-    V8 x[12];
+  inline __attribute__((always_inline)) void Next(int v, V8 x[12]) {
     const std::ptrdiff_t c = 8 * static_cast<std::ptrdiff_t>(v);
     for (int k = 0; k < 2; ++k) {
-      if constexpr (kForm == GrowthForm::kSent) {
-        const V8 next = LoadA(plane[0][k] + c + 8), own = LoadA(plane[1][k] + c);
-        x[k] = AlignQ<1>(kept[0][k], next);
-        x[2 + k] = AlignQ<7>(kept[1][k], own);
-        kept[0][k] = next;
-        kept[1][k] = own;
-        if constexpr (kRow > 0) {
-          const V8 y_next = LoadA(plane[2][k] + c + 8), y_own = LoadA(plane[3][k] + c);
-          x[4 + k] = AlignQ<kRow>(kept[2][k], y_next);
-          x[6 + k] = AlignQ<8 - kRow>(kept[3][k], y_own);
-          kept[2][k] = y_next;
-          kept[3][k] = y_own;
-        }
-      } else {
-        const V8 after = LoadA(plane[0][k] + c + 8);
-        x[k] = AlignQ<1>(kept[1][k], after);
-        x[2 + k] = AlignQ<7>(kept[0][k], kept[1][k]);
-        if constexpr (kRow > 0) {
-          x[4 + k] = AlignQ<kRow>(kept[1][k], after);
-          x[6 + k] = AlignQ<8 - kRow>(kept[0][k], kept[1][k]);
-        }
-        kept[0][k] = kept[1][k];
-        kept[1][k] = after;
-      }
+      const V8 next = LoadA(plane[0][k] + c + 8), own = LoadA(plane[1][k] + c);
+      x[k] = AlignQ<1>(kept[0][k], next);
+      x[2 + k] = AlignQ<7>(kept[1][k], own);
+      kept[0][k] = next;
+      kept[1][k] = own;
       if constexpr (kRow > 0) {
+        const V8 y_next = LoadA(plane[2][k] + c + 8), y_own = LoadA(plane[3][k] + c);
+        x[4 + k] = AlignQ<kRow>(kept[2][k], y_next);
+        x[6 + k] = AlignQ<8 - kRow>(kept[3][k], y_own);
+        kept[2][k] = y_next;
+        kept[3][k] = y_own;
         const V8 z_up = LoadA(plane[4][k] + c + 8 * (kUp + 1));
         const V8 z_down = LoadA(plane[5][k] + c - 8 * kUp);
         x[8 + k] = AlignQ<kShift>(kept[4][k], z_up);
@@ -1213,7 +1193,79 @@ void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* c
         kept[5][k] = z_down;
       }
     }
-    const bool gv = GrowVectorAt<kForm, kGiven>(f, v, x);
+  }
+};
+template <int kRow, int kSlice>
+struct SeenWindow {
+  static constexpr int kGiven = kRow > 0 ? 6 : 2;
+  static constexpr int kUp = kSlice / 8, kShift = kSlice % 8;
+  const std::uint64_t* plane[2];
+  V8 kept[4][2];  // vectors v - 1 and v; the +-z windows, v + kUp and v - kUp - 1
+  explicit SeenWindow(const GrowFrame& f) {
+    plane[0] = f.q0 + kSendsAxon * f.stride;
+    plane[1] = f.q0 + kSendsDendrite * f.stride;
+    for (int k = 0; k < 2; ++k) {
+      kept[0][k] = LoadA(plane[k] - 8);
+      kept[1][k] = LoadA(plane[k]);
+      if constexpr (kRow > 0) {
+        kept[2][k] = LoadA(plane[k] + 8 * kUp);
+        kept[3][k] = LoadA(plane[k] - 8 * (kUp + 1));
+      }
+    }
+  }
+  // Also vector v's own two planes, own[k].
+  inline __attribute__((always_inline)) void Next(int v, V8 x[12], V8 own[2]) {
+    const std::ptrdiff_t c = 8 * static_cast<std::ptrdiff_t>(v);
+    for (int k = 0; k < 2; ++k) {
+      own[k] = kept[1][k];
+      const V8 after = LoadA(plane[k] + c + 8);
+      x[k] = AlignQ<1>(kept[1][k], after);
+      x[2 + k] = AlignQ<7>(kept[0][k], kept[1][k]);
+      if constexpr (kRow > 0) {
+        x[4 + k] = AlignQ<kRow>(kept[1][k], after);
+        x[6 + k] = AlignQ<8 - kRow>(kept[0][k], kept[1][k]);
+        const V8 z_up = LoadA(plane[k] + c + 8 * (kUp + 1));
+        const V8 z_down = LoadA(plane[k] + c - 8 * kUp);
+        x[8 + k] = AlignQ<kShift>(kept[2][k], z_up);
+        x[10 + k] = AlignQ<8 - kShift>(kept[3][k], z_down);
+        kept[2][k] = z_up;
+        kept[3][k] = z_down;
+      }
+      kept[0][k] = kept[1][k];
+      kept[1][k] = after;
+    }
+  }
+  inline __attribute__((always_inline)) void Next(int v, V8 x[12]) {
+    V8 own[2];
+    Next(v, x, own);
+  }
+};
+template <GrowthForm kForm, int kRow, int kSlice>
+using GrowWindow = std::conditional_t<kForm == GrowthForm::kSent, SentWindow<kRow, kSlice>,
+                                      SeenWindow<kRow, kSlice>>;
+#endif
+
+// A growth step of the whole block in one pass: what the neighbours read of vector u is written
+// again as soon as the last vector that reads it has grown. The vectors that read u's cells lie
+// within `lag` vectors of u on either side (lag = ceil(x * y / 8), the z displacement), so u is
+// written after vector u + lag has grown and before vector u + lag + 1, the first that does not
+// read u, reads anything.
+template <GrowthForm kForm, int kRow = 0, int kSlice = 0>
+void CellGrowBlockT(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed) {
+  const GrowFrame f(b, g);
+  int reach = 0;
+  for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
+  const int lag = (reach + 7) / 8;
+  bool any = false;
+#if defined(__AVX512F__)
+  using Window = GrowWindow<kForm, kRow, kSlice>;
+  Window w(f);
+#endif
+  for (int v = 0; v < g.vectors; ++v) {
+#if defined(__AVX512F__)
+    V8 x[12];
+    w.Next(v, x);
+    const bool gv = GrowVectorAt<kForm, Window::kGiven>(f, v, x);
 #else
     const bool gv = GrowVectorAt<kForm>(f, v);
 #endif
@@ -1240,6 +1292,116 @@ void CellGrowBlock(Block& b, const CellGeometry& g, GrowthForm form, std::uint8_
   if (g.x == 5 && g.y == 5) return CellGrowBlockT<GrowthForm::kSources, 5, 25>(b, g, grew, changed);
 #endif
   CellGrowBlockT<GrowthForm::kSources>(b, g, grew, changed);
+}
+
+// One vector's growth step in the phase: own[0], own[1] its cells' two planes, x the given
+// neighbours' (as for GrowVectorInPlace). Where a lane grew: its gate into the fixed vectors
+// 0..2, the vector's new two planes into next[0], next[1]; returns whether one did.
+template <int kGiven, bool kPastEnd>
+inline __attribute__((always_inline)) bool GrowVectorSeen(const GrowFrame& f, int v,
+                                                          const V8 own[2], const V8* x, V8* next) {
+  const std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
+  V8 a[6], dd[6];
+#pragma GCC unroll 6
+  for (int d = 0; d < 6; ++d) SourcesReceived<kPastEnd>(f, v, d, q, x, kGiven, &a[d], &dd[d]);
+  V8 any_a, one_a, any_d, one_d;
+  OneOfSix(a, &any_a, &one_a);
+  OneOfSix(dd, &any_d, &one_d);
+  const V8 new_a = NorAnd(own[0], own[1], one_a);
+  const V8 new_d = Nor3(own[0], own[1], any_a) & one_d;
+  const V8 grown = new_a | new_d;
+  if (!AnyLane(grown)) return false;
+  V8 g0, g1, g2;
+  GrownGate(a, dd, new_a, new_d, f.From(v, 0) & ~grown, f.From(v, 1) & ~grown,
+            f.From(v, 2) & ~grown, &g0, &g1, &g2);
+  f.From(v, 0) = g0;
+  f.From(v, 1) = g1;
+  f.From(v, 2) = g2;
+  next[0] = own[0] | new_a;
+  next[1] = own[1] | new_d;
+  return true;
+}
+
+// kSources, a whole growth phase of a block: steps until one grows nothing or max_steps have
+// run; returns whether the last grew nothing. A cell's type is read from the two planes its
+// neighbours read (AXON or NEURON, DENDRITE or NEURON: BLANK where both are zero), so the type
+// and gate planes are not read during the phase, only after it: a vector's step reads its six
+// fixed vectors and the neighbours' two planes, 8 lines where a step of CellGrowBlockT reads 13
+// (a 24x24x24 block's 1.4 MB of growth data is then 0.9 MB, within a Zen 5's second-level
+// cache). What a vector that grew is now waits in a ring of lag + 1 vectors (as in
+// CellGrowBlockT, lag vectors later the last vector that reads it has grown) before it is
+// written to those planes; the gate of each lane that grew goes into the lane's first three
+// fixed vectors, which only a BLANK cell reads (a cell grows once). After the last step the type
+// and gate planes are written from them where a lane grew. On a Zen 5 (bench/README.md),
+// against CellGrowBlockT step by step: a 24x24x24 phase of 512 lanes 1.16-1.32x on one thread
+// and 1.2-1.3x on two, a 5x5x5 one 1.02-1.05x.
+template <int kRow = 0, int kSlice = 0>
+bool CellGrowPhaseT(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew) {
+  const GrowFrame f(b, g);
+  int reach = 0;
+  for (int d = 0; d < 6; ++d) reach = std::max(reach, std::abs(g.offset[d]));
+  const int lag = (reach + 7) / 8;
+  std::vector<V8> ring(2 * static_cast<std::size_t>(lag + 1));
+  std::uint64_t* const seen[2] = {f.q0 + kSendsAxon * f.stride, f.q0 + kSendsDendrite * f.stride};
+  auto write_back = [&](int u, int slot) {
+    At(seen[0] + 8 * static_cast<std::ptrdiff_t>(u)) = ring[2 * static_cast<std::size_t>(slot)];
+    At(seen[1] + 8 * static_cast<std::ptrdiff_t>(u)) = ring[2 * static_cast<std::size_t>(slot) + 1];
+  };
+  bool stable = false;
+  bool any_grew = false;
+  for (int step = 0; step < max_steps && !stable; ++step) {
+    bool any = false;
+#if defined(__AVX512F__)
+    SeenWindow<kRow, kSlice> w(f);
+    constexpr int kGiven = SeenWindow<kRow, kSlice>::kGiven;
+#else
+    constexpr int kGiven = 0;
+#endif
+    int slot = 0;  // vector v's slot, v % (lag + 1)
+    for (int v = 0; v < g.vectors; ++v) {
+      V8 own[2], x[12];
+#if defined(__AVX512F__)
+      w.Next(v, x, own);
+#else
+      own[0] = LoadA(seen[0] + 8 * static_cast<std::ptrdiff_t>(v));
+      own[1] = LoadA(seen[1] + 8 * static_cast<std::ptrdiff_t>(v));
+#endif
+      V8* next = &ring[2 * static_cast<std::size_t>(slot)];
+      const bool gv = v < f.partial ? GrowVectorSeen<kGiven, false>(f, v, own, x, next)
+                                    : GrowVectorSeen<kGiven, true>(f, v, own, x, next);
+      grew[v] = gv ? 1 : 0;
+      any |= gv;
+      slot = slot == lag ? 0 : slot + 1;  // also vector v - lag's
+      const int u = v - lag;
+      if (u >= 0 && grew[u]) write_back(u, slot);
+    }
+    for (int u = std::max(0, g.vectors - lag); u < g.vectors; ++u) {
+      if (grew[u]) write_back(u, u % (lag + 1));
+    }
+    stable = !any;
+    any_grew |= any;
+  }
+  if (!any_grew) return stable;
+  for (int v = 0; v < g.vectors; ++v) {
+    std::uint64_t* q = f.q0 + 8 * static_cast<std::ptrdiff_t>(v);
+    auto pl = [&](int k) -> V8& { return At(q + k * f.stride); };
+    const V8 A = pl(kSendsAxon), D = pl(kSendsDendrite);
+    const V8 grown = NorAnd(pl(kT0), pl(kT1), A | D);
+    if (!AnyLane(grown)) continue;
+    pl(kT0) = D;
+    pl(kT1) = A ^ D;
+    pl(kG0) = OrAnd(pl(kG0), grown, f.From(v, 0));
+    pl(kG1) = OrAnd(pl(kG1), grown, f.From(v, 1));
+    pl(kG2) = OrAnd(pl(kG2), grown, f.From(v, 2));
+  }
+  return stable;
+}
+
+bool CellGrowPhase(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew) {
+#if defined(__AVX512F__)
+  if (g.x == 5 && g.y == 5) return CellGrowPhaseT<5, 25>(b, g, max_steps, grew);
+#endif
+  return CellGrowPhaseT(b, g, max_steps, grew);
 }
 
 void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
@@ -1508,6 +1670,7 @@ const KernelTable& Table() {
       &CellGrow,
       &CellGrowthResend,
       &CellGrowBlock,
+      &CellGrowPhase,
       &CellBuild,
       &CellSignal,
       &CellSignalRange,

@@ -167,6 +167,9 @@ struct KernelTable {
                              const std::uint8_t* grew);
   void (*cell_grow_block)(Block& b, const CellGeometry& g, GrowthForm form, std::uint8_t* grew,
                           bool* changed);
+  // A whole growth phase of a block in the kSources form, its growth data derived: steps until
+  // one grows nothing (returns true) or max_steps have run (false).
+  bool (*cell_grow_phase)(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew);
   void (*cell_build)(Block& b, const CellGeometry& g, int v0, int v1);
   void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
   void (*cell_signal_range)(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,

@@ -31,6 +31,7 @@ struct Case {
   std::string signaling = "mux";
   int max_repeat = 3;  // signaling steps per call: 1..max_repeat
   std::string growth = "auto";
+  bool phase = false;  // grown by GrowUntilStable (a whole phase at once), not step by step
 };
 
 // The growth form a packed engine of this layout and EngineOptions::growth has.
@@ -69,7 +70,14 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   packed->LoadLanes(genomes);
   ref->LoadLanes(genomes);
   ASSERT_TRUE(SameLanes(*ref, *packed, "after load"));
-  ASSERT_TRUE(GrowInLockstep(*ref, *packed));
+  if (c.phase) {
+    const int limit = c.size.cells() + 1;
+    ASSERT_TRUE(ref->GrowUntilStable(limit));
+    ASSERT_TRUE(packed->GrowUntilStable(limit));
+    ASSERT_TRUE(SameLanes(*ref, *packed, "after the growth phase"));
+  } else {
+    ASSERT_TRUE(GrowInLockstep(*ref, *packed));
+  }
   const int n = c.size.cells();
   for (int step = 0; step < c.signal_steps;) {
     LaneInject inject(static_cast<std::size_t>(c.lanes));
@@ -197,6 +205,19 @@ std::vector<Case> Cases() {
           c.growth = "sent";
           out.push_back(c);
         }
+        // A whole growth phase at once (the sources form's own kernel), on the controller's
+        // geometry, grids whose cells, rows or slices are not whole vectors, and slices of many
+        // vectors; both forms.
+        for (const std::string growth : {"auto", "sent"}) {
+          for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
+                                   Size{8, 1, 3}, Size{24, 16, 6}}) {
+            const bool two = size.x == 5 || size.x == 24;
+            c = {layout, isa, two ? 130 : 70, two ? 2 : 1, size, Dendrite::kXor, 2, seed++, 12};
+            c.growth = growth;
+            c.phase = true;
+            out.push_back(c);
+          }
+        }
       }
     }
   }
@@ -210,7 +231,7 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
          std::to_string(c.size.y) + "x" + std::to_string(c.size.z) +
          (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold) +
          (c.signaling == "mux" ? "" : "_" + c.signaling) +
-         (c.growth == "auto" ? "" : "_" + c.growth);
+         (c.growth == "auto" ? "" : "_" + c.growth) + (c.phase ? "_Phase" : "");
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
@@ -504,7 +525,8 @@ TEST(PackedEngine, LoadingAfterGrowthGrowsTheNewBatchAsANewEngine) {
 // called until it returns false or max_steps times, and answer the same. Growth stopped short
 // by max_steps then goes on step by step as the reference's does.
 void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, int lanes,
-                                  int threads, const std::string& growth = "auto") {
+                                  int threads, const std::string& growth = "auto",
+                                  const std::string& isa = "auto") {
   MachineParams p;
   p.size = size;
   EngineOptions o;
@@ -512,6 +534,7 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
   o.threads = threads;
   o.layout = layout;
   o.growth = growth;
+  o.isa = isa;
   std::vector<Genome> genomes;
   for (int l = 0; l < lanes; ++l) {
     genomes.push_back(RandomGenome(size, 900 + static_cast<std::uint64_t>(l), 0.1));
@@ -523,8 +546,8 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
   ++full;
   ASSERT_GT(full, 3);
   for (int max_steps : {0, 1, 3, full - 1, full, 1000}) {
-    SCOPED_TRACE(layout + " " + growth + ", at most " + std::to_string(max_steps) + " steps of " +
-                 std::to_string(full));
+    SCOPED_TRACE(layout + " " + growth + " " + isa + ", at most " + std::to_string(max_steps) +
+                 " steps of " + std::to_string(full));
     auto packed = MakeEngine("packed", p, o);
     auto ref = MakeEngine("reference", p, EngineOptions{lanes, 1});
     packed->LoadLanes(genomes);
@@ -539,8 +562,11 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
 }
 
 TEST(PackedEngine, GrowingUntilStableEqualsGrowingStepByStep) {
-  GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2);  // four blocks on two threads
-  GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1);
+  for (const std::string& isa : PackedIsas()) {
+    GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2, "auto", isa);  // four blocks
+    GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1, "auto", isa);
+    GrowsUntilStableAsStepByStep("cells", {24, 16, 6}, 128, 2, "auto", isa);  // 48 vectors a slice
+  }
   GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2);  // one block, shared: by steps
   GrowsUntilStableAsStepByStep("planes", {5, 5, 5}, 200, 2);
   GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2, "sent");

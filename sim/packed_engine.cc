@@ -532,9 +532,6 @@ class PackedEngine : public Engine {
     Loaded();
   }
 
-  // One growth step of a whole block in the cells layout, in place: the growth signals its
-  // cells send derived first after loading, then again for the vectors that grew. True when a
-  // lane grew.
   // Derives a block's growth data once after loading (not every step: the flags share a cache
   // line).
   void Derived(std::size_t block) {
@@ -543,6 +540,9 @@ class PackedEngine : public Engine {
     sent_[block] = 1;
   }
 
+  // One growth step of a whole block in the cells layout, in place: the growth signals its
+  // cells send derived first after loading, then again for the vectors that grew. True when a
+  // lane grew.
   bool GrowBlock(std::size_t block) {
     Block& b = blocks_[block];
     Derived(block);

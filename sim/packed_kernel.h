@@ -854,7 +854,9 @@ inline V8 AlignQ(V8 lo, V8 hi) {
 //
 // In both, GrowVectorInPlace updates the type and gate planes in place, and what the
 // neighbours read of a vector that grew is written again once every vector that reads it has
-// grown, so that each step reads the types of the step before.
+// grown, so that each step reads the types of the step before. A whole phase of the kSources
+// form (CellGrowPhaseT) instead leaves the type and gate planes until its end and keeps the
+// new gates in the fixed part of the lanes that grew.
 //
 // GrowFrame holds the displacements both read, taken from the geometry once per call so that
 // they stay in registers across the loop.
@@ -877,7 +879,9 @@ struct GrowFrame {
         partial(g.cells % 8 != 0 ? g.vectors - 1 : g.vectors) {
     for (int d = 0; d < 6; ++d) offset[d] = g.offset[d];
   }
-  // kSources: vector d of vector v's fixed part, what its cells can receive from direction d.
+  // kSources: vector d of vector v's fixed part, what its cells can receive from direction d
+  // (only a BLANK cell reads it; after a whole phase, CellGrowPhaseT, vectors 0..2 hold the gate
+  // of a lane that grew in it).
   V8& From(int v, int d) const { return At(from + (static_cast<std::ptrdiff_t>(v) * 6 + d) * 8); }
   // Which of cells 8 v.. 8 v + 7 have a neighbour in direction d, bit i for cell 8 v + i: an
   // AVX-512 lane mask.
@@ -1334,7 +1338,7 @@ inline __attribute__((always_inline)) bool GrowVectorSeen(const GrowFrame& f, in
 // fixed vectors, which only a BLANK cell reads (a cell grows once). After the last step the type
 // and gate planes are written from them where a lane grew. On a Zen 5 (bench/README.md),
 // against CellGrowBlockT step by step: a 24x24x24 phase of 512 lanes 1.16-1.32x on one thread
-// and 1.2-1.3x on two, a 5x5x5 one 1.02-1.05x.
+// and 1.11-1.33x on two, a 5x5x5 one 1.02-1.07x.
 template <int kRow = 0, int kSlice = 0>
 bool CellGrowPhaseT(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew) {
   const GrowFrame f(b, g);
@@ -1359,10 +1363,12 @@ bool CellGrowPhaseT(Block& b, const CellGeometry& g, int max_steps, std::uint8_t
 #endif
     int slot = 0;  // vector v's slot, v % (lag + 1)
     for (int v = 0; v < g.vectors; ++v) {
-      V8 own[2], x[12];
+      V8 own[2];
 #if defined(__AVX512F__)
+      V8 x[12];
       w.Next(v, x, own);
 #else
+      const V8* x = nullptr;  // every neighbour loaded
       own[0] = LoadA(seen[0] + 8 * static_cast<std::ptrdiff_t>(v));
       own[1] = LoadA(seen[1] + 8 * static_cast<std::ptrdiff_t>(v));
 #endif

@@ -82,7 +82,8 @@ enum Plane : int {
   // sends toward direction e; kSources, the lanes in which the cell is an AXON or a NEURON,
   // and a DENDRITE or a NEURON, as its neighbours read them, and in the memory of the sent
   // planes what each cell can receive from each direction (six vectors a group of eight cells,
-  // within the first six planes; planes kSentDendrite.. serve as scratch while it is derived).
+  // within the first six planes; planes kSentDendrite.. serve as scratch while it is derived;
+  // after a whole growth phase the first three of a lane that grew in it hold its gate).
   kSentAxon = kPlanes,
   kSentDendrite = kSentAxon + 6,
   kSendsAxon = kSentDendrite + 6,
@@ -168,7 +169,7 @@ struct KernelTable {
   void (*cell_grow_block)(Block& b, const CellGeometry& g, GrowthForm form, std::uint8_t* grew,
                           bool* changed);
   // A whole growth phase of a block in the kSources form, its growth data derived: steps until
-  // one grows nothing (returns true) or max_steps have run (false).
+  // one grows nothing or max_steps have run; returns whether the last step grew nothing.
   bool (*cell_grow_phase)(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew);
   void (*cell_build)(Block& b, const CellGeometry& g, int v0, int v1);
   void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);

@@ -499,16 +499,23 @@ void ReloadGrowsAsNew(const Size& size, int lanes, int threads,
     return genomes;
   };
   for (int first_steps : {0, 2, 1000}) {
-    SCOPED_TRACE("first batch grown " + std::to_string(first_steps) + " steps");
-    auto reused = MakeEngine("packed", p, o);
-    reused->LoadLanes(batch(100));
-    for (int step = 0; step < first_steps && reused->Grow(); ++step) {
+    for (const bool phase : {false, true}) {
+      SCOPED_TRACE("first batch grown " + std::to_string(first_steps) + " steps" +
+                   (phase ? " in a phase" : ""));
+      auto reused = MakeEngine("packed", p, o);
+      reused->LoadLanes(batch(100));
+      if (phase) {
+        reused->GrowUntilStable(first_steps);
+      } else {
+        for (int step = 0; step < first_steps && reused->Grow(); ++step) {
+        }
+      }
+      auto fresh = MakeEngine(threads == 1 ? "reference" : "packed", p, EngineOptions{lanes, 1});
+      const std::vector<Genome> second = batch(5000);
+      reused->LoadLanes(second);
+      fresh->LoadLanes(second);
+      ASSERT_TRUE(GrowInLockstep(*fresh, *reused));
     }
-    auto fresh = MakeEngine(threads == 1 ? "reference" : "packed", p, EngineOptions{lanes, 1});
-    const std::vector<Genome> second = batch(5000);
-    reused->LoadLanes(second);
-    fresh->LoadLanes(second);
-    ASSERT_TRUE(GrowInLockstep(*fresh, *reused));
   }
 }
 
@@ -558,6 +565,27 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
     EXPECT_EQ(stable, max_steps >= full);
     ASSERT_TRUE(SameLanes(*ref, *packed, "after the phase"));
     ASSERT_TRUE(GrowInLockstep(*ref, *packed));
+  }
+  // Growth cut short, by a phase or by steps of Grow(), then grown on by a second phase, ends
+  // where the reference's whole growth ends.
+  auto whole = MakeEngine("reference", p, EngineOptions{lanes, 1});
+  whole->LoadLanes(genomes);
+  while (whole->Grow()) {
+  }
+  for (int first : {1, 3, full - 1}) {
+    for (const bool by_steps : {false, true}) {
+      SCOPED_TRACE(layout + " " + growth + " " + isa + ", " + std::to_string(first) +
+                   (by_steps ? " steps" : " steps in a phase") + ", then a phase");
+      auto packed = MakeEngine("packed", p, o);
+      packed->LoadLanes(genomes);
+      if (by_steps) {
+        for (int step = 0; step < first; ++step) packed->Grow();
+      } else {
+        EXPECT_FALSE(packed->GrowUntilStable(first));
+      }
+      EXPECT_TRUE(packed->GrowUntilStable(full));
+      ASSERT_TRUE(SameLanes(*whole, *packed, "after the second phase"));
+    }
   }
 }
 

@@ -567,11 +567,7 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
     ASSERT_TRUE(GrowInLockstep(*ref, *packed));
   }
   // Growth cut short, by a phase or by steps of Grow(), then grown on by a second phase, ends
-  // where the reference's whole growth ends.
-  auto whole = MakeEngine("reference", p, EngineOptions{lanes, 1});
-  whole->LoadLanes(genomes);
-  while (whole->Grow()) {
-  }
+  // where the reference's whole growth (stepped, above) ends.
   for (int first : {1, 3, full - 1}) {
     for (const bool by_steps : {false, true}) {
       SCOPED_TRACE(layout + " " + growth + " " + isa + ", " + std::to_string(first) +
@@ -584,7 +580,7 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
         EXPECT_FALSE(packed->GrowUntilStable(first));
       }
       EXPECT_TRUE(packed->GrowUntilStable(full));
-      ASSERT_TRUE(SameLanes(*whole, *packed, "after the second phase"));
+      ASSERT_TRUE(SameLanes(*stepped, *packed, "after the second phase"));
     }
   }
 }

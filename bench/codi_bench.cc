@@ -78,12 +78,26 @@ std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   return e;
 }
 
-// Signaling steps back to back, no inject: the machine's steady state, `steps` per call (64;
-// BM_SignalLong 1024, a call's fork and join of the threads and its setup spread over 16 times
-// as many steps, so that the figure is the kernels' own rate).
+// A grown machine set going: a machine without inject stays silent (no counter ever passes
+// the threshold), so every neuron is injected in one step, and the loops of axons, dendrites
+// and neurons keep signals going from then on: 400 steps later 6% of the cells' signals are
+// set at 24x24x24 and 3.5% at 5x5x5 (the first 64 lanes). The engines' rates on a silent
+// machine were the same (bench/README.md): none of them skips cells whose signals are clear.
+std::unique_ptr<Engine> Active(const Setup& s, int n) {
+  auto e = Grown(s, n);
+  std::vector<int> every;
+  for (int c = 0; c < n * n * n; ++c) every.push_back(c);
+  e->Signal(every);
+  e->SignalSteps(256);
+  return e;
+}
+
+// Signaling steps back to back, no inject, on an active machine: its steady state, `steps` per
+// call (64; BM_SignalLong 1024, a call's fork and join of the threads and its setup spread over
+// 16 times as many steps, so that the figure is the kernels' own rate).
 void BM_Signal(benchmark::State& state, const Setup& s, int steps) {
   const int n = static_cast<int>(state.range(0));
-  auto e = Grown(s, n);
+  auto e = Active(s, n);
   for (auto _ : state) e->SignalSteps(steps);
   state.SetItemsProcessed(state.iterations() * steps * n * n * n * s.lanes);
 }

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -26,6 +27,7 @@
 #include <immintrin.h>
 #endif
 
+#include "common/process_counters.h"
 #include "format/random_genome.h"
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
@@ -92,22 +94,45 @@ std::unique_ptr<Engine> Active(const Setup& s, int n) {
   return e;
 }
 
+// The hardware events counted over a benchmark's timed loop (all the process's threads, the
+// engine's workers included, spinning or not), per cell update, as user counters: none where the
+// machine does not expose its counters (the summary says why).
+const char* const kCountNames[] = {"ins/upd", "cyc/upd", "L1Dmiss/upd", "cachemiss/upd"};
+
+void ReportCounts(benchmark::State& state, const ProcessCounters& counters, double updates) {
+  const auto counts = counters.Read();
+  if (!counts || updates <= 0) return;
+  for (std::size_t i = 0; i < counts->size() && i < std::size(kCountNames); ++i) {
+    state.counters[kCountNames[i]] = (*counts)[i] / updates;
+  }
+}
+
 // Signaling steps back to back, no inject, on an active machine: its steady state, `steps` per
 // call (64; BM_SignalLong 1024, a call's fork and join of the threads and its setup spread over
 // 16 times as many steps, so that the figure is the kernels' own rate).
 void BM_Signal(benchmark::State& state, const Setup& s, int steps) {
   const int n = static_cast<int>(state.range(0));
   auto e = Active(s, n);
+  ProcessCounters counters(HardwareEvents());
+  counters.Start();
   for (auto _ : state) e->SignalSteps(steps);
-  state.SetItemsProcessed(state.iterations() * steps * n * n * n * s.lanes);
+  counters.Stop();
+  const auto updates = state.iterations() * steps * n * n * n * s.lanes;
+  state.SetItemsProcessed(updates);
+  ReportCounts(state, counters, static_cast<double>(updates));
 }
 
 // Growth steps on a grown machine: every cell evaluates the growth rule each step.
 void BM_Grow(benchmark::State& state, const Setup& s) {
   const int n = static_cast<int>(state.range(0));
   auto e = Grown(s, n);
+  ProcessCounters counters(HardwareEvents());
+  counters.Start();
   for (auto _ : state) benchmark::DoNotOptimize(e->Grow());
-  state.SetItemsProcessed(state.iterations() * n * n * n * s.lanes);
+  counters.Stop();
+  const auto updates = state.iterations() * n * n * n * s.lanes;
+  state.SetItemsProcessed(updates);
+  ReportCounts(state, counters, static_cast<double>(updates));
 }
 
 // A whole growth phase (GrowUntilStable): from the loaded genomes (not timed) to the step that
@@ -229,11 +254,13 @@ double CoreRoundTripNs() {
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
   // Colours only on a terminal, so that saved output is plain text.
-  SummaryReporter(std::string cpu, double peak, double round_trip_ns)
+  // counters_error: why the hardware's counters cannot be read, empty where they can.
+  SummaryReporter(std::string cpu, double peak, double round_trip_ns, std::string counters_error)
       : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular),
         cpu_(std::move(cpu)),
         peak_(peak),
-        round_trip_ns_(round_trip_ns) {}
+        round_trip_ns_(round_trip_ns),
+        counters_error_(std::move(counters_error)) {}
 
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
@@ -247,7 +274,15 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       // The name without the run's options (BM_GrowUp's min_time), so that ratios find it.
       const auto& rn = r.run_name;
       const std::string name = rn.function_name + (rn.args.empty() ? "" : "/" + rn.args);
-      if (median || has_median_.count(name) == 0) rate_[name] = it->second.value;
+      if (median || has_median_.count(name) == 0) {
+        rate_[name] = it->second.value;
+        std::vector<double> counts;
+        for (const char* c : kCountNames) {
+          const auto found = r.counters.find(c);
+          if (found != r.counters.end()) counts.push_back(found->second.value);
+        }
+        if (counts.size() == std::size(kCountNames)) counts_[name] = counts;
+      }
       if (median) has_median_.insert(name);
     }
   }
@@ -303,6 +338,20 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       std::fprintf(out, "1.0x the CBM on this machine: %.0f peak bit-operations per update\n",
                    peak_ / kCbm);
     }
+    if (counts_.empty()) {
+      std::fprintf(out, "hardware counters: none read (%s)\n",
+                   counters_error_.empty() ? "no counted benchmark ran" : counters_error_.c_str());
+      return;
+    }
+    std::fprintf(out,
+                 "\nPer cell update, the hardware's counters over the timed loops (every thread; "
+                 "cache-misses: L2 on AMD Zen, last level on Intel)\n");
+    std::fprintf(out, "%-46s %12s %12s %14s %12s\n", "benchmark", "instructions", "cycles",
+                 "L1D misses", "cache-misses");
+    for (const auto& [name, c] : counts_) {
+      std::fprintf(out, "%-46s %12.4g %12.4g %14.4g %12.4g\n", name.c_str(), c[0], c[1], c[2],
+                   c[3]);
+    }
   }
 
  private:
@@ -317,7 +366,9 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   std::string cpu_;
   double peak_;
   double round_trip_ns_;
+  std::string counters_error_;
   std::map<std::string, double> rate_;
+  std::map<std::string, std::vector<double>> counts_;
   std::set<std::string> has_median_;
 };
 
@@ -414,8 +465,11 @@ int main(int argc, char** argv) {
   char round_trip_text[32];
   std::snprintf(round_trip_text, sizeof round_trip_text, "%.0f", round_trip);
   benchmark::AddCustomContext("core_round_trip_ns", round_trip_text);
+  // Whether the benchmarks can count the hardware's events (this thread alone, to find out).
+  const codi::ProcessCounters probe(codi::HardwareEvents());
+  benchmark::AddCustomContext("hardware_counters", probe.ok() ? "read" : probe.error());
   codi::Register();
-  codi::SummaryReporter reporter(cpu, peak, round_trip);
+  codi::SummaryReporter reporter(cpu, peak, round_trip, probe.error());
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

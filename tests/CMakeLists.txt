@@ -23,6 +23,7 @@ endfunction()
 
 codi_add_test(layout_test LIBS codi_common SOURCES layout_test.cc)
 codi_add_test(tokenizer_test LIBS codi_common SOURCES tokenizer_test.cc)
+codi_add_test(process_counters_test LIBS codi_common SOURCES process_counters_test.cc)
 codi_add_test(text_format_test LIBS codi_format SOURCES text_format_test.cc)
 codi_add_test(rule_test LIBS codi_engine_factory SOURCES rule_test.cc)
 codi_add_test(lockstep_test LIBS codi_engine_factory SOURCES lockstep_test.cc)

@@ -14,3 +14,18 @@ add_executable(growth-ab growth_ab.cc)
 target_link_libraries(growth-ab PRIVATE codi_engines codi_format benchmark::benchmark)
 target_compile_definitions(growth-ab PRIVATE CODI_HAVE_GROW_UNTIL_STABLE)
 codi_set_warnings(growth-ab)
+
+# A fixed number of steps inside callgrind's instrumentation (scripts/counts.sh).
+add_executable(step-counts step_counts.cc)
+target_link_libraries(step-counts PRIVATE codi_engine_factory)
+codi_set_warnings(step-counts)
+if(CODI_BUILD_TESTS)
+  # Its count of cell updates (3x3x3 cells x 2 steps x 64 lanes), and a one-line error with
+  # exit status 2 for a bad argument.
+  add_test(NAME bench.step_counts.updates COMMAND step-counts size=3 steps=2 lanes=64)
+  set_tests_properties(bench.step_counts.updates PROPERTIES
+                       PASS_REGULAR_EXPRESSION "^3456 cell updates\n$")
+  add_test(NAME bench.step_counts.bad_argument
+           COMMAND sh -c "out=$($<TARGET_FILE:step-counts> size=0 2>&1); rc=$?; \
+[ $rc -eq 2 ] && [ \"$out\" = 'step-counts: expected size=0 (1..64), found '\\''0'\\''' ]")
+endif()

@@ -42,8 +42,8 @@ constexpr const char* kUsage =
 
 struct Args {
   std::map<std::string, std::string> values = {
-      {"engine", "packed"}, {"op", "signal"}, {"size", "5"},         {"steps", "64"},
-      {"lanes", "64"},      {"threads", "1"}, {"isa", "auto"},       {"layout", "cells"},
+      {"engine", "packed"}, {"op", "signal"},  {"size", "5"},   {"steps", "64"},
+      {"lanes", "64"},      {"threads", "1"},  {"isa", "auto"}, {"layout", "cells"},
       {"signaling", "mux"}, {"growth", "auto"}};
 
   int Int(const std::string& name, int lo, int hi) const {

@@ -41,13 +41,14 @@ Buffer Zeroed(long bytes) {
   return b;
 }
 
-bool HasAvx512() {
+// Whether this machine lacks AVX-512, which the readers use; then the benchmark says so.
+bool WithoutAvx512(benchmark::State& state) {
 #if defined(__x86_64__)
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f");
-#else
-  return false;
+  if (__builtin_cpu_supports("avx512f")) return false;
 #endif
+  state.SkipWithError("needs AVX-512");
+  return true;
 }
 
 #if defined(__x86_64__)
@@ -92,10 +93,7 @@ __attribute__((target("avx512f"), noinline)) void StepData(char* rec, long slot0
 #endif
 
 void BM_Runs(benchmark::State& state) {
-  if (!HasAvx512()) {
-    state.SkipWithError("needs AVX-512");
-    return;
-  }
+  if (WithoutAvx512(state)) return;
 #if defined(__x86_64__)
   const int run = static_cast<int>(state.range(0)), gap = static_cast<int>(state.range(1));
   Buffer rec = Zeroed(kRecordBytes);
@@ -103,7 +101,7 @@ void BM_Runs(benchmark::State& state) {
   long bytes = 0;
   int pass = 0;
   for (auto _ : state) {
-    // Each pass starts a run further on, so that the passes together read every vector.
+    // Each pass starts a run further on, so that the passes read the whole buffer.
     const long phase = static_cast<long>(pass++ % ((run + gap) / run + 1)) * run % (run + gap);
     for (long v = phase; v + run <= kVectors; v += run + gap) {
       ReadRecords(rec.get() + v * kLines * 64, run, chains);
@@ -116,10 +114,7 @@ void BM_Runs(benchmark::State& state) {
 }
 
 void BM_TileOrder(benchmark::State& state) {
-  if (!HasAvx512()) {
-    state.SkipWithError("needs AVX-512");
-    return;
-  }
+  if (WithoutAvx512(state)) return;
 #if defined(__x86_64__)
   const int mode = static_cast<int>(state.range(0));
   constexpr int kTile = 6, kTiles = kSlice / kTile;

@@ -652,13 +652,31 @@ class PackedEngine : public Engine {
   // there is enough work to repay waking them, thread t taking blocks t, t + threads, ... (the
   // same blocks every job, so that a block's lines stay in one core's cache), else on this
   // thread.
+  // With `reverse`, each thread takes the same blocks in the opposite order: a thread's last
+  // blocks of one job, still in its first-level cache, are then its first of the next.
   template <class Task>
-  void RunBlocks(int steps, const Task& task) {
+  void RunBlocks(int steps, const Task& task, bool reverse = false) {
     const int n = static_cast<int>(blocks_.size());
-    if (n > 1 && Parallel(steps, blocks_.size())) {
-      pool_.Run(n, task);
+    const bool parallel = n > 1 && Parallel(steps, blocks_.size());
+    const int threads = parallel ? std::min(n, pool_.threads()) : 1;
+    if (!reverse) {
+      if (parallel) {
+        pool_.Run(n, task);
+      } else {
+        for (int i = 0; i < n; ++i) task(i);
+      }
+      return;
+    }
+    // Task i is thread t's k-th of m. Captured by value, so that the pool's job line holds it
+    // whole (for the signaling job's task) and a worker reads no line of this thread's stack.
+    auto reversed = [task, n, threads](int i) {
+      const int t = i % threads, k = i / threads, m = (n - t + threads - 1) / threads;
+      task(t + threads * (m - 1 - k));
+    };
+    if (parallel) {
+      pool_.Run(n, reversed);
     } else {
-      for (int i = 0; i < n; ++i) task(i);
+      for (int i = 0; i < n; ++i) reversed(i);
     }
   }
   // Whether a job of `steps` steps on `parts` whole blocks repays waking the workers. The
@@ -815,19 +833,24 @@ class PackedEngine : public Engine {
       return;
     }
     // Whole blocks, each prepared, stepped and cleared by the thread that runs it (the same
-    // thread every call), so that no line of a block moves between the cores between calls.
-    RunBlocks(steps, [this, steps](int i) {
-      Block& b = blocks_[static_cast<std::size_t>(i)];
-      Sorted(b);
-      if (steps > 0) {
-        if (cells_) {
-          kernels_.cell_signal(b, cgeo_, config_, steps);
-        } else {
-          kernels_.signal[level_](b, geo_, config_, steps);
-        }
-      }
-      ClearInject(b);
-    });
+    // thread every call), so that no line of a block moves between the cores between calls;
+    // in the opposite order every other call, so that the blocks a thread ran last start it.
+    reverse_blocks_ = !reverse_blocks_;
+    RunBlocks(
+        steps,
+        [this, steps](int i) {
+          Block& b = blocks_[static_cast<std::size_t>(i)];
+          Sorted(b);
+          if (steps > 0) {
+            if (cells_) {
+              kernels_.cell_signal(b, cgeo_, config_, steps);
+            } else {
+              kernels_.signal[level_](b, geo_, config_, steps);
+            }
+          }
+          ClearInject(b);
+        },
+        reverse_blocks_);
   }
 
   MachineParams params_;
@@ -843,7 +866,8 @@ class PackedEngine : public Engine {
   int level_ = 0;
   std::unique_ptr<std::uint64_t, AlignedFree> storage_;
   std::vector<Block> blocks_;
-  std::vector<char> built_;  // per block: its static records are built
+  std::vector<char> built_;      // per block: its static records are built
+  bool reverse_blocks_ = false;  // the last signaling job ran each thread's blocks in reverse
   // The cells layout, per block: its sent growth signals are those of the current types, and
   // the vectors that grew in the last growth step.
   std::vector<char> sent_;

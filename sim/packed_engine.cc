@@ -315,15 +315,7 @@ class PackedEngine : public Engine {
       }
       built_[bi] = 1;
     }
-    Sorted(b);
-    if (steps > 0) {
-      if (cells_) {
-        kernels_.cell_signal(b, cgeo_, config_, steps);
-      } else {
-        kernels_.signal[level_](b, geo_, config_, steps);
-      }
-    }
-    ClearInject(b);
+    SignalBlock(b, steps);
   }
 
   void SignalSteps(int n) override { Step(n); }
@@ -837,20 +829,22 @@ class PackedEngine : public Engine {
     // in the opposite order every other call, so that the blocks a thread ran last start it.
     reverse_blocks_ = !reverse_blocks_;
     RunBlocks(
-        steps,
-        [this, steps](int i) {
-          Block& b = blocks_[static_cast<std::size_t>(i)];
-          Sorted(b);
-          if (steps > 0) {
-            if (cells_) {
-              kernels_.cell_signal(b, cgeo_, config_, steps);
-            } else {
-              kernels_.signal[level_](b, geo_, config_, steps);
-            }
-          }
-          ClearInject(b);
-        },
+        steps, [this, steps](int i) { SignalBlock(blocks_[static_cast<std::size_t>(i)], steps); },
         reverse_blocks_);
+  }
+
+  // A whole block's signaling job: its inject and clamp lists prepared, its steps, its inject
+  // bits cleared.
+  void SignalBlock(Block& b, int steps) {
+    Sorted(b);
+    if (steps > 0) {
+      if (cells_) {
+        kernels_.cell_signal(b, cgeo_, config_, steps);
+      } else {
+        kernels_.signal[level_](b, geo_, config_, steps);
+      }
+    }
+    ClearInject(b);
   }
 
   MachineParams params_;

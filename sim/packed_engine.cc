@@ -649,26 +649,10 @@ class PackedEngine : public Engine {
   template <class Task>
   void RunBlocks(int steps, const Task& task, bool reverse = false) {
     const int n = static_cast<int>(blocks_.size());
-    const bool parallel = n > 1 && Parallel(steps, blocks_.size());
-    const int threads = parallel ? std::min(n, pool_.threads()) : 1;
-    if (!reverse) {
-      if (parallel) {
-        pool_.Run(n, task);
-      } else {
-        for (int i = 0; i < n; ++i) task(i);
-      }
-      return;
-    }
-    // Task i is thread t's k-th of m. Captured by value, so that the pool's job line holds it
-    // whole (for the signaling job's task) and a worker reads no line of this thread's stack.
-    auto reversed = [task, n, threads](int i) {
-      const int t = i % threads, k = i / threads, m = (n - t + threads - 1) / threads;
-      task(t + threads * (m - 1 - k));
-    };
-    if (parallel) {
-      pool_.Run(n, reversed);
+    if (n > 1 && Parallel(steps, blocks_.size())) {
+      pool_.Run(n, task, reverse);
     } else {
-      for (int i = 0; i < n; ++i) reversed(i);
+      for (int k = 0; k < n; ++k) task(reverse ? n - 1 - k : k);
     }
   }
   // Whether a job of `steps` steps on `parts` whole blocks repays waking the workers. The

@@ -41,6 +41,14 @@ WorkerPool::~WorkerPool() {
 }
 
 void WorkerPool::Share(int t) const {
+  if (job_.descending) {
+    if (t >= job_.tasks) return;
+    // The last i = t + k * threads below tasks, then down.
+    for (int i = t + (job_.tasks - 1 - t) / threads_ * threads_; i >= t; i -= threads_) {
+      job_.call(job_.ctx, i);
+    }
+    return;
+  }
   for (int i = t; i < job_.tasks; i += threads_) job_.call(job_.ctx, i);
 }
 

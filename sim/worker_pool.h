@@ -41,12 +41,13 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   int threads() const { return threads_; }
-  // Runs task(i) for i in 0..tasks-1, thread t taking i = t, t + threads, ...; returns when
-  // all are done. Tasks must not throw.
+  // Runs task(i) for i in 0..tasks-1, thread t taking i = t, t + threads, ... in that order,
+  // or with `descending` the same tasks in the opposite order; returns when all are done. Tasks
+  // must not throw.
   template <class Task>
-  void Run(int tasks, const Task& task) {
+  void Run(int tasks, const Task& task, bool descending = false) {
     if (threads_ == 1 || tasks <= 1) {
-      for (int i = 0; i < tasks; ++i) task(i);
+      for (int k = 0; k < tasks; ++k) task(descending ? tasks - 1 - k : k);
       return;
     }
     if constexpr (std::is_trivially_copyable_v<Task> && sizeof(Task) <= kInline &&
@@ -57,6 +58,7 @@ class WorkerPool {
       job_.ctx = &task;
     }
     job_.call = [](const void* ctx, int i) { (*static_cast<const Task*>(ctx))(i); };
+    job_.descending = descending;
     Start(tasks);
   }
 
@@ -70,6 +72,7 @@ class WorkerPool {
     Call call = nullptr;
     const void* ctx = nullptr;
     bool stop = false;
+    bool descending = false;  // each thread takes its tasks last first
     alignas(std::max_align_t) unsigned char store[kInline];
   };
   static_assert(sizeof(Job) == 64, "a job is one cache line");

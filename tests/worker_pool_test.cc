@@ -67,6 +67,37 @@ TEST(WorkerPool, EachTaskRunsOnceOnItsThread) {
   }
 }
 
+// Descending: the same tasks on the same threads, each thread's last first.
+TEST(WorkerPool, DescendingRunsEachThreadsTasksLastFirst) {
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    for (int tasks : {1, 2, 3, 7, 64}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + ", tasks " + std::to_string(tasks));
+      // order[t]: the tasks of thread t as they ran (each thread writes only its own).
+      std::vector<std::vector<int>> order(static_cast<std::size_t>(threads));
+      std::vector<std::thread::id> ran_on(static_cast<std::size_t>(tasks));
+      const int spread = pool.threads();
+      pool.Run(
+          tasks,
+          [&order, &ran_on, spread](int i) {
+            order[static_cast<std::size_t>(i % spread)].push_back(i);
+            ran_on[static_cast<std::size_t>(i)] = std::this_thread::get_id();
+          },
+          true);
+      for (int t = 0; t < threads; ++t) {
+        std::vector<int> want;
+        for (int i = t; i < tasks; i += threads) want.insert(want.begin(), i);
+        EXPECT_EQ(order[static_cast<std::size_t>(t)], want) << "thread " << t;
+      }
+      for (int i = 0; i < tasks; ++i) {
+        EXPECT_EQ(ran_on[static_cast<std::size_t>(i)],
+                  ran_on[static_cast<std::size_t>(i % threads)])
+            << "task " << i << " moved thread";
+      }
+    }
+  }
+}
+
 TEST(WorkerPool, FewerThanOneThreadMeansTheCallerAlone) {
   WorkerPool pool(0);
   EXPECT_EQ(pool.threads(), 1);

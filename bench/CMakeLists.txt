@@ -1,6 +1,11 @@
 find_package(benchmark REQUIRED)
+# The machines codi-bench and step-counts set up (bench_machines.h).
+add_library(codi_bench_machines STATIC bench_machines.cc)
+target_link_libraries(codi_bench_machines PUBLIC codi_engine_factory)
+codi_set_warnings(codi_bench_machines)
+
 add_executable(codi-bench codi_bench.cc)
-target_link_libraries(codi-bench PRIVATE codi_engine_factory benchmark::benchmark)
+target_link_libraries(codi-bench PRIVATE codi_bench_machines benchmark::benchmark)
 codi_set_warnings(codi-bench)
 
 add_executable(robot-bench robot_bench.cc)
@@ -22,7 +27,7 @@ codi_set_warnings(stream-bench)
 
 # A fixed number of steps inside callgrind's instrumentation (scripts/counts.sh).
 add_executable(step-counts step_counts.cc)
-target_link_libraries(step-counts PRIVATE codi_engine_factory)
+target_link_libraries(step-counts PRIVATE codi_bench_machines)
 codi_set_warnings(step-counts)
 if(CODI_BUILD_TESTS)
   # Its count of cell updates (3x3x3 cells x 2 steps x 64 lanes), and a one-line error with

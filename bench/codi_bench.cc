@@ -27,8 +27,8 @@
 #include <immintrin.h>
 #endif
 
+#include "bench/bench_machines.h"
 #include "common/process_counters.h"
-#include "format/random_genome.h"
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
 #include "sim/packed_engine.h"
@@ -62,35 +62,16 @@ std::unique_ptr<Engine> Made(const Setup& s, int n) {
   return MakeEngine(s.engine, p, o);
 }
 
-// Random genomes of neuron density 0.05, one per lane.
-std::vector<Genome> Genomes(const Setup& s, int n) {
-  std::vector<Genome> genomes;
-  for (int l = 0; l < s.lanes; ++l) {
-    genomes.push_back(RandomGenome(Size{n, n, n}, 1 + static_cast<std::uint64_t>(l), 0.05));
-  }
-  return genomes;
-}
-
 std::unique_ptr<Engine> Grown(const Setup& s, int n) {
   auto e = Made(s, n);
-  e->LoadLanes(Genomes(s, n));
-  while (e->Grow()) {
-  }
-  e->SignalSteps(1);  // the packed engine derives its signaling planes here
+  GrowBenchMachine(*e, n);
   return e;
 }
 
-// A grown machine set going: a machine without inject stays silent (no counter ever passes
-// the threshold), so every neuron is injected in one step, and the loops of axons, dendrites
-// and neurons keep signals going from then on: 400 steps later 6% of the cells' signals are
-// set at 24x24x24 and 3.5% at 5x5x5 (the first 64 lanes). The engines' rates on a silent
-// machine were the same (bench/README.md): none of them skips cells whose signals are clear.
+// A grown machine set going (SetGoing, bench_machines.h).
 std::unique_ptr<Engine> Active(const Setup& s, int n) {
   auto e = Grown(s, n);
-  std::vector<int> every;
-  for (int c = 0; c < n * n * n; ++c) every.push_back(c);
-  e->Signal(every);
-  e->SignalSteps(256);
+  SetGoing(*e, n);
   return e;
 }
 
@@ -140,7 +121,7 @@ void BM_Grow(benchmark::State& state, const Setup& s) {
 void BM_GrowUp(benchmark::State& state, const Setup& s) {
   const int n = static_cast<int>(state.range(0));
   auto e = Made(s, n);
-  const std::vector<Genome> genomes = Genomes(s, n);
+  const std::vector<Genome> genomes = BenchGenomes(n, s.lanes);
   e->LoadLanes(genomes);
   long steps = 1;
   while (e->Grow()) ++steps;

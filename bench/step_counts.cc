@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_machines.h"
 #include "common/input_error.h"
 #include "common/tokenizer.h"
-#include "format/random_genome.h"
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
 
@@ -80,25 +80,10 @@ int Run(const Args& a) {
   o.signaling = a.values.at("signaling");
   o.growth = a.values.at("growth");
   auto e = MakeEngine(a.values.at("engine"), p, o);
-  // As codi-bench: random genomes of neuron density 0.05, one per lane, grown; for signaling,
-  // every neuron injected once and 256 steps run, so that the machine is active.
-  std::vector<Genome> genomes;
-  for (int l = 0; l < o.lanes; ++l) {
-    genomes.push_back(RandomGenome(p.size, 1 + static_cast<std::uint64_t>(l), 0.05));
-  }
-  e->LoadLanes(genomes);
-  while (e->Grow()) {
-  }
+  // As codi-bench: grown, and for signaling set going (bench_machines.h).
+  GrowBenchMachine(*e, n);
   const bool signal = a.values.at("op") == "signal";
-  if (signal) {
-    e->SignalSteps(1);
-    std::vector<int> every;
-    for (int c = 0; c < n * n * n; ++c) every.push_back(c);
-    e->Signal(every);
-    e->SignalSteps(256);
-  } else {
-    e->Grow();
-  }
+  if (signal) SetGoing(*e, n);
   auto run = [&] {
     if (signal) {
       e->SignalSteps(steps);

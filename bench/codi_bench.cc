@@ -80,11 +80,20 @@ std::unique_ptr<Engine> Active(const Setup& s, int n) {
 // machine does not expose its counters (the summary says why).
 const char* const kCountNames[] = {"ins/upd", "cyc/upd", "L1Dmiss/upd", "cachemiss/upd"};
 
-void ReportCounts(benchmark::State& state, const ProcessCounters& counters, double updates) {
+// The benchmark's loop, body() once per iteration of `updates` cell updates, with the
+// hardware's counters around it; sets the items processed (cell updates) and the counts.
+template <class Body>
+void CountedLoop(benchmark::State& state, long updates, const Body& body) {
+  ProcessCounters counters(HardwareEvents());
+  counters.Start();
+  for (auto _ : state) body();
+  counters.Stop();
+  const auto total = state.iterations() * updates;
+  state.SetItemsProcessed(total);
   const auto counts = counters.Read();
-  if (!counts || updates <= 0) return;
+  if (!counts || total <= 0) return;
   for (std::size_t i = 0; i < counts->size() && i < std::size(kCountNames); ++i) {
-    state.counters[kCountNames[i]] = (*counts)[i] / updates;
+    state.counters[kCountNames[i]] = (*counts)[i] / static_cast<double>(total);
   }
 }
 
@@ -94,26 +103,16 @@ void ReportCounts(benchmark::State& state, const ProcessCounters& counters, doub
 void BM_Signal(benchmark::State& state, const Setup& s, int steps) {
   const int n = static_cast<int>(state.range(0));
   auto e = Active(s, n);
-  ProcessCounters counters(HardwareEvents());
-  counters.Start();
-  for (auto _ : state) e->SignalSteps(steps);
-  counters.Stop();
-  const auto updates = state.iterations() * steps * n * n * n * s.lanes;
-  state.SetItemsProcessed(updates);
-  ReportCounts(state, counters, static_cast<double>(updates));
+  CountedLoop(state, static_cast<long>(steps) * n * n * n * s.lanes,
+              [&e, steps] { e->SignalSteps(steps); });
 }
 
 // Growth steps on a grown machine: every cell evaluates the growth rule each step.
 void BM_Grow(benchmark::State& state, const Setup& s) {
   const int n = static_cast<int>(state.range(0));
   auto e = Grown(s, n);
-  ProcessCounters counters(HardwareEvents());
-  counters.Start();
-  for (auto _ : state) benchmark::DoNotOptimize(e->Grow());
-  counters.Stop();
-  const auto updates = state.iterations() * n * n * n * s.lanes;
-  state.SetItemsProcessed(updates);
-  ReportCounts(state, counters, static_cast<double>(updates));
+  CountedLoop(state, static_cast<long>(n) * n * n * s.lanes,
+              [&e] { benchmark::DoNotOptimize(e->Grow()); });
 }
 
 // A whole growth phase (GrowUntilStable): from the loaded genomes (not timed) to the step that

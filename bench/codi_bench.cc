@@ -47,6 +47,7 @@ struct Setup {
   std::string layout = "cells";
   std::string signaling = "mux";
   std::string growth = "auto";
+  std::string records = "auto";
 };
 
 std::unique_ptr<Engine> Made(const Setup& s, int n) {
@@ -59,6 +60,7 @@ std::unique_ptr<Engine> Made(const Setup& s, int n) {
   o.layout = s.layout;
   o.signaling = s.signaling;
   o.growth = s.growth;
+  o.records = s.records;
   return MakeEngine(s.engine, p, o);
 }
 
@@ -170,6 +172,16 @@ void Register() {
       benchmark::RegisterBenchmark(("BM_Signal/" + label).c_str(), BM_Signal, setup, 64)->Arg(n);
     }
   }
+  // The previous signaling records at 24x24x24, the block's cell records in waves (at 5x5x5
+  // the default records are those).
+  for (int threads : {1, 2}) {
+    Setup waves{"packed", 512, threads};
+    waves.records = "cells";
+    benchmark::RegisterBenchmark(
+        ("BM_Signal/packed-waves/lanes:512/threads:" + std::to_string(threads)).c_str(), BM_Signal,
+        waves, 64)
+        ->Arg(24);
+  }
   // The long calls for the packed engine at 512 lanes and 5x5x5 (where a 64-step call lasts
   // tens of microseconds; at 24x24x24 it lasts tens of milliseconds), with the previous logic.
   for (const auto& [label, setup] : setups) {
@@ -279,12 +291,13 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                  "core-to-core round trip: %.0f ns before the runs, %.0f ns after (a cache line; "
                  "a call on two threads pays about one)\n",
                  round_trip_ns_, CoreRoundTripNs());
-    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %9s %9s\n", "benchmark", "G/s", "x CBM",
-                 "x CAM-8", "/verilator", "/reference", "/planes", "/previous", "peak/upd");
+    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %9s %7s %9s\n", "benchmark", "G/s", "x CBM",
+                 "x CAM-8", "/verilator", "/reference", "/planes", "/previous", "/waves",
+                 "peak/upd");
     for (const auto& [name, rate] : rate_) {
       const std::string op = name.substr(0, name.find('/'));
       const std::string size = name.substr(name.rfind('/'));
-      std::string vs_v = "", vs_r = "", vs_p = "", vs_a = "";
+      std::string vs_v = "", vs_r = "", vs_p = "", vs_a = "", vs_w = "";
       if (name.find("/packed") != std::string::npos) {
         vs_v = Ratio(rate, op + "/verilator" + size);
         vs_r = Ratio(rate, op + "/reference" + size);
@@ -300,6 +313,10 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                      op + (signal ? "/packed-tree/lanes:512/" : "/packed-sent/lanes:512/") +
                          name.substr(cells.size()),
                      2);
+        // The signaling records against the cell records in waves (24x24x24).
+        if (op == "BM_Signal") {
+          vs_w = Ratio(rate, op + "/packed-waves/lanes:512/" + name.substr(cells.size()), 2);
+        }
       }
       std::string per = "-";
       if (peak_ > 0 && rate > 0) {
@@ -307,13 +324,13 @@ class SummaryReporter : public benchmark::ConsoleReporter {
         std::snprintf(buf, sizeof buf, "%.0f", peak_ / rate);
         per = buf;
       }
-      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %8s %9s %9s\n", name.c_str(),
+      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %8s %9s %7s %9s\n", name.c_str(),
                    rate / 1e9, rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str(), vs_p.c_str(),
-                   vs_a.c_str(), per.c_str());
+                   vs_a.c_str(), vs_w.c_str(), per.c_str());
     }
     std::fprintf(out,
                  "/previous: signaling against the tree logic, growth against the sent growth "
-                 "form\n");
+                 "form; /waves: signaling against the block's cell records in waves\n");
     if (peak_ > 0) {
       std::fprintf(out, "1.0x the CBM on this machine: %.0f peak bit-operations per update\n",
                    peak_ / kCbm);

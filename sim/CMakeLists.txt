@@ -107,6 +107,7 @@ add_library(codi_engines STATIC
   engine_checks.cc
   lane_loop_engine.cc
   packed_engine.cc
+  packed_lanes.cc
   ${packed_kernels}
   reference_engine.cc
   single_machine_engine.cc

@@ -39,6 +39,13 @@ struct EngineOptions {
   // growth signals each cell sends toward each direction; "auto", sources, whose growth phases
   // are the faster on every grid measured (bench/README.md). The planes layout has one form.
   std::string growth = "auto";
+  // Packed engine signaling records in the cells layout (packed_layout.h, LaneGeometry):
+  // "lanes", each lane's grid a bit plane of its own for signaling, one bit per cell (a
+  // 24x24x24 lane's planes and records stay in the first-level cache through a call's steps);
+  // "cells", the block's cell-major records, in waves of several steps where they do not fit a
+  // core's second-level cache (the previous form); "auto", lanes where a block's records
+  // exceed 256 KB (larger than the controller's 5x5x5), else cells.
+  std::string records = "auto";
   // Verilator engine: 0, the registers power up zero; otherwise the model built with
   // --x-initial unique (CODI_VERILATOR_XINIT_SIZES), every register powering up random from
   // this seed before the reset, as real hardware's would.

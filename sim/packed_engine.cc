@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/engine_checks.h"
+#include "sim/packed_lanes.h"
 #include "sim/packed_layout.h"
 #include "sim/worker_pool.h"
 
@@ -48,6 +49,15 @@ CellGeometry::CellGeometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
   }
 }
 
+LaneGeometry::LaneGeometry(int gx, int gy, int gz) : x(gx), y(gy), z(gz) {
+  cells = x * y * z;
+  vectors = (cells + 511) / 512;
+  // The farthest read of a neighbour: x * y bits before or after, and one byte beyond.
+  halo = (x * y / 8 + 2 + 63) / 64;
+  const int off[6] = {1, -1, x, -x, x * y, -(x * y)};
+  std::copy(off, off + 6, offset);
+}
+
 }  // namespace packed
 
 namespace {
@@ -81,6 +91,7 @@ using packed::Block;
 using packed::CellGeometry;
 using packed::Geometry;
 using packed::KernelTable;
+using packed::LaneGeometry;
 
 bool CpuHas(const std::string& isa) {
   if (isa == "generic") return true;
@@ -114,6 +125,7 @@ class PackedEngine : public Engine {
         cells_(options.layout == "cells"),
         geo_(params.size.x, params.size.y, params.size.z),
         cgeo_(params.size.x, params.size.y, params.size.z),
+        lgeo_(params.size.x, params.size.y, params.size.z),
         form_(GrowthFormNamed(options.growth)),
         kernels_(kernels),
         pool_(options.threads) {
@@ -170,6 +182,18 @@ class PackedEngine : public Engine {
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
     config_.logic = LogicNamed(options.signaling);
+    lanes_form_ = cells_ && (options.records == "lanes" ||
+                             (options.records == "auto" &&
+                              64L * packed::kRecord * cgeo_.vectors > packed::kCachedRecordBytes));
+    if (lanes_form_) {
+      const std::size_t lane_bytes =
+          static_cast<std::size_t>(lgeo_.Words()) * 8 * 64 * blocks_.size();
+      lane_store_.reset(static_cast<std::uint64_t*>(std::aligned_alloc(64, lane_bytes)));
+      if (!lane_store_) throw std::bad_alloc();
+      std::memset(lane_store_.get(), 0, lane_bytes);
+      lane_live_.assign(blocks_.size(), 0);
+      lane_plane_.assign(blocks_.size(), 0);
+    }
   }
 
   const MachineParams& params() const override { return params_; }
@@ -185,6 +209,11 @@ class PackedEngine : public Engine {
       if (l.logic == config_.logic) return l.name;
     }
     return "";
+  }
+  // The form of the signaling records: "lanes" or "cells"; "" for the planes layout.
+  std::string records() const {
+    if (!cells_) return "";
+    return lanes_form_ ? "lanes" : "cells";
   }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
@@ -315,7 +344,8 @@ class PackedEngine : public Engine {
       }
       built_[bi] = 1;
     }
-    SignalBlock(b, steps);
+    ToLanes(bi);
+    SignalBlock(bi, steps);
   }
 
   void SignalSteps(int n) override { Step(n); }
@@ -412,6 +442,14 @@ class PackedEngine : public Engine {
     const int planes[6] = {packed::kT0, packed::kT1, packed::kG0,
                            packed::kG1, packed::kG2, packed::kSig};
     for (int k = 0; k < 6; ++k) out[k] = b.plane[planes[k]][word];
+    const std::size_t bi = static_cast<std::size_t>(w / words_per_block);
+    if (lanes_form_ && lane_live_[bi]) {
+      std::uint64_t x[5];
+      packed::LaneCellWords(lgeo_, LaneStore(bi), lane_plane_[bi], p - cgeo_.halo, x);
+      out[5] = x[0];
+      for (int k = 0; k < 4; ++k) out[6 + k] = x[1 + k];
+      return;
+    }
     const std::uint64_t* acc = Acc(b, p, in_block);
     for (int k = 0; k < 4; ++k) out[6 + k] = acc[k * AccStep()];
   }
@@ -481,6 +519,8 @@ class PackedEngine : public Engine {
   // whole (the bits of lanes beyond the batch stay zero, as they are from the start).
   template <class GenomeOf>
   void LoadBlocks(GenomeOf genome_of) {
+    // The lanes' signaling state is replaced, not moved back.
+    if (lanes_form_) std::fill(lane_live_.begin(), lane_live_.end(), 0);
     const int n = params_.size.cells();
     const int blocks = static_cast<int>(blocks_.size());
     const int shares = blocks < pool_.threads() ? pool_.threads() : 1;
@@ -763,7 +803,60 @@ class PackedEngine : public Engine {
   }
   // The blocks' static records (which cells take which neighbour's signal) are built from
   // their grown state before their first signaling step.
-  void Unbuilt() { std::fill(built_.begin(), built_.end(), 0); }
+  // In the lanes form the signals and counters come back to the blocks' planes then (growth
+  // reads and keeps them there).
+  void Unbuilt() {
+    std::fill(built_.begin(), built_.end(), 0);
+    if (!lanes_form_ || std::find(lane_live_.begin(), lane_live_.end(), 1) == lane_live_.end()) {
+      return;
+    }
+    RunBlocks(kLaneMoveSteps, [this](int i) {
+      const std::size_t bi = static_cast<std::size_t>(i);
+      if (!lane_live_[bi]) return;
+      packed::BlockFromLanes(blocks_[bi], cgeo_, lgeo_, LaneStore(bi), lane_plane_[bi]);
+      lane_live_[bi] = 0;
+    });
+  }
+  // The lanes form: block bi's records and signals moved to its lanes once it is built.
+  void ToLanes(std::size_t bi) {
+    if (!lanes_form_ || lane_live_[bi]) return;
+    packed::BlockToLanes(blocks_[bi], cgeo_, lgeo_, LaneStore(bi));
+    lane_plane_[bi] = 0;
+    lane_live_[bi] = 1;
+  }
+  std::uint64_t* LaneStore(std::size_t bi) const {
+    return lane_store_.get() + static_cast<std::ptrdiff_t>(bi) * 64 * lgeo_.Words();
+  }
+  // steps signaling steps of lanes [j0, j1) of block bi (whose lists are Sorted) in the lanes
+  // form: each lane's inject and clamp bits set from the block's planes, its steps, its bits
+  // cleared. The caller flips the block's plane when steps is odd.
+  void LaneSteps(std::size_t bi, int j0, int j1, int steps) {
+    Block& b = blocks_[bi];
+    j1 = std::min(j1, lanes_ - static_cast<int>(bi) * 64);
+    std::vector<int> fixed;
+    for (int j = j0; j < j1; ++j) {
+      std::uint64_t* lane = LaneStore(bi) + static_cast<std::ptrdiff_t>(j) * lgeo_.Words();
+      fixed.clear();
+      const std::pair<int, long> kinds[2] = {{packed::kInj, lgeo_.Inject()},
+                                             {packed::kClamp, lgeo_.Clamp()}};
+      for (const auto& [k, at] : kinds) {
+        for (int p : k == packed::kInj ? b.injected : b.clamped) {
+          if (((b.plane[k][p] >> j) & 1) == 0) continue;
+          const int c = p - cgeo_.halo;
+          lane[at + lgeo_.Word(c)] |= std::uint64_t{1} << (c & 63);
+          fixed.push_back(c >> 9);
+        }
+      }
+      std::sort(fixed.begin(), fixed.end());
+      fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+      kernels_.lane_signal(lane, lgeo_, config_, lane_plane_[bi], steps, fixed.data(),
+                           static_cast<int>(fixed.size()));
+      for (int v : fixed) {
+        std::fill_n(lane + lgeo_.Inject() + 8 * v, 8, 0);
+        std::fill_n(lane + lgeo_.Clamp() + 8 * v, 8, 0);
+      }
+    }
+  }
 
   void Step(int steps) {
     if (std::find(built_.begin(), built_.end(), 0) != built_.end()) {
@@ -776,6 +869,10 @@ class PackedEngine : public Engine {
         }
       });
       std::fill(built_.begin(), built_.end(), 1);
+    }
+    if (lanes_form_) {
+      LaneStep(steps);
+      return;
     }
     if (steps > 0 && ShareRows(steps)) {
       for (Block& b : blocks_) Sorted(b);
@@ -813,15 +910,44 @@ class PackedEngine : public Engine {
     // in the opposite order every other call, so that the blocks a thread ran last start it.
     reverse_blocks_ = !reverse_blocks_;
     RunBlocks(
-        steps, [this, steps](int i) { SignalBlock(blocks_[static_cast<std::size_t>(i)], steps); },
+        steps, [this, steps](int i) { SignalBlock(static_cast<std::size_t>(i), steps); },
         reverse_blocks_);
+  }
+
+  // Step in the lanes form: whole blocks per thread when they divide evenly between the
+  // threads, else each block's lanes split between them (lanes step alone: no barrier).
+  void LaneStep(int steps) {
+    const int threads = pool_.threads();
+    const int n = static_cast<int>(blocks_.size());
+    if (n % threads == 0 || !Parallel(steps, blocks_.size())) {
+      RunBlocks(kLaneMoveSteps, [this](int i) { ToLanes(static_cast<std::size_t>(i)); });
+      RunBlocks(steps, [this, steps](int i) { SignalBlock(static_cast<std::size_t>(i), steps); });
+      return;
+    }
+    for (int bi = 0; bi < n; ++bi) {
+      ToLanes(static_cast<std::size_t>(bi));
+      Sorted(blocks_[static_cast<std::size_t>(bi)]);
+    }
+    pool_.Run(threads, [this, steps, threads, n](int t) {
+      for (int bi = 0; bi < n; ++bi) {
+        LaneSteps(static_cast<std::size_t>(bi), 64 * t / threads, 64 * (t + 1) / threads, steps);
+      }
+    });
+    for (int bi = 0; bi < n; ++bi) {
+      lane_plane_[static_cast<std::size_t>(bi)] ^= steps & 1;
+      ClearInject(blocks_[static_cast<std::size_t>(bi)]);
+    }
   }
 
   // A whole block's signaling job: its inject and clamp lists prepared, its steps, its inject
   // bits cleared.
-  void SignalBlock(Block& b, int steps) {
+  void SignalBlock(std::size_t bi, int steps) {
+    Block& b = blocks_[bi];
     Sorted(b);
-    if (steps > 0) {
+    if (lanes_form_) {
+      LaneSteps(bi, 0, 64, steps);
+      lane_plane_[bi] ^= steps & 1;
+    } else if (steps > 0) {
       if (cells_) {
         kernels_.cell_signal(b, cgeo_, config_, steps);
       } else {
@@ -836,6 +962,7 @@ class PackedEngine : public Engine {
   bool cells_;  // the cells layout, else the planes layout
   Geometry geo_;
   CellGeometry cgeo_;
+  LaneGeometry lgeo_;
   packed::GrowthForm form_;  // the cells layout's growth data
   const KernelTable& kernels_;
   WorkerPool pool_;
@@ -851,6 +978,15 @@ class PackedEngine : public Engine {
   std::vector<char> sent_;
   std::vector<std::uint8_t*> grew_;  // in the block's storage
   std::uint8_t* Grew(std::size_t block) { return grew_[block]; }
+  // The lanes form of the signaling records: each block's 64 lanes' storage, whether it holds
+  // the block's signals and counters (else the block's planes do), and its current signal
+  // plane.
+  bool lanes_form_ = false;
+  std::unique_ptr<std::uint64_t, AlignedFree> lane_store_;
+  std::vector<char> lane_live_;
+  std::vector<int> lane_plane_;
+  // Moving a block's signaling state to or from its lanes counts as this many steps.
+  static constexpr int kLaneMoveSteps = 8;
 };
 
 }  // namespace
@@ -878,6 +1014,13 @@ std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
     throw std::invalid_argument("unknown layout '" + options.layout +
                                 "' (expected cells or planes)");
   }
+  if (options.records != "auto" && options.records != "cells" && options.records != "lanes") {
+    throw std::invalid_argument("unknown signaling records '" + options.records +
+                                "' (expected auto, cells or lanes)");
+  }
+  if (options.records == "lanes" && options.layout != "cells") {
+    throw std::invalid_argument("the lanes records need the cells layout");
+  }
   LogicNamed(options.signaling);    // throws for an unknown name
   GrowthFormNamed(options.growth);  // throws for an unknown name
   return std::make_unique<PackedEngine>(params, options, Kernels(isa));
@@ -901,6 +1044,11 @@ std::string PackedGrowthOf(const Engine& engine) {
 std::string PackedSignalingOf(const Engine& engine) {
   const auto* p = dynamic_cast<const PackedEngine*>(&engine);
   return p ? p->signaling() : std::string();
+}
+
+std::string PackedRecordsOf(const Engine& engine) {
+  const auto* p = dynamic_cast<const PackedEngine*>(&engine);
+  return p ? p->records() : std::string();
 }
 
 int PackedBlockLanes(const Engine& engine) {

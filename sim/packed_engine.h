@@ -30,6 +30,9 @@ std::string PackedSignalingOf(const Engine& engine);
 // The growth form of a packed engine in the cells layout ("sent" or "sources"); "" for the
 // planes layout and other engines.
 std::string PackedGrowthOf(const Engine& engine);
+// The form of a packed engine's signaling records in the cells layout ("lanes" or "cells"); ""
+// for the planes layout and other engines.
+std::string PackedRecordsOf(const Engine& engine);
 // The lanes of one of a packed engine's blocks (64, 128, 256 or 512); 0 for other engines.
 int PackedBlockLanes(const Engine& engine);
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -1585,8 +1586,7 @@ void CellSignalRange(Block& b, const CellGeometry& g, const SignalConfig& c, int
 //
 // Two signal planes suffice in both: step j's output overwrites step j - 2's on vectors that
 // step j - 1 has already read around, and that no step still to come reads.
-inline constexpr long kCachedRecordBytes = 256 * 1024;  // a block this small steps in place
-inline constexpr long kWaveRecordBytes = 384 * 1024;    // the chunks in use of a slice wave
+inline constexpr long kWaveRecordBytes = 384 * 1024;  // the chunks in use of a slice wave
 inline constexpr int kMaxWaveDepth = 16;
 
 // SliceWaves and TiledWaves each keep their loop over waves: one helper for both measured 0.98x
@@ -1663,6 +1663,103 @@ void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int step
   });
 }
 
+// The lanes form (LaneGeometry): the signal of the cell offset o cells (bits) away from each
+// cell of the vector at sp, for a lane's plane: the 64 bytes from the byte that holds its
+// first bit, shifted down by the bit within that byte, the bits the shift leaves empty from
+// the next byte's 64 (kBytes: o is whole bytes, one read).
+inline V8 LoadBytes(const void* p) {
+  V8 x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+template <bool kBytes>
+inline __attribute__((always_inline)) V8 LaneNeighbour(const std::uint64_t* sp, int o) {
+  const int ob = o >= 0 ? o / 8 : -((7 - o) / 8);
+  const char* p = reinterpret_cast<const char*>(sp) + ob;
+  V8 a = LoadBytes(p);
+  if constexpr (!kBytes) {
+    const int r = o - 8 * ob;
+    if (r != 0) a = (a >> r) | (LoadBytes(p + 1) << (8 - r));
+  }
+#if defined(__AVX512F__)
+  asm("" : "+v"(a));  // held in a register: the tree reads it twice
+#endif
+  return a;
+}
+
+// One signaling step of a lane in the lanes form, from plane sig into out (each at its cells'
+// first vector), the inject and clamp bits after it (as CellSignalT).
+template <class Logic, bool kBytes>
+inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, const SignalConfig& cfg,
+                                                     std::uint64_t* lane, const std::uint64_t* sig,
+                                                     std::uint64_t* out, const int* fixed,
+                                                     int nfixed) {
+  const Logic logic(cfg.threshold);
+  std::uint64_t* record = lane + g.Record();
+#if defined(__AVX512F__)
+  // The +-x neighbours: the cell's own vector shifted by one bit, the bit from across each
+  // word's end from the next or previous word (valignq of aligned vectors, each loaded once).
+  V8 before = LoadA(sig - 8), own = LoadA(sig);
+#endif
+  for (int v = 0; v < g.vectors; ++v) {
+    const std::uint64_t* sp = sig + 8 * v;
+    V8 s[6];
+#if defined(__AVX512F__)
+    const V8 after = LoadA(sp + 8);
+    s[0] = (own >> 1) | (AlignQ<1>(own, after) << 63);
+    s[1] = (own << 1) | (AlignQ<7>(before, own) >> 63);
+    before = own;
+    own = after;
+#else
+    s[0] = LaneNeighbour<false>(sp, 1);
+    s[1] = LaneNeighbour<false>(sp, -1);
+#endif
+#pragma GCC unroll 4
+    for (int d = 2; d < 6; ++d) s[d] = LaneNeighbour<kBytes>(sp, g.offset[d]);
+    std::uint64_t* r = record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
+    auto rec = [r](int k) {
+      V8 x = At(r + 8 * k);
+#if defined(__AVX512F__)
+      if (k == kNeuron || k >= kAcc) asm("" : "+v"(x));
+#endif
+      return x;
+    };
+    V8 acc[4] = {rec(kAcc), rec(kAcc + 1), rec(kAcc + 2), rec(kAcc + 3)};
+    At(out + 8 * v) = logic(s, rec, acc);
+    for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) = acc[k];
+  }
+  const std::uint64_t* inj = lane + g.Inject();
+  const std::uint64_t* clamp = lane + g.Clamp();
+  for (int i = 0; i < nfixed; ++i) {
+    const int v = fixed[i];
+    std::uint64_t* r = record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
+    const V8 neuron = At(r + 8 * kNeuron);
+    const V8 fire = LoadA(inj + 8 * v) & neuron, off = LoadA(clamp + 8 * v) & neuron;
+    V8& o = At(out + 8 * v);
+    o = (o | fire) & ~off;
+    for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) &= ~(fire | off);
+  }
+}
+
+void LaneSignal(std::uint64_t* lane, const LaneGeometry& g, const SignalConfig& c, int plane,
+                int steps, const int* fixed, int nfixed) {
+  WithCellLogic(c, [&](auto tag) {
+    using L = typename decltype(tag)::type;
+    std::uint64_t *sig = lane + g.Plane(plane), *out = lane + g.Plane(1 - plane);
+    auto run = [&](auto bytes) {
+      for (int i = 0; i < steps; ++i) {
+        LaneStepT<L, decltype(bytes)::value>(g, c, lane, sig, out, fixed, nfixed);
+        std::swap(sig, out);
+      }
+    };
+    if (g.x % 8 == 0) {
+      run(std::true_type{});
+    } else {
+      run(std::false_type{});
+    }
+  });
+}
+
 }  // namespace
 
 const KernelTable& Table() {
@@ -1680,6 +1777,7 @@ const KernelTable& Table() {
       &CellBuild,
       &CellSignal,
       &CellSignalRange,
+      &LaneSignal,
   };
   return table;
 }

@@ -128,6 +128,41 @@ struct alignas(64) Block {
   bool fixed_ready = false;  // the lists above are already sorted and `fixed` is set from them
 };
 
+// The lanes form of the signaling records (EngineOptions::records): each lane of a cells-layout
+// block has a grid of its own for signaling, one bit per cell in cell index order, so that a
+// 512-bit vector holds 512 cells of one lane and the neighbour in direction d is the plane read
+// offset[d] bits further (a 24x24x24 lane's planes and records, 36 KB, stay in the first-level
+// cache while it runs all the steps of a call; the block's cell-major records, 2.0 MB, do not
+// fit the second level). A lane's storage, in 64-byte vectors: two signal planes of `halo`,
+// `vectors` and `halo` vectors each (the halo covers the farthest neighbour), the kRecord
+// record vectors of each vector of cells together, then the inject and clamp planes. The
+// records are the block's cell records (CellBuild), one lane's bits each; a link to outside the
+// grid is zero in them, so what a read finds across a row's or slice's end, in the halo or past
+// the cells, never counts.
+struct LaneGeometry {
+  int x = 0, y = 0, z = 0;
+  int cells = 0;       // x * y * z
+  int vectors = 0;     // of 512 cells: (cells + 511) / 512
+  int halo = 0;        // vectors before and after a signal plane's cells
+  int offset[6] = {};  // in cells (bits): 1, -1, x, -x, x * y, -x * y
+
+  explicit LaneGeometry(int gx = 1, int gy = 1, int gz = 1);
+  // Words from a lane's storage to each part of it.
+  long Plane(int k) const { return 8L * (halo + k * (2L * halo + vectors)); }  // k = 0, 1
+  long Record() const { return 16L * (2L * halo + vectors); }
+  long Inject() const { return Record() + 8L * kRecord * vectors; }
+  long Clamp() const { return Inject() + 8L * vectors; }
+  long Words() const { return Clamp() + 8L * vectors; }
+  // Word and bit of cell c in a plane, or of record vector k of its cells.
+  long Word(int c) const { return c >> 6; }
+  long RecordWord(int c, int k) const { return 8L * (kRecord * (c >> 9) + k) + ((c >> 6) & 7); }
+};
+
+// A cells-layout block whose records are at most this many bytes steps in place, each step
+// over the whole block; a larger one steps in waves (packed_kernel.h, CellSignal) or, with the
+// "auto" records, in the lanes form.
+inline constexpr long kCachedRecordBytes = 256 * 1024;
+
 enum class SignalLogic { kMux, kTree, kAdders };
 
 struct SignalConfig {
@@ -175,6 +210,11 @@ struct KernelTable {
   void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
   void (*cell_signal_range)(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
                             const std::uint64_t* sig, std::uint64_t* out);
+  // steps signaling steps of one lane in the lanes form (LaneGeometry), from its signal plane
+  // `plane` (0 or 1; the other then holds the result if steps is odd); fixed lists, ascending,
+  // the vectors whose inject or clamp bits are not all zero.
+  void (*lane_signal)(std::uint64_t* lane, const LaneGeometry& g, const SignalConfig& c, int plane,
+                      int steps, const int* fixed, int nfixed);
 };
 
 const KernelTable& GenericKernels();

@@ -32,7 +32,16 @@ struct Case {
   int max_repeat = 3;  // signaling steps per call: 1..max_repeat
   std::string growth = "auto";
   bool phase = false;  // grown by GrowUntilStable (a whole phase at once), not step by step
+  std::string records = "auto";
 };
+
+// The signaling records a packed engine of this layout, size and EngineOptions::records has.
+std::string RecordsOf(const std::string& layout, const Size& size, const std::string& records) {
+  if (layout != "cells") return "";
+  if (records != "auto") return records;
+  // A block's cell records: 18 vectors of 64 bytes per 8 cells.
+  return (size.cells() + 7) / 8 * 18 * 64 > 256 * 1024 ? "lanes" : "cells";
+}
 
 // The growth form a packed engine of this layout and EngineOptions::growth has.
 std::string GrowthFormOf(const std::string& layout, const std::string& growth) {
@@ -53,6 +62,7 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   po.layout = c.layout;
   po.signaling = c.signaling;
   po.growth = c.growth;
+  po.records = c.records;
   EngineOptions ro;
   ro.lanes = c.lanes;
   auto packed = MakeEngine("packed", p, po);
@@ -61,6 +71,7 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   ASSERT_EQ(PackedLayoutOf(*packed), c.layout);
   ASSERT_EQ(PackedSignalingOf(*packed), c.signaling);
   ASSERT_EQ(PackedGrowthOf(*packed), GrowthFormOf(c.layout, c.growth));
+  ASSERT_EQ(PackedRecordsOf(*packed), RecordsOf(c.layout, c.size, c.records));
   SplitMix64 rng(c.seed * 104729 + 3);
   std::vector<Genome> genomes;
   for (int l = 0; l < c.lanes; ++l) {
@@ -208,6 +219,20 @@ std::vector<Case> Cases() {
         // A whole growth phase at once (the sources form's own kernel), on the controller's
         // geometry, grids whose cells, rows or slices are not whole vectors, and slices of many
         // vectors; both forms.
+        // The lanes form of the signaling records on every grid above (rows and slices of
+        // whole bytes or not, cells fewer than a vector or several vectors), every logic, one
+        // and two threads, 64-lane blocks full and not.
+        for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
+                                 Size{8, 1, 3}, Size{1, 1, 1}, Size{24, 16, 6}}) {
+          for (const std::string signaling : {"mux", "tree", "adders"}) {
+            const bool two = size.x == 5 || size.x == 24;
+            const Dendrite d = signaling == "tree" ? Dendrite::kOr : Dendrite::kXor;
+            c = {layout, isa, two ? 130 : 70, two ? 2 : 1, size, d, 2, seed++, 24, signaling};
+            c.records = "lanes";
+            c.max_repeat = 5;
+            out.push_back(c);
+          }
+        }
         for (const std::string growth : {"auto", "sent"}) {
           for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
                                    Size{8, 1, 3}, Size{24, 16, 6}}) {
@@ -231,7 +256,8 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
          std::to_string(c.size.y) + "x" + std::to_string(c.size.z) +
          (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold) +
          (c.signaling == "mux" ? "" : "_" + c.signaling) +
-         (c.growth == "auto" ? "" : "_" + c.growth) + (c.phase ? "_Phase" : "");
+         (c.growth == "auto" ? "" : "_" + c.growth) + (c.phase ? "_Phase" : "") +
+         (c.records == "auto" ? "" : "_" + c.records);
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
@@ -281,29 +307,29 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
 }
 
 // A cells-layout block whose records do not fit the second-level cache (13x13x13: 299 KB)
-// steps in waves, several steps per pass (packed_kernel.h): against the reference in every
-// lane, with runs of up to 40 steps per call (waves of 16 and what remains), whole blocks per
-// thread (two blocks, two threads; two blocks on one thread) and blocks shared by the threads
-// (three blocks, two threads), each signaling logic. Slices of whole vectors step in tiled
-// waves: 16x8x16 (rows of two vectors) and 12x10x16 (rows across vectors), whose waves of up
-// to 16 steps move the tiles back by more than a slice.
+// steps in waves, several steps per pass (packed_kernel.h), with the cell records: against the
+// reference in every lane, with runs of up to 40 steps per call (waves of 16 and what
+// remains), whole blocks per thread (two blocks, two threads; two blocks on one thread) and
+// blocks shared by the threads (three blocks, two threads), each signaling logic. Slices of
+// whole vectors step in tiled waves: 16x8x16 (rows of two vectors) and 12x10x16 (rows across
+// vectors), whose waves of up to 16 steps move the tiles back by more than a slice. With the
+// default records the same grids signal in the lanes form, with the same runs and threads
+// (three blocks on two threads: each block's lanes split between them).
 TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
   const std::string isa = PackedIsas().front();
-  Case c{"cells", isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90};
-  c.max_repeat = 40;
-  RunLockstep(c, "reference");
-  c = {"cells", isa, 100, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70, "tree"};
-  c.max_repeat = 40;
-  RunLockstep(c, "reference");
-  c = {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"};
-  c.max_repeat = 40;
-  RunLockstep(c, "reference");
-  c = {"cells", isa, 128, 2, {16, 8, 16}, Dendrite::kXor, 2, 903, 70};
-  c.max_repeat = 40;
-  RunLockstep(c, "reference");
-  c = {"cells", isa, 64, 1, {12, 10, 16}, Dendrite::kOr, 1, 904, 70, "tree"};
-  c.max_repeat = 40;
-  RunLockstep(c, "reference");
+  for (const std::string records : {"cells", "auto"}) {
+    const std::vector<Case> cases = {
+        {"cells", isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90},
+        {"cells", isa, 100, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70, "tree"},
+        {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"},
+        {"cells", isa, 128, 2, {16, 8, 16}, Dendrite::kXor, 2, 903, 70},
+        {"cells", isa, 64, 1, {12, 10, 16}, Dendrite::kOr, 1, 904, 70, "tree"}};
+    for (Case c : cases) {
+      c.max_repeat = 40;
+      c.records = records;
+      RunLockstep(c, "reference");
+    }
+  }
 }
 
 TEST(PackedEngine, AgreesWithVerilatorAtEverySizeBuilt) {

@@ -397,6 +397,17 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
   o.growth = "fast";
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
   o.growth = "auto";
+  o.records = "bits";
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.records = "lanes";
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, o)), "lanes");
+  o.layout = "planes";  // the lanes form is the cells layout's
+  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
+  o.records = "auto";
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, o)), "");
+  o.layout = "cells";
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, o)), "cells");  // 5x5x5: 18 KB
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("reference", p)), "");
   o.isa = "auto";
   o.lanes = 0;
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
@@ -543,6 +554,62 @@ void ReloadGrowsAsNew(const Size& size, int lanes, int threads,
       ASSERT_TRUE(GrowInLockstep(*fresh, *reused));
     }
   }
+}
+
+// In the lanes form the signals and counters live in the lanes' storage while the machine
+// signals and come back to the blocks for growth: signaling between growth steps, growth
+// after signaling, a whole phase and a new batch loaded after signaling leave every lane as
+// the reference's, on one block and three (two threads: whole blocks, then lanes split).
+void LanesKeepTheirStateThroughGrowth(const Size& size, int lanes, int threads,
+                                      const std::string& records) {
+  SCOPED_TRACE(size.str() + " " + std::to_string(lanes) + " lanes, " + records);
+  MachineParams p;
+  p.size = size;
+  EngineOptions o;
+  o.lanes = lanes;
+  o.threads = threads;
+  o.records = records;
+  auto packed = MakeEngine("packed", p, o);
+  auto ref = MakeEngine("reference", p, EngineOptions{lanes, 1});
+  ASSERT_EQ(PackedRecordsOf(*packed), "lanes");
+  auto batch = [&](std::uint64_t seed) {
+    std::vector<Genome> genomes;
+    for (int l = 0; l < lanes; ++l) {
+      genomes.push_back(RandomGenome(size, seed + static_cast<std::uint64_t>(l), 0.15));
+    }
+    return genomes;
+  };
+  LaneInject inject(static_cast<std::size_t>(lanes));
+  for (int l = 0; l < lanes; ++l) {
+    inject[static_cast<std::size_t>(l)] = {l % size.cells(), (l * 7 + 3) % size.cells()};
+  }
+  auto signal = [&](int steps, const std::string& when) {
+    ref->SignalLanes(inject, steps);
+    packed->SignalLanes(inject, steps);
+    return SameLanes(*ref, *packed, when);
+  };
+  for (const std::uint64_t seed : {7000u, 8000u}) {
+    const std::vector<Genome> genomes = batch(seed);
+    ref->LoadLanes(genomes);
+    packed->LoadLanes(genomes);
+    for (int step = 0; step < 3; ++step) {
+      EXPECT_EQ(packed->Grow(), ref->Grow());
+      ASSERT_TRUE(signal(1 + step, "signaling after growth step " + std::to_string(step)));
+    }
+    ASSERT_TRUE(GrowInLockstep(*ref, *packed));
+    ASSERT_TRUE(signal(5, "signaling after the growth"));
+    const int limit = size.cells() + 1;
+    ASSERT_TRUE(ref->GrowUntilStable(limit));
+    ASSERT_TRUE(packed->GrowUntilStable(limit));
+    ASSERT_TRUE(SameLanes(*ref, *packed, "a phase after signaling"));
+    ASSERT_TRUE(signal(3, "signaling after the phase"));
+  }
+}
+
+TEST(PackedEngine, TheLanesFormKeepsItsStateThroughGrowthAndLoading) {
+  LanesKeepTheirStateThroughGrowth({7, 3, 5}, 70, 1, "lanes");
+  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 150, 2, "auto");
+  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 128, 2, "auto");
 }
 
 TEST(PackedEngine, LoadingAfterGrowthGrowsTheNewBatchAsANewEngine) {

@@ -38,13 +38,14 @@ constexpr const char* kUsage =
     "  isa=auto          packed kernels: auto, avx512, avx2 or generic\n"
     "  layout=cells      packed storage: cells or planes\n"
     "  signaling=mux     packed signaling logic: mux, tree or adders\n"
-    "  growth=auto       packed growth form: auto, sources or sent\n";
+    "  growth=auto       packed growth form: auto, sources or sent\n"
+    "  records=auto      packed signaling records: auto, cells or lanes\n";
 
 struct Args {
   std::map<std::string, std::string> values = {
-      {"engine", "packed"}, {"op", "signal"},  {"size", "5"},   {"steps", "64"},
-      {"lanes", "64"},      {"threads", "1"},  {"isa", "auto"}, {"layout", "cells"},
-      {"signaling", "mux"}, {"growth", "auto"}};
+      {"engine", "packed"}, {"op", "signal"},   {"size", "5"},      {"steps", "64"},
+      {"lanes", "64"},      {"threads", "1"},   {"isa", "auto"},    {"layout", "cells"},
+      {"signaling", "mux"}, {"growth", "auto"}, {"records", "auto"}};
 
   int Int(const std::string& name, int lo, int hi) const {
     const std::string& v = values.at(name);
@@ -79,6 +80,7 @@ int Run(const Args& a) {
   o.layout = a.values.at("layout");
   o.signaling = a.values.at("signaling");
   o.growth = a.values.at("growth");
+  o.records = a.values.at("records");
   auto e = MakeEngine(a.values.at("engine"), p, o);
   // As codi-bench: grown, and for signaling set going (bench_machines.h).
   GrowBenchMachine(*e, n);

@@ -76,6 +76,9 @@ count() {
     count "signal/packed-generic/cells/mux/512/$n" size=$n lanes=512 isa=generic steps="$steps"
     count "signal/packed-avx2/cells/mux/64/$n" size=$n lanes=64 isa=avx2 steps="$steps"
   done
+  # At 24x24x24 the default records are the lanes form; the block's cell records in waves:
+  count "signal/packed-avx2/cells-waves/mux/512/24" size=24 lanes=512 isa=avx2 records=cells \
+    steps="$steps"
   for n in 5 24; do
     count "grow/reference/$n" engine=reference op=grow size=$n lanes=1 steps="$grow_steps"
     for form in sources sent; do

@@ -736,7 +736,8 @@ TEST(PackedEngine, AGridOfNeuronsGrowsNothing) {
 // of its group's lanes alone on the reference engine, stepped the same number of times with
 // the same inject bits; the other groups' lanes do not move. Random step counts per group
 // (none, or runs long enough for the waves of a large block) and random inject masks.
-void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int rounds) {
+void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int rounds,
+                     const std::string& records = "auto") {
   MachineParams p;
   p.size = size;
   p.threshold = 2;
@@ -744,6 +745,7 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
   o.lanes = lanes;
   o.threads = 2;
   o.layout = layout;
+  o.records = records;
   auto packed = MakeEngine("packed", p, o);
   const int group_lanes = packed->GroupLanes();
   ASSERT_EQ(group_lanes % 64, 0);
@@ -830,8 +832,10 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
 }
 
 TEST(PackedEngine, EachLaneGroupStepsAloneAsItsLanesWouldAlone) {
-  GroupsStepAlone("cells", {5, 5, 5}, 130, 12);   // 64-lane blocks: 64, 64 and 2 lanes
-  GroupsStepAlone("cells", {13, 13, 13}, 72, 4);  // blocks stepped in waves
+  GroupsStepAlone("cells", {5, 5, 5}, 130, 12);            // 64-lane blocks: 64, 64 and 2 lanes
+  GroupsStepAlone("cells", {13, 13, 13}, 72, 4, "cells");  // blocks stepped in waves
+  GroupsStepAlone("cells", {13, 13, 13}, 72, 4);           // the lanes form
+  GroupsStepAlone("cells", {5, 5, 5}, 130, 6, "lanes");
   GroupsStepAlone("planes", {5, 5, 5}, 1100, 6);  // 512-lane blocks
 }
 

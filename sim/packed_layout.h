@@ -153,7 +153,7 @@ struct LaneGeometry {
   long Inject() const { return Record() + 8L * kRecord * vectors; }
   long Clamp() const { return Inject() + 8L * vectors; }
   long Words() const { return Clamp() + 8L * vectors; }
-  // Word and bit of cell c in a plane, or of record vector k of its cells.
+  // The word that holds cell c's bit (bit c & 63) in a plane, and in record vector k.
   long Word(int c) const { return c >> 6; }
   long RecordWord(int c, int k) const { return 8L * (kRecord * (c >> 9) + k) + ((c >> 6) & 7); }
 };

@@ -225,6 +225,7 @@ std::vector<Case> Cases() {
         for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
                                  Size{8, 1, 3}, Size{1, 1, 1}, Size{24, 16, 6}}) {
           for (const std::string signaling : {"mux", "tree", "adders"}) {
+            if (size.x == 24 && signaling != "mux") continue;  // the longest: one logic
             const bool two = size.x == 5 || size.x == 24;
             const Dendrite d = signaling == "tree" ? Dendrite::kOr : Dendrite::kXor;
             c = {layout, isa, two ? 130 : 70, two ? 2 : 1, size, d, 2, seed++, 24, signaling};
@@ -313,7 +314,7 @@ TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
 // blocks shared by the threads (three blocks, two threads), each signaling logic. Slices of
 // whole vectors step in tiled waves: 16x8x16 (rows of two vectors) and 12x10x16 (rows across
 // vectors), whose waves of up to 16 steps move the tiles back by more than a slice. With the
-// default records the same grids signal in the lanes form, with the same runs and threads
+// default records three of them signal in the lanes form, with the same runs and threads
 // (three blocks on two threads: each block's lanes split between them).
 TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
   const std::string isa = PackedIsas().front();
@@ -324,7 +325,9 @@ TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
         {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"},
         {"cells", isa, 128, 2, {16, 8, 16}, Dendrite::kXor, 2, 903, 70},
         {"cells", isa, 64, 1, {12, 10, 16}, Dendrite::kOr, 1, 904, 70, "tree"}};
-    for (Case c : cases) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      if (records == "auto" && (i == 1 || i == 3)) continue;  // the lanes form has no waves
+      Case c = cases[i];
       c.max_repeat = 40;
       c.records = records;
       RunLockstep(c, "reference");

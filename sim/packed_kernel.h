@@ -1716,6 +1716,8 @@ inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, cons
 #endif
 #pragma GCC unroll 4
     for (int d = 2; d < 6; ++d) s[d] = LaneNeighbour<kBytes>(sp, g.offset[d]);
+    // The record's step as in CellSignalT (one helper for both measured 0.98x at 24x24x24 on
+    // two threads: 190.3-192.5 against 194.2-195.9 G, three alternating pairs).
     std::uint64_t* r = record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) {
       V8 x = At(r + 8 * k);

@@ -49,6 +49,15 @@ std::string GrowthFormOf(const std::string& layout, const std::string& growth) {
   return growth == "auto" ? "sources" : growth;
 }
 
+// A batch of random genomes, lane l's from seed + l.
+std::vector<Genome> RandomBatch(const Size& size, int lanes, std::uint64_t seed, double density) {
+  std::vector<Genome> genomes;
+  for (int l = 0; l < lanes; ++l) {
+    genomes.push_back(RandomGenome(size, seed + static_cast<std::uint64_t>(l), density));
+  }
+  return genomes;
+}
+
 // Runs both engines from the same genomes and injects, comparing after every step.
 void RunLockstep(const Case& c, const std::string& oracle) {
   MachineParams p;
@@ -531,13 +540,7 @@ void ReloadGrowsAsNew(const Size& size, int lanes, int threads,
   o.lanes = lanes;
   o.threads = threads;
   o.growth = growth;
-  auto batch = [&](std::uint64_t seed) {
-    std::vector<Genome> genomes;
-    for (int l = 0; l < lanes; ++l) {
-      genomes.push_back(RandomGenome(size, seed + static_cast<std::uint64_t>(l), 0.1));
-    }
-    return genomes;
-  };
+  auto batch = [&](std::uint64_t seed) { return RandomBatch(size, lanes, seed, 0.1); };
   for (int first_steps : {0, 2, 1000}) {
     for (const bool phase : {false, true}) {
       SCOPED_TRACE("first batch grown " + std::to_string(first_steps) + " steps" +
@@ -575,13 +578,6 @@ void LanesKeepTheirStateThroughGrowth(const Size& size, int lanes, int threads,
   auto packed = MakeEngine("packed", p, o);
   auto ref = MakeEngine("reference", p, EngineOptions{lanes, 1});
   ASSERT_EQ(PackedRecordsOf(*packed), "lanes");
-  auto batch = [&](std::uint64_t seed) {
-    std::vector<Genome> genomes;
-    for (int l = 0; l < lanes; ++l) {
-      genomes.push_back(RandomGenome(size, seed + static_cast<std::uint64_t>(l), 0.15));
-    }
-    return genomes;
-  };
   LaneInject inject(static_cast<std::size_t>(lanes));
   for (int l = 0; l < lanes; ++l) {
     inject[static_cast<std::size_t>(l)] = {l % size.cells(), (l * 7 + 3) % size.cells()};
@@ -592,7 +588,7 @@ void LanesKeepTheirStateThroughGrowth(const Size& size, int lanes, int threads,
     return SameLanes(*ref, *packed, when);
   };
   for (const std::uint64_t seed : {7000u, 8000u}) {
-    const std::vector<Genome> genomes = batch(seed);
+    const std::vector<Genome> genomes = RandomBatch(size, lanes, seed, 0.15);
     ref->LoadLanes(genomes);
     packed->LoadLanes(genomes);
     for (int step = 0; step < 3; ++step) {
@@ -638,10 +634,7 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
   o.layout = layout;
   o.growth = growth;
   o.isa = isa;
-  std::vector<Genome> genomes;
-  for (int l = 0; l < lanes; ++l) {
-    genomes.push_back(RandomGenome(size, 900 + static_cast<std::uint64_t>(l), 0.1));
-  }
+  const std::vector<Genome> genomes = RandomBatch(size, lanes, 900, 0.1);
   auto stepped = MakeEngine("reference", p, EngineOptions{lanes, 1});
   stepped->LoadLanes(genomes);
   int full = 0;  // the steps of the whole phase, the last one changing nothing
@@ -754,10 +747,7 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
   ASSERT_EQ(group_lanes % 64, 0);
   ASSERT_LT(group_lanes, lanes);  // several groups
   const int groups = (lanes + group_lanes - 1) / group_lanes;
-  std::vector<Genome> genomes;
-  for (int l = 0; l < lanes; ++l) {
-    genomes.push_back(RandomGenome(size, 7000 + static_cast<std::uint64_t>(l), 0.2));
-  }
+  const std::vector<Genome> genomes = RandomBatch(size, lanes, 7000, 0.2);
   packed->LoadLanes(genomes);
   while (packed->Grow()) {
   }

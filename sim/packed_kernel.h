@@ -1688,8 +1688,11 @@ inline __attribute__((always_inline)) V8 LaneNeighbour(const std::uint64_t* sp, 
 }
 
 // One signaling step of a lane in the lanes form, from plane sig into out (each at its cells'
-// first vector), the inject and clamp bits after it (as CellSignalT).
-template <class Logic, bool kBytes>
+// first vector), the inject and clamp bits after it (as CellSignalT). kSlice: 0, or a slice of
+// x * y = kSlice cells compiled in (AVX-512 only), a whole number of words: then the +-z
+// neighbours are lane shifts of aligned vectors, each loaded once, instead of reads across
+// cache lines.
+template <class Logic, bool kBytes, int kSlice = 0>
 inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, const SignalConfig& cfg,
                                                      std::uint64_t* lane, const std::uint64_t* sig,
                                                      std::uint64_t* out, const int* fixed,
@@ -1700,6 +1703,15 @@ inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, cons
   // The +-x neighbours: the cell's own vector shifted by one bit, the bit from across each
   // word's end from the next or previous word (valignq of aligned vectors, each loaded once).
   V8 before = LoadA(sig - 8), own = LoadA(sig);
+  // The compiled slice's +z neighbours of vector v lie in vectors v + kUp and v + kUp + 1 from
+  // word kWord of the first, the -z ones in v - kUp - 1 and v - kUp from word 8 - kWord.
+  constexpr int kUp = kSlice / 512, kWord = kSlice / 64 % 8;
+  [[maybe_unused]] V8 up_lo{}, down_lo{};
+  if constexpr (kSlice > 0) {
+    static_assert(kSlice % 64 == 0 && kWord != 0, "a slice of whole words, across vectors");
+    up_lo = LoadA(sig + 8 * kUp);
+    down_lo = LoadA(sig - 8 * (kUp + 1));
+  }
 #endif
   for (int v = 0; v < g.vectors; ++v) {
     const std::uint64_t* sp = sig + 8 * v;
@@ -1710,12 +1722,20 @@ inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, cons
     s[1] = (own << 1) | (AlignQ<7>(before, own) >> 63);
     before = own;
     own = after;
+    if constexpr (kSlice > 0) {
+      const V8 up_hi = LoadA(sp + 8 * (kUp + 1)), down_hi = LoadA(sp - 8 * kUp);
+      s[4] = AlignQ<kWord>(up_lo, up_hi);
+      s[5] = AlignQ<8 - kWord>(down_lo, down_hi);
+      up_lo = up_hi;
+      down_lo = down_hi;
+    }
 #else
     s[0] = LaneNeighbour<false>(sp, 1);
     s[1] = LaneNeighbour<false>(sp, -1);
 #endif
+    constexpr int kLoaded = kSlice > 0 ? 4 : 6;  // the neighbours read across lines
 #pragma GCC unroll 4
-    for (int d = 2; d < 6; ++d) s[d] = LaneNeighbour<kBytes>(sp, g.offset[d]);
+    for (int d = 2; d < kLoaded; ++d) s[d] = LaneNeighbour<kBytes>(sp, g.offset[d]);
     // The record's step as in CellSignalT (one helper for both measured 0.98x at 24x24x24 on
     // two threads: 190.3-192.5 against 194.2-195.9 G, three alternating pairs).
     std::uint64_t* r = record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
@@ -1748,16 +1768,23 @@ void LaneSignal(std::uint64_t* lane, const LaneGeometry& g, const SignalConfig& 
   WithCellLogic(c, [&](auto tag) {
     using L = typename decltype(tag)::type;
     std::uint64_t *sig = lane + g.Plane(plane), *out = lane + g.Plane(1 - plane);
-    auto run = [&](auto bytes) {
+    auto run = [&](auto bytes, auto slice) {
       for (int i = 0; i < steps; ++i) {
-        LaneStepT<L, decltype(bytes)::value>(g, c, lane, sig, out, fixed, nfixed);
+        LaneStepT<L, decltype(bytes)::value, decltype(slice)::value>(g, c, lane, sig, out, fixed,
+                                                                     nfixed);
         std::swap(sig, out);
       }
     };
+    using Generic = std::integral_constant<int, 0>;
+#if defined(__AVX512F__)
+    // A CBM module's slice, 24 x 24.
+    if (g.x % 8 == 0 && g.x * g.y == 576)
+      return run(std::true_type{}, std::integral_constant<int, 576>{});
+#endif
     if (g.x % 8 == 0) {
-      run(std::true_type{});
+      run(std::true_type{}, Generic{});
     } else {
-      run(std::false_type{});
+      run(std::false_type{}, Generic{});
     }
   });
 }

@@ -231,8 +231,9 @@ std::vector<Case> Cases() {
         // The lanes form of the signaling records on every grid above (rows and slices of
         // whole bytes or not, cells fewer than a vector or several vectors), every logic, one
         // and two threads, 64-lane blocks full and not.
+        // 24x24x3: a CBM module's slice, compiled into the AVX-512 kernel.
         for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
-                                 Size{8, 1, 3}, Size{1, 1, 1}, Size{24, 16, 6}}) {
+                                 Size{8, 1, 3}, Size{1, 1, 1}, Size{24, 16, 6}, Size{24, 24, 3}}) {
           for (const std::string signaling : {"mux", "tree", "adders"}) {
             if (size.x == 24 && signaling != "mux") continue;  // the longest: one logic
             const bool two = size.x == 5 || size.x == 24;

@@ -29,6 +29,7 @@ codi_add_test(rule_test LIBS codi_engine_factory SOURCES rule_test.cc)
 codi_add_test(lockstep_test LIBS codi_engine_factory SOURCES lockstep_test.cc)
 codi_add_test(packed_test LIBS codi_engine_factory SOURCES packed_test.cc)
 codi_add_test(worker_pool_test LIBS codi_engines SOURCES worker_pool_test.cc)
+codi_add_test(packed_lanes_test LIBS codi_engines SOURCES packed_lanes_test.cc)
 # Every one-cell input of both signaling logics at every threshold: pure vector logic, no memory
 # access for a sanitizer to check (the kernels' loads and stores run under them in packed_test),
 # and the sanitizer builds' slowest compile (41 s with UBSan), so it is left out of them.

@@ -1,8 +1,10 @@
 // packed_engine.h: the bit-packed engine. Many machines (lanes) with the same size and rule
 // parameters step together, one bit lane per machine in every bit plane (packed_layout.h: the
-// cells layout by default, the planes layout on request), with kernels for AVX-512, AVX2 or the
-// compiler's baseline chosen at run time and lane blocks spread over worker threads. Results do
-// not depend on the layout, the kernel, the block size or the threads.
+// cells layout by default, the planes layout on request; in the cells layout a large grid
+// signals in the lanes form, each lane's grid a bit plane of its own), with kernels for
+// AVX-512, AVX2 or the compiler's baseline chosen at run time and lane blocks spread over
+// worker threads. Results do not depend on the layout, the records, the kernel, the block size
+// or the threads.
 #ifndef CODI_SIM_PACKED_ENGINE_H_
 #define CODI_SIM_PACKED_ENGINE_H_
 

@@ -183,8 +183,7 @@ class PackedEngine : public Engine {
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
     config_.logic = LogicNamed(options.signaling);
     lanes_form_ = cells_ && (options.records == "lanes" ||
-                             (options.records == "auto" &&
-                              64L * packed::kRecord * cgeo_.vectors > packed::kCachedRecordBytes));
+                             (options.records == "auto" && !packed::RecordsCached(cgeo_)));
     if (lanes_form_) {
       const std::size_t lane_bytes =
           static_cast<std::size_t>(lgeo_.Words()) * 8 * 64 * blocks_.size();
@@ -344,7 +343,6 @@ class PackedEngine : public Engine {
       }
       built_[bi] = 1;
     }
-    ToLanes(bi);
     SignalBlock(bi, steps);
   }
 
@@ -833,12 +831,12 @@ class PackedEngine : public Engine {
   void LaneSteps(std::size_t bi, int j0, int j1, int steps) {
     Block& b = blocks_[bi];
     j1 = std::min(j1, lanes_ - static_cast<int>(bi) * 64);
+    const std::pair<int, long> kinds[2] = {{packed::kInj, lgeo_.Inject()},
+                                           {packed::kClamp, lgeo_.Clamp()}};
     std::vector<int> fixed;
     for (int j = j0; j < j1; ++j) {
       std::uint64_t* lane = LaneStore(bi) + static_cast<std::ptrdiff_t>(j) * lgeo_.Words();
       fixed.clear();
-      const std::pair<int, long> kinds[2] = {{packed::kInj, lgeo_.Inject()},
-                                             {packed::kClamp, lgeo_.Clamp()}};
       for (const auto& [k, at] : kinds) {
         for (int p : k == packed::kInj ? b.injected : b.clamped) {
           if (((b.plane[k][p] >> j) & 1) == 0) continue;
@@ -870,11 +868,11 @@ class PackedEngine : public Engine {
       });
       std::fill(built_.begin(), built_.end(), 1);
     }
-    if (lanes_form_) {
-      LaneStep(steps);
+    if (lanes_form_ && SplitLanes(steps)) {
+      StepSplitLanes(steps);
       return;
     }
-    if (steps > 0 && ShareRows(steps)) {
+    if (!lanes_form_ && steps > 0 && ShareRows(steps)) {
       for (Block& b : blocks_) Sorted(b);
       const std::vector<Part> parts = Parts(steps);
       // The threads share each block's rows, meeting at a barrier after every step; thread t
@@ -914,16 +912,15 @@ class PackedEngine : public Engine {
         reverse_blocks_);
   }
 
-  // Step in the lanes form: whole blocks per thread when they divide evenly between the
-  // threads, else each block's lanes split between them (lanes step alone: no barrier).
-  void LaneStep(int steps) {
+  // The lanes form steps whole blocks per thread when they divide evenly between the threads,
+  // else each block's lanes split between them (lanes step alone: no barrier).
+  bool SplitLanes(int steps) const {
+    return blocks_.size() % static_cast<std::size_t>(pool_.threads()) != 0 &&
+           Parallel(steps, blocks_.size());
+  }
+  void StepSplitLanes(int steps) {
     const int threads = pool_.threads();
     const int n = static_cast<int>(blocks_.size());
-    if (n % threads == 0 || !Parallel(steps, blocks_.size())) {
-      RunBlocks(kLaneMoveSteps, [this](int i) { ToLanes(static_cast<std::size_t>(i)); });
-      RunBlocks(steps, [this, steps](int i) { SignalBlock(static_cast<std::size_t>(i), steps); });
-      return;
-    }
     for (int bi = 0; bi < n; ++bi) {
       ToLanes(static_cast<std::size_t>(bi));
       Sorted(blocks_[static_cast<std::size_t>(bi)]);
@@ -945,6 +942,7 @@ class PackedEngine : public Engine {
     Block& b = blocks_[bi];
     Sorted(b);
     if (lanes_form_) {
+      ToLanes(bi);
       LaneSteps(bi, 0, 64, steps);
       lane_plane_[bi] ^= steps & 1;
     } else if (steps > 0) {

@@ -1425,6 +1425,16 @@ void CellBuild(Block& b, const CellGeometry& g, int v0, int v1) {
   }
 }
 
+// The inject and clamp bits of one vector of cells after its step (as FixInjectClamp): an
+// injected NEURON fires, a clamped one ends with sig 0 and acc 0. r: the vector's record; o:
+// its new signals.
+inline void FixVector(std::uint64_t* r, V8 inject, V8 clamp, V8& o) {
+  const V8 neuron = At(r + 8 * kNeuron);
+  const V8 fire = inject & neuron, off = clamp & neuron;
+  o = (o | fire) & ~off;
+  for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) &= ~(fire | off);
+}
+
 // One signaling step of vectors [v0, v1) from the signal plane sig into out. kRow and kSlice:
 // 0, or a geometry compiled in (AVX-512 only) whose row x = kRow is shorter than a vector and
 // whose slice x * y = kSlice is not a whole number of vectors (the controller's 5x5x5): then
@@ -1510,12 +1520,8 @@ inline __attribute__((always_inline)) void CellSignalT(Block& b, const CellGeome
   for (auto it = std::lower_bound(b.fixed.begin(), b.fixed.end(), v0);
        it != b.fixed.end() && *it < v1; ++it) {
     const int c = 8 * *it;
-    std::uint64_t* r = b.record + static_cast<std::ptrdiff_t>(*it) * kRecord * 8;
-    const V8 neuron = At(r + 8 * kNeuron);
-    const V8 fire = LoadA(inj + c) & neuron, off = LoadA(clamp + c) & neuron;
-    V8& o = At(out + g.halo + c);
-    o = (o | fire) & ~off;
-    for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) &= ~(fire | off);
+    FixVector(b.record + static_cast<std::ptrdiff_t>(*it) * kRecord * 8, LoadA(inj + c),
+              LoadA(clamp + c), At(out + g.halo + c));
   }
 }
 
@@ -1638,8 +1644,7 @@ void TiledWaves(Block& b, const CellGeometry& g, const SignalConfig& c, int dept
 void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int steps) {
   WithCellLogic(c, [&](auto tag) {
     using L = typename decltype(tag)::type;
-    const long vector_bytes = 8L * kRecord * 8;
-    if (g.vectors * vector_bytes <= kCachedRecordBytes) {
+    if (RecordsCached(g)) {
       // The planes swapped here and written back once: swapped in the block every step, they
       // were stored and loaded again every step (1.03x at 5x5x5 on a Zen 5).
       std::uint64_t *sig = b.plane[kSig], *out = b.plane[kSigNext];
@@ -1652,7 +1657,7 @@ void CellSignal(Block& b, const CellGeometry& g, const SignalConfig& c, int step
     }
     // The vectors a step's signals reach: a slice, and one more where slices share a vector.
     const bool whole = (g.x * g.y) % 8 == 0;
-    const long chunk_bytes = ((g.x * g.y + 7) / 8 + (whole ? 0 : 1)) * vector_bytes;
+    const long chunk_bytes = ((g.x * g.y + 7) / 8 + (whole ? 0 : 1)) * kRecordVectorBytes;
     const int depth = static_cast<int>(
         std::clamp(kWaveRecordBytes / chunk_bytes, 1L, static_cast<long>(kMaxWaveDepth)));
     if (whole) {
@@ -1754,12 +1759,8 @@ inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, cons
   const std::uint64_t* clamp = lane + g.Clamp();
   for (int i = 0; i < nfixed; ++i) {
     const int v = fixed[i];
-    std::uint64_t* r = record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
-    const V8 neuron = At(r + 8 * kNeuron);
-    const V8 fire = LoadA(inj + 8 * v) & neuron, off = LoadA(clamp + 8 * v) & neuron;
-    V8& o = At(out + 8 * v);
-    o = (o | fire) & ~off;
-    for (int k = 0; k < 4; ++k) At(r + 8 * (kAcc + k)) &= ~(fire | off);
+    FixVector(record + static_cast<std::ptrdiff_t>(v) * kRecord * 8, LoadA(inj + 8 * v),
+              LoadA(clamp + 8 * v), At(out + 8 * v));
   }
 }
 

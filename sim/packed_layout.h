@@ -162,6 +162,10 @@ struct LaneGeometry {
 // over the whole block; a larger one steps in waves (packed_kernel.h, CellSignal) or, with the
 // "auto" records, in the lanes form.
 inline constexpr long kCachedRecordBytes = 256 * 1024;
+inline constexpr long kRecordVectorBytes = 64L * kRecord;  // a vector of eight cells' records
+inline bool RecordsCached(const CellGeometry& g) {
+  return g.vectors * kRecordVectorBytes <= kCachedRecordBytes;
+}
 
 enum class SignalLogic { kMux, kTree, kAdders };
 

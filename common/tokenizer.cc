@@ -1,6 +1,7 @@
 #include "common/tokenizer.h"
 
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -173,7 +174,8 @@ double ToReal(const std::string& s, double lo, double hi, const std::string& wha
   if (ok) {
     errno = 0;
     v = std::strtod(s.c_str(), nullptr);
-    ok = errno == 0 && std::isfinite(v);
+    // Underflow (a subnormal or a value that rounds to 0) is a number; overflow is not.
+    ok = std::isfinite(v) && (errno == 0 || (errno == ERANGE && std::fabs(v) <= DBL_MIN));
   }
   if (!ok || !(v >= lo && v <= hi)) {
     throw InputError("expected " + what + " (" + FormatReal(lo) + ".." + FormatReal(hi) +

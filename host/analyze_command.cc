@@ -1,11 +1,16 @@
 // codi analyze: the network a genome grows into, read exactly from the grown state, with the
 // seed paper's roles (Fig. 3) for a robot controller.
-#include <spawn.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -23,15 +28,13 @@
 #include "host/network_roles.h"
 #include "sim/engine_factory.h"
 
-extern char** environ;
-
 namespace codi {
 
 namespace {
 
 const char kUsage[] =
     R"(usage: codi analyze --genome G [--robot [--lesion]] [--params FILE] [--threshold T]
-                    [--dendrite xor|or] [--engine E] [--out DIR] [episode options]
+                    [--dendrite xor|or] [--engine E] [--out DIR] [--draw] [episode options]
 
 Grows genome G and reads its network from the grown state: every neuron (numbered
 1.. in cell-index order) with its axon and dendrite trees, and every link A -> B: the
@@ -43,7 +46,8 @@ an episode) every neuron gets a role: input (a neuron in a sensor's input region
 and which sensor), output (which wheel), hidden (on a path of links from an input
 to an output) or dummy (on none). Writes DIR/network.json, DIR/network.dot and
 DIR/network.svg (Graphviz: inputs left, outputs right, dummies grey, inhibitory
-links dotted, excitatory solid, delays on the edges) and prints a summary.
+links dotted, excitatory solid, delays on the edges; a network of more than 200
+neurons or 2000 links only with --draw) and prints a summary.
 With --lesion it also runs the controller's episode (trial 0 of --params, or the
 options below) once intact and once per neuron with that neuron clamped silent
 (spec section 7), all in one batch, and ranks the neurons by what their loss
@@ -57,6 +61,9 @@ std::string Help() {
   return kUsage + HelpLine("--genome G", "the genome (codi-genome 1)") +
          HelpLine("--robot", "roles of a 5x5x5 controller: input, output, hidden, dummy") +
          HelpLine("--lesion", "with --robot: replay with each neuron clamped in turn") +
+         HelpLine("--draw",
+                  "draw network.svg however large the network (default: up to 200 "
+                  "neurons and 2000 links)") +
          HelpLine("--params FILE", "an evolve run's params.txt (episode and machine options)") +
          ParamHelp(true) + HelpLine("--out DIR", "where the files go (default out/analyze)");
 }
@@ -100,28 +107,45 @@ std::string Dot(const Network& net, const std::vector<Role>& roles, bool robot) 
   return s;
 }
 
-// Runs Graphviz dot on in, writing out atomically.
-void RunDot(const std::string& in, const std::string& out) {
-  const std::string tmp = TempPathFor(out);
-  std::vector<std::string> argv = {"dot", "-Tsvg", in, "-o", tmp};
-  std::vector<char*> args;
-  for (std::string& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, "dot", nullptr, nullptr, args.data(), environ) != 0) {
-    throw std::runtime_error("cannot run Graphviz 'dot' (apt-get install graphviz)");
+// Runs Graphviz dot on the file in, writing out (an OutputFile's write_path). The child dies
+// with codi (PR_SET_PDEATHSIG), however codi ends; its messages go to /dev/null, so an error is
+// the one line below.
+void RunDot(const std::string& in, const OutputFile& out) {
+  std::fprintf(stderr, "codi analyze: drawing %s with Graphviz\n", ShownPath(out.path()).c_str());
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0)
+    throw std::runtime_error("cannot start Graphviz 'dot': " + std::string(std::strerror(errno)));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
+    const int null = ::open("/dev/null", O_RDWR);
+    if (null >= 0) {
+      ::dup2(null, 0);
+      ::dup2(null, 2);
+    }
+    ::execlp("dot", "dot", "-Tsvg", in.c_str(), "-o", out.write_path().c_str(),
+             static_cast<char*>(nullptr));
+    ::_exit(127);
   }
   int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::rename(tmp.c_str(), out.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(out + ": Graphviz 'dot' failed on " + in);
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    throw std::runtime_error("cannot run Graphviz 'dot' (apt-get install graphviz)");
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error(ShownPath(out.path()) + ": Graphviz 'dot' failed on " + ShownPath(in));
   }
 }
 
+// Larger networks are not drawn unless asked (--draw): Graphviz lays them out for minutes.
+constexpr std::size_t kMaxDrawnNeurons = 200, kMaxDrawnLinks = 2000;
+// The most memory the lesion run's tracks may take (one point per lane and sample).
+constexpr double kMaxTrackBytes = 1024.0 * 1024 * 1024;
+
 struct AnalyzeOptions {
-  bool help = false, robot = false, lesion = false;
+  bool help = false, robot = false, lesion = false, draw = false;
   std::string genome, params_file, dir;
 };
 
@@ -130,6 +154,7 @@ AnalyzeOptions ParseAnalyze(const std::vector<std::string>& words, Args* args_ou
   for (const char* f : {"genome", "params", "out"}) flags.push_back({f, 1});
   flags.push_back({"robot", 0});
   flags.push_back({"lesion", 0});
+  flags.push_back({"draw", 0});
   Args args(words, flags);
   AnalyzeOptions o;
   o.help = args.help();
@@ -139,6 +164,7 @@ AnalyzeOptions ParseAnalyze(const std::vector<std::string>& words, Args* args_ou
   ApplyParamFlags(args, true, &defaults);  // each value in its range
   o.robot = args.has("robot");
   o.lesion = args.has("lesion");
+  o.draw = args.has("draw");
   if (o.lesion && !o.robot) throw UsageError("--lesion needs --robot");
   o.genome = args.get("genome", "");
   o.params_file = args.get("params", "");
@@ -153,6 +179,19 @@ struct Lesion {
   double distance = 0;  // mean distance from the intact path, mm
   double wheels = 0;    // share of the intact samples with other wheel speeds
 };
+
+// Throws UsageError unless the lesion run's tracks (every lane's pose and wheels at every
+// sample) fit in kMaxTrackBytes.
+void CheckLesionMemory(const Network& net, const EvolutionParams& p) {
+  const double lanes = 1.0 + static_cast<double>(net.neurons.size());
+  const double bytes = lanes * (p.episode.max_samples + 1.0) * sizeof(TrackPoint);
+  if (bytes <= kMaxTrackBytes) return;
+  const long most = static_cast<long>(kMaxTrackBytes / (lanes * sizeof(TrackPoint))) - 1;
+  throw UsageError(
+      Printf("--max-samples %d: the lesion run records %.0f lanes' tracks, up to "
+             "%.1f GB; at most %ld samples fit in the 1 GiB it may use",
+             p.episode.max_samples, lanes, bytes / 1e9, most));
+}
 
 // The episode intact (lane 0) and with each neuron clamped (lane k: neuron k), one batch.
 std::vector<Lesion> Lesions(const Network& net, const Genome& genome, const EvolutionParams& p) {
@@ -224,10 +263,20 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     if (!r.motor.empty()) e += ",\"motor\":\"" + r.motor + "\"";
     extra.push_back(e);
   }
-  std::filesystem::create_directories(o.dir);
-  WriteFileAtomic(o.dir + "/network.json", NetworkJson(net, extra));
-  WriteFileAtomic(o.dir + "/network.dot", Dot(net, roles, o.robot));
-  RunDot(o.dir + "/network.dot", o.dir + "/network.svg");
+  // Every output checked before the work (and the lesion run's memory bounded); all of them
+  // appear at the end, or none.
+  const bool draw =
+      o.draw || (net.neurons.size() <= kMaxDrawnNeurons && net.links.size() <= kMaxDrawnLinks);
+  if (o.lesion) CheckLesionMemory(net, ep);
+  MakeOutputDir(o.dir);
+  OutputSet outs;
+  for (const char* f : {"network.json", "network.dot"}) outs.Reserve(o.dir + "/" + f);
+  if (draw) outs.Reserve(o.dir + "/network.svg");
+  if (o.lesion) outs.Reserve(o.dir + "/lesions.csv");
+  outs.Add(o.dir + "/network.json", NetworkJson(net, extra));
+  outs.Add(o.dir + "/network.dot", Dot(net, roles, o.robot));
+  if (draw)
+    RunDot(outs.Reserve(o.dir + "/network.dot").write_path(), outs.Reserve(o.dir + "/network.svg"));
 
   int excitatory = 0;
   for (const Link& l : net.links) excitatory += l.sign > 0;
@@ -246,8 +295,18 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
       std::printf("%s:%s\n", role, line.empty() ? " none" : line.c_str());
     }
   }
-  std::printf("network in %s/ (network.json, network.dot, network.svg)\n", o.dir.c_str());
-  if (!o.lesion) return 0;
+  if (draw) {
+    std::printf("network in %s/ (network.json, network.dot, network.svg)\n", o.dir.c_str());
+  } else {
+    std::printf(
+        "network in %s/ (network.json, network.dot; network.svg not drawn: more than %zu neurons "
+        "or %zu links, which Graphviz takes minutes to lay out; --draw draws it)\n",
+        o.dir.c_str(), kMaxDrawnNeurons, kMaxDrawnLinks);
+  }
+  if (!o.lesion) {
+    outs.Commit();
+    return 0;
+  }
 
   std::vector<Lesion> lesions = Lesions(net, genome, ep);
   const Lesion intact = lesions[0];
@@ -273,7 +332,8 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     csv += Printf("%d,%s,%.6f,%s,%d,%.3f,%.6f\n", l.neuron, role.c_str(), l.result.fitness,
                   EpisodeEndName(l.result.end), l.result.samples, l.distance, l.wheels);
   }
-  WriteFileAtomic(o.dir + "/lesions.csv", csv);
+  outs.Add(o.dir + "/lesions.csv", csv);
+  outs.Commit();
   return 0;
 }
 

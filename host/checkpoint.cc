@@ -42,9 +42,11 @@ Genome FromHex(const Tokenizer& tz, const Token& t) {
 }  // namespace
 
 std::string FormatCheckpoint(const RunState& s) {
-  std::string out = "codi-checkpoint 1\ngeneration " + std::to_string(s.generation) +
-                    "\nbest-fitness " + FormatReal(s.best_fitness) + "\nbest " +
-                    (s.best.genes.empty() ? std::string("none") : Hex(s.best)) + "\n";
+  std::string out = "codi-checkpoint 2\n";
+  for (const auto& [key, value] : s.identity) out += "run " + key + " " + Quote(value) + "\n";
+  out += "generation " + std::to_string(s.generation) + "\nbest-fitness " +
+         FormatReal(s.best_fitness) + "\nbest " +
+         (s.best.genes.empty() ? std::string("none") : Hex(s.best)) + "\n";
   for (const GenerationLog& e : s.log) {
     out += "log " + std::to_string(e.generation) + " " + FormatReal(e.best) + " " +
            FormatReal(e.mean) + " " + FormatReal(e.spread) + " " + FormatReal(e.best_so_far) + " " +
@@ -65,9 +67,15 @@ RunState ParseCheckpoint(const std::string& text, const std::string& name, int p
   const std::size_t extra = validation ? 2 : 0;
   const Tokenizer tz(text, name);
   const std::vector<Line>& lines = tz.lines();
+  if (!lines.empty() && lines[0].tokens.size() == 2 &&
+      lines[0].tokens[0].text == "codi-checkpoint" && lines[0].tokens[1].text == "1") {
+    tz.Fail(lines[0].number,
+            "a checkpoint of an earlier codi, without the digest of its run that a resume is "
+            "checked against; start the run again");
+  }
   if (lines.empty() || lines[0].tokens.size() != 2 ||
-      lines[0].tokens[0].text != "codi-checkpoint" || lines[0].tokens[1].text != "1") {
-    tz.Fail(lines.empty() ? 1 : lines[0].number, "expected the header 'codi-checkpoint 1'");
+      lines[0].tokens[0].text != "codi-checkpoint" || lines[0].tokens[1].text != "2") {
+    tz.Fail(lines.empty() ? 1 : lines[0].number, "expected the header 'codi-checkpoint 2'");
   }
   // The fixed entries, in this order, then the log lines, then the genomes.
   const char* const kHead[] = {"generation", "best-fitness", "best"};
@@ -85,12 +93,20 @@ RunState ParseCheckpoint(const std::string& text, const std::string& name, int p
     return l;
   };
   RunState s;
-  const Line& gen = entry(1, kHead[0], 1);
+  std::size_t k = 1;
+  for (; k < lines.size() && lines[k].tokens[0].text == "run"; ++k) {
+    const Line& l = entry(k, "run", 2);
+    bool key = !l.tokens[1].quoted && !l.tokens[1].text.empty();
+    for (char c : l.tokens[1].text) key = key && ((c >= 'a' && c <= 'z') || c == '-');
+    if (!key) tz.Fail(l.number, "expected a key of lower-case letters and '-' after 'run'");
+    if (s.identity.size() == 4096) tz.Fail(l.number, "more than 4096 'run' lines");
+    s.identity.emplace_back(l.tokens[1].text, l.tokens[2].text);
+  }
+  const Line& gen = entry(k++, kHead[0], 1);
   s.generation = static_cast<int>(tz.Integer(gen.tokens[1], 0, 1000000, "a generation"));
-  const Line& bf = entry(2, kHead[1], 1);
+  const Line& bf = entry(k++, kHead[1], 1);
   s.best_fitness = tz.Real(bf.tokens[1], -1, 1, "the best fitness");
-  const Line& best = entry(3, kHead[2], 1);
-  std::size_t k = 4;
+  const Line& best = entry(k++, kHead[2], 1);
   for (int g = 0; g < s.generation; ++g, ++k) {
     const Line& l = entry(k, "log", 7 + per_world + extra);
     GenerationLog e;

@@ -4,6 +4,7 @@
 #define CODI_HOST_CHECKPOINT_H_
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "format/genome.h"
@@ -35,10 +36,15 @@ struct RunState {
                 // validation set); no genes before the first generation
   std::vector<GenerationLog> log;  // one entry per generation evaluated
   std::vector<Genome> population;  // the generation to evaluate next
+  // What decides the run's results (Evolution::Identity): every parameter but those that only
+  // say how far or how fast it runs, as params.txt writes them, then one "world-digest" per
+  // world file (Digest of its contents). A resume must match it exactly.
+  std::vector<std::pair<std::string, std::string>> identity;
 };
 
-// "codi-checkpoint 1", then generation, best-fitness, best (hex genes, or "none" before the
-// first generation), one "log" line per generation and one "genome" line per individual.
+// "codi-checkpoint 2", then one "run KEY VALUE" line per identity entry, generation,
+// best-fitness, best (hex genes, or "none" before the first generation), one "log" line per
+// generation and one "genome" line per individual.
 std::string FormatCheckpoint(const RunState& state);
 // Throws InputError "NAME:LINE: ..." unless the file is whole and consistent: every entry once
 // (log and genome lines in order), the log numbered 0.., its fitness values in 0..1, best_so_far

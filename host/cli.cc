@@ -1,20 +1,76 @@
 #include "host/cli.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <iostream>
+#include <new>
 #include <set>
 
 #include "common/files.h"
 #include "common/input_error.h"
+#include "common/tokenizer.h"
 #include "format/text_format.h"
 #include "host/controller.h"
 #include "host/evolution.h"
 #include "sim/engine_factory.h"
 
 namespace codi {
+
+namespace {
+
+// Fills a closed standard descriptor with /dev/null opened the other way, so that a file the
+// program opens never takes its number and writes to it fail.
+void HoldStandardDescriptors() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int got = ::open("/dev/null", fd == 0 ? O_WRONLY : O_RDONLY);
+    if (got >= 0 && got != fd) {
+      ::dup2(got, fd);
+      ::close(got);
+    }
+  }
+}
+
+}  // namespace
+
+int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
+  HoldStandardDescriptors();
+  int status = 0;
+  try {
+    status = body();
+  } catch (const UsageError& e) {
+    std::cerr << prefix << ": error: " << e.what() << "\n";
+    status = 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << prefix << ": error: out of memory\n";
+    status = 1;
+  } catch (const std::exception& e) {
+    std::cerr << prefix << ": error: " << e.what() << "\n";
+    status = 1;
+  }
+  std::cout.flush();
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  int why = errno;
+  if (!flushed || std::ferror(stdout) || !std::cout.good()) {
+    // A write that failed earlier left no errno: the output is lost, so a probe of one byte
+    // costs nothing and names the reason.
+    if (why == 0 && ::write(1, "", 0) < 0) why = errno;
+    if (why == 0 && ::write(1, "\n", 1) < 0) why = errno;
+    std::cerr << prefix
+              << ": error: standard output: " << (why != 0 ? std::strerror(why) : "write error")
+              << "\n";
+    return status == 0 ? 1 : status;
+  }
+  return status;
+}
 
 Args::Args(const std::vector<std::string>& words, const std::vector<FlagSpec>& specs) {
   std::map<std::string, int> arity{{"help", 0}};
@@ -63,38 +119,27 @@ void Args::require(const std::string& name) const {
 }
 
 long Args::integer(const std::string& flag, const std::string& text, long lo, long hi) const {
-  errno = 0;
-  char* end = nullptr;
-  long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi ||
-      std::isspace(static_cast<unsigned char>(text[0]))) {
-    throw UsageError("--" + flag + ": expected an integer " + std::to_string(lo) + ".." +
-                     std::to_string(hi) + ", found '" + text + "'");
+  try {
+    return static_cast<long>(ToInteger(text, lo, hi, "an integer"));
+  } catch (const InputError& e) {
+    throw UsageError("--" + flag + ": " + e.what());
   }
-  return v;
 }
 
 double Args::real(const std::string& flag, const std::string& text, double lo, double hi) const {
-  errno = 0;
-  char* end = nullptr;
-  double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v) || v < lo || v > hi) {
-    throw UsageError("--" + flag + ": expected a number " + std::to_string(lo) + ".." +
-                     std::to_string(hi) + ", found '" + text + "'");
+  try {
+    return ToReal(text, lo, hi, "a number");
+  } catch (const InputError& e) {
+    throw UsageError("--" + flag + ": " + e.what());
   }
-  return v;
 }
 
 std::uint64_t Args::seed(const std::string& flag, const std::string& text) const {
-  bool digits = !text.empty() && text.size() <= 20;
-  for (char c : text) digits = digits && c >= '0' && c <= '9';
-  errno = 0;
-  const unsigned long long v = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
-  if (!digits || errno != 0) {
-    throw UsageError("--" + flag + ": expected an integer 0..18446744073709551615, found '" + text +
-                     "'");
+  try {
+    return ToUnsigned(text, "an integer");
+  } catch (const InputError& e) {
+    throw UsageError("--" + flag + ": " + e.what());
   }
-  return v;
 }
 
 std::string Args::choice(const std::string& flag, const std::string& text,
@@ -125,12 +170,17 @@ std::vector<std::string> WorldFlags(const Args& args, bool list_folder) {
     std::sort(worlds.begin(), worlds.end());
     if (worlds.empty()) throw UsageError("--worlds: no *.world file in '" + dir + "'");
   }
+  // The same file twice, by any name: the same path after resolving links, or the same
+  // device and inode (a hard link).
   std::set<std::string> seen;
-  for (const std::string& w : worlds) {
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    const std::string& w = worlds[i];
     std::error_code ec;
     const std::filesystem::path canon = std::filesystem::weakly_canonical(w, ec);
     const std::string key = ec ? w : canon.string();
-    if (!seen.insert(key).second) throw UsageError("--world: '" + w + "' is given twice");
+    bool twice = !seen.insert(key).second;
+    for (std::size_t j = 0; j < i && !twice; ++j) twice = SameFile(worlds[j], w);
+    if (twice) throw UsageError("--world: '" + ShownPath(w) + "' is given twice");
   }
   return worlds;
 }
@@ -141,11 +191,19 @@ Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
                                                                                   : Dendrite::kXor;
 }
 
+void CheckCommandLineParams(const EvolutionParams& p) {
+  try {
+    CheckParams(p);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
 EvolutionParams ReplayParams(const std::string& params_file, const Args& args) {
   EvolutionParams p;
   if (!params_file.empty()) p = ParseParams(ReadTextFile(params_file), params_file);
   ApplyParamFlags(args, true, &p);
-  CheckParams(p);
+  CheckCommandLineParams(p);
   return p;
 }
 

@@ -4,6 +4,7 @@
 #define CODI_HOST_CLI_H_
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -21,6 +22,13 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Runs a program's body as every program of the project runs: standard input, output and error
+// held open (a closed one reads as an error, never as a file opened in its place); a
+// UsageError printed as "PREFIX: error: WHAT" with status 2, any other exception with status
+// 1; then standard output flushed and checked, so that output lost (a full device, a closed
+// stream) is "PREFIX: error: standard output: WHY" and status 1, never 0.
+int GuardedMain(const std::string& prefix, const std::function<int()>& body);
 
 struct FlagSpec {
   std::string name;         // without the leading "--"
@@ -65,6 +73,9 @@ void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p);
 std::string ParamHelp(bool replay, const std::string& except = "");
 // One --help line in that layout.
 std::string HelpLine(const std::string& flag, const std::string& help);
+
+// CheckParams for parameters a command line set or changed: its reason as a UsageError.
+void CheckCommandLineParams(const EvolutionParams& p);
 
 // The episode and machine options of a command that replays a controller: from params_file
 // (an evolve run's params.txt) when not empty, then the flags of the table marked .replay;

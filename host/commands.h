@@ -4,6 +4,7 @@
 #ifndef CODI_HOST_COMMANDS_H_
 #define CODI_HOST_COMMANDS_H_
 
+#include <cstdint>
 #include <string>
 #include <vector>
 

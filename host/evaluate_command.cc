@@ -41,7 +41,8 @@ std::string EvaluateHelp() {
          HelpLine("--world W", "a world file (repeatable)") +
          HelpLine("--worlds DIR", "every *.world file in DIR") +
          HelpLine("--params FILE", "an evolve run's params.txt") +
-         HelpLine("--trials N", "start poses per world, 1..64 (default 5)") + ParamHelp(true);
+         HelpLine("--trials N", "start poses per world, 1..64 (default 5)") +
+         ParamHelp(true, "world");
 }
 
 struct EvaluateOptions {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/files.h"
 #include "format/random_genome.h"
 #include "robot/random_world.h"
 #include "sim/engine_checks.h"
@@ -90,10 +91,12 @@ std::uint64_t ValidationTrialSeed(std::uint64_t seed) {
   return StreamSeed(seed, kValidationTrial, 0);
 }
 
-robot::World ReadRunWorld(const std::string& path) {
-  robot::World world = robot::ReadWorldFile(path);
+robot::World ReadRunWorld(const std::string& path, std::string* digest) {
+  const std::string text = ReadTextFile(path);
+  if (digest) *digest = Digest(text);
+  robot::World world = robot::ParseWorld(text, path);
   if (!robot::HasLoop(world)) {
-    throw InputError(path +
+    throw InputError(ShownPath(path) +
                      ": no loop round the centre from the start (a Khepera could not lap it)");
   }
   return world;
@@ -132,8 +135,17 @@ robot::Pose TrialStart(const robot::World& world, std::uint64_t seed, int trial)
 
 Evolution::Evolution(const EvolutionParams& params) : params_(params) {
   CheckParams(params_);
+  for (std::size_t i = 0; i < params_.worlds.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (SameFile(params_.worlds[j], params_.worlds[i])) {
+        throw InputError("the worlds " + ShownPath(params_.worlds[j]) + " and " +
+                         ShownPath(params_.worlds[i]) + " are the same file");
+      }
+    }
+  }
   for (const std::string& path : params_.worlds) {
-    worlds_.push_back(ReadRunWorld(path));
+    world_digests_.emplace_back();
+    worlds_.push_back(ReadRunWorld(path, &world_digests_.back()));
     world_names_.push_back(std::filesystem::path(path).stem().string());
   }
   for (int k = 0; k < params_.random_worlds; ++k) {
@@ -351,11 +363,49 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
   return state_.log.back();
 }
 
-std::string Evolution::Checkpoint() const { return FormatCheckpoint(state_); }
+std::vector<std::pair<std::string, std::string>> Evolution::Identity() const {
+  std::vector<std::pair<std::string, std::string>> id;
+  for (const ParamOption& o : ParamOptions()) {
+    if (o.name == "generations" || o.name == "keep-going" || o.name == "engine" ||
+        o.name == "threads") {
+      continue;
+    }
+    for (const std::string& v : OptionValues(o, params_)) id.emplace_back(o.name, v);
+  }
+  for (const std::string& d : world_digests_) id.emplace_back("world-digest", d);
+  return id;
+}
+
+std::string Evolution::Checkpoint() const {
+  RunState s = state_;
+  s.identity = Identity();
+  return FormatCheckpoint(s);
+}
 
 void Evolution::Restore(const std::string& text, const std::string& name) {
-  state_ = ParseCheckpoint(text, name, params_.population, WorldCount(params_),
-                           params_.validation_worlds > 0);
+  RunState s = ParseCheckpoint(text, name, params_.population, WorldCount(params_),
+                               params_.validation_worlds > 0);
+  const auto mine = Identity();
+  const auto& theirs = s.identity;
+  for (std::size_t k = 0; k < std::max(mine.size(), theirs.size()); ++k) {
+    if (k < mine.size() && k < theirs.size() && mine[k] == theirs[k]) continue;
+    std::string what;
+    if (k < mine.size() && mine[k].first == "world-digest") {
+      std::size_t file = 0;
+      for (std::size_t j = 0; j < k; ++j) file += mine[j].first == "world-digest";
+      what = "the world file " + ShownPath(params_.worlds[file]) +
+             " is not the one the run started with (its contents differ)";
+    } else if (k < mine.size() && k < theirs.size() && mine[k].first == theirs[k].first) {
+      what = "the run was started with " + mine[k].first + " " + ShownPath(theirs[k].second) +
+             ", its parameters now say " + ShownPath(mine[k].second);
+    } else {
+      const auto& entry = k < mine.size() ? mine[k] : theirs[k];
+      what = "the run's parameters differ from the ones it was started with, at " + entry.first;
+    }
+    throw InputError(ShownPath(name) + ": " + what + "; a resume would mix two runs");
+  }
+  s.identity.clear();
+  state_ = std::move(s);
 }
 
 }  // namespace codi

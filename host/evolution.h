@@ -53,7 +53,8 @@ robot::World ValidationWorld(std::uint64_t seed, int k, const std::string& name,
 std::uint64_t ValidationTrialSeed(std::uint64_t seed);
 // A world file of a run: read, and checked to hold a loop round its centre (robot::HasLoop);
 // an InputError "PATH: ..." otherwise.
-robot::World ReadRunWorld(const std::string& path);
+// With digest, also the Digest of the file's contents.
+robot::World ReadRunWorld(const std::string& path, std::string* digest = nullptr);
 // The machine of p's controllers: kControllerSize, p's threshold and dendrite mode.
 MachineParams ControllerMachine(const EvolutionParams& p);
 // The fitness of one genome from its per-world fitness values (each the mean over the trials).
@@ -92,9 +93,14 @@ class Evolution {
   const std::vector<robot::World>& validation_worlds() const { return validation_worlds_; }
 
   // The checkpoint (checkpoint.h): everything needed to continue exactly where the run
-  // stopped. Restore throws InputError naming the file and line of anything inconsistent.
+  // stopped. Restore throws InputError naming the file and line of anything inconsistent, and
+  // naming what differs when the checkpoint's run is not this one (Identity).
   std::string Checkpoint() const;
   void Restore(const std::string& text, const std::string& name);
+  // What decides this run's results: the parameters but generations, keep-going, engine and
+  // threads (which say how far it runs and on what, not what it finds), then a digest of each
+  // world file as it was read.
+  std::vector<std::pair<std::string, std::string>> Identity() const;
 
  private:
   Genome Mutated(Genome g, SplitMix64& rng) const;
@@ -104,6 +110,7 @@ class Evolution {
   EvolutionParams params_;
   std::vector<robot::World> worlds_;
   std::vector<std::string> world_names_;
+  std::vector<std::string> world_digests_;  // of the world files
   std::vector<robot::World> validation_worlds_;
   std::vector<LaneStart> validation_starts_;  // every validation world's trials, in order
   int random_set_ = -1;                       // the set of random arenas in worlds_

@@ -1,13 +1,16 @@
 // codi evolve: the seed paper's experiment, resumable.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "common/files.h"
+#include "common/input_error.h"
 #include "common/printf.h"
 #include "format/text_format.h"
 #include "host/cli.h"
@@ -42,8 +45,10 @@ one engine lane per genome, world and trial. Every random number comes from the 
 reproduced exactly, on any engine; trial t's start pose and noise depend only on
 the seed and t. DIR holds params.txt, a checkpoint from the start, and after every
 generation log.csv, log.json, fitness.svg (best, mean and spread per generation) and
-best.genome (the best so far, I/O neurons forced), each written atomically; --resume DIR continues a stopped or killed run with the
-same results.
+best.genome (the best so far, I/O neurons forced), each written atomically; --resume
+DIR continues a stopped or killed run with the same results. The checkpoint records the
+run's parameters and a digest of each world file: a resume whose params.txt or worlds
+differ is refused, naming what differs. One codi at a time works in DIR (DIR/lock).
 
 )";
 
@@ -182,7 +187,7 @@ EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out)
   ApplyParamFlags(args, false, &o.params);
   const std::vector<std::string> worlds = WorldFlags(args, true);
   if (!worlds.empty()) o.params.worlds = worlds;
-  if (!o.resume) CheckParams(o.params);
+  if (!o.resume) CheckCommandLineParams(o.params);
   if (args_out) *args_out = args;
   return o;
 }
@@ -201,18 +206,34 @@ int EvolveCommand(const std::vector<std::string>& words) {
   const bool resume = o.resume;
   const std::string dir = o.dir;
   EvolutionParams p = o.params;
+  // One process at a time in a run's folder: the lock is taken before anything in it is read.
+  std::unique_ptr<DirLock> lock;
   if (resume) {
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+      throw UsageError("--resume: '" + ShownPath(dir) + "' is not a folder");
+    }
+    lock = std::make_unique<DirLock>(dir);
     p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
     ApplyParamFlags(args, false, &p);  // --generations
   } else {
     for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
-    if (std::filesystem::exists(dir + "/checkpoint")) {
-      throw UsageError(dir + " already holds a run (use --resume " + dir +
+    CheckOutputDir(dir);
+  }
+  const auto holds_run = [&] {
+    if (!resume && std::filesystem::exists(dir + "/checkpoint")) {
+      throw UsageError(ShownPath(dir) + " already holds a run (use --resume " + ShownPath(dir) +
                        " to continue it, or another --out)");
     }
-  }
-  CheckParams(p);
+  };
+  holds_run();
+  CheckCommandLineParams(p);
   Evolution ev(p);  // reads the worlds: a bad file fails here, before anything is written
+  if (!resume) {
+    MakeOutputDir(dir);
+    lock = std::make_unique<DirLock>(dir);
+    holds_run();  // again, now that no other codi can start a run here
+  }
   const std::string checkpoint = dir + "/checkpoint";
   const bool restored = resume && std::filesystem::exists(checkpoint);
   if (restored) {
@@ -220,7 +241,16 @@ int EvolveCommand(const std::vector<std::string>& words) {
   } else {
     ev.Start();
   }
-  std::filesystem::create_directories(dir);
+  if (ev.generation() > p.generations) {
+    const std::string done = std::to_string(ev.generation());
+    if (args.has("generations")) {
+      throw UsageError("--generations " + std::to_string(p.generations) + ": the run in " +
+                       ShownPath(dir) + " has done " + done + " generations; give " + done +
+                       " or more");
+    }
+    throw InputError(ShownPath(dir) + "/params.txt: generations " + std::to_string(p.generations) +
+                     " is fewer than the " + done + " the checkpoint has done");
+  }
   const int stale = RemoveStaleTemps(dir);
   if (!resume || args.has("generations")) WriteFileAtomic(dir + "/params.txt", FormatParams(p));
   // A checkpoint before the first generation, so that a run killed at any moment resumes.

@@ -1,5 +1,4 @@
 // codi: the command-line program of the CoDi-1Bit machine.
-#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -36,12 +35,14 @@ commands:
 int main(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty() || words[0] == "--help" || words[0] == "help") {
-    std::cout << kHelp;
-    return words.empty() ? 2 : 0;
+    return codi::GuardedMain("codi", [&] {
+      std::cout << kHelp;
+      return words.empty() ? 2 : 0;
+    });
   }
   const std::string cmd = words[0];
   words.erase(words.begin());
-  try {
+  return codi::GuardedMain("codi " + cmd, [&] {
     if (cmd == "run") return codi::RunCommand(words);
     if (cmd == "random-genome") return codi::RandomGenomeCommand(words);
     if (cmd == "sense") return codi::SenseCommand(words);
@@ -53,13 +54,6 @@ int main(int argc, char** argv) {
     if (cmd == "render") return codi::RenderCommand(words);
     if (cmd == "world") return codi::WorldCommand(words);
     if (cmd == "sweep") return codi::SweepCommand(words);
-    std::cerr << "codi: error: unknown command '" << cmd << "' (see codi --help)\n";
-    return 2;
-  } catch (const codi::UsageError& e) {
-    std::cerr << "codi " << cmd << ": error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "codi " << cmd << ": error: " << e.what() << "\n";
-    return 1;
-  }
+    throw codi::UsageError("unknown command '" + cmd + "' (see codi --help)");
+  });
 }

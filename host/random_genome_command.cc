@@ -60,9 +60,12 @@ int RandomGenomeCommand(const std::vector<std::string>& words) {
     std::cout << kHelp;
     return 0;
   }
+  OutputSet outs;
+  if (!o.out.empty()) outs.Reserve(o.out);
   const std::string text = FormatGenome(RandomGenome(o.size, o.seed, o.density));
   if (!o.out.empty()) {
-    WriteFileAtomic(o.out, text);
+    outs.Add(o.out, text);
+    outs.Commit();
   } else {
     std::cout << text;
   }

@@ -42,7 +42,7 @@ std::string Help() {
 }
 
 struct RenderArgs {
-  bool help = false, robot = false;
+  bool help = false, robot = false, slab = false;
   std::string genome, params_file, out;
   long z_lo = 0, z_hi = 63, signal = 0;
 };
@@ -63,7 +63,8 @@ RenderArgs ParseRender(const std::vector<std::string>& words, Args* args_out) {
   o.params_file = args.get("params", "");
   o.out = args.get("out", "cube.svg");
   o.signal = args.integer("signal", args.get("signal", "0"), 0, 1000000);
-  if (args.has("slab")) {
+  o.slab = args.has("slab");
+  if (o.slab) {
     const std::string text = args.get("slab", "");
     const std::size_t colon = text.find(':');
     if (colon == std::string::npos) {
@@ -90,10 +91,12 @@ int RenderCommand(const std::vector<std::string>& words) {
   }
   const EvolutionParams ep = ReplayParams(o.params_file, args);
   const Genome genome = ReadModule(o.genome, o.robot);
-  if (o.z_lo >= genome.size.z) {
+  if (o.slab && o.z_hi >= genome.size.z) {
     throw UsageError("--slab " + std::to_string(o.z_lo) + ":" + std::to_string(o.z_hi) +
                      ": the module has z layers 0.." + std::to_string(genome.size.z - 1));
   }
+  OutputSet outs;
+  outs.Reserve(o.out);
   auto engine = GrownEngine(ep.engine, ep, genome);
   const Network net = ExtractNetwork(engine->Dump(), genome, ep.dendrite);
   std::string what = "grown";
@@ -113,7 +116,8 @@ int RenderCommand(const std::vector<std::string>& words) {
   ro.z_hi = static_cast<int>(o.z_hi);
   ro.title =
       genome.size.str() + " module, " + std::to_string(net.neurons.size()) + " neurons, " + what;
-  WriteFileAtomic(o.out, ModuleSvg(net, engine->Dump(), ro));
+  outs.Add(o.out, ModuleSvg(net, engine->Dump(), ro));
+  outs.Commit();
   std::cout << "drew " << net.neurons.size() << " neurons of " << o.genome << " (" << what
             << ") in " << o.out << "\n";
   return 0;

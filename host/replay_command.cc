@@ -206,8 +206,15 @@ int ReplayCommand(const std::vector<std::string>& words) {
   std::vector<LaneStart> starts;
   for (int t : order) starts.push_back(trial_starts[static_cast<std::size_t>(t)]);
 
-  std::filesystem::create_directories(dir);
-  ReplayTrace trace(dir + "/steps.csv", o.first, o.last, o.snapshots);
+  // Every output checked before the episode runs; all of them appear at the end, or none.
+  MakeOutputDir(dir);
+  OutputSet outs;
+  std::FILE* csv = outs.Reserve(dir + "/steps.csv").Open();
+  for (const char* f : {"trajectory.svg", "activations.svg", "wheels.svg", "report.txt"}) {
+    outs.Reserve(dir + "/" + f);
+  }
+  for (long shot : o.snapshots) outs.Reserve(dir + "/snapshot-" + std::to_string(shot) + ".svg");
+  ReplayTrace trace(csv, o.first, o.last, o.snapshots);
   const std::vector<EpisodeResult> lanes =
       RunEpisodes(*engine, std::vector<Genome>(static_cast<std::size_t>(p.trials), genome), world,
                   starts, p.episode, &trace);
@@ -222,7 +229,6 @@ int ReplayCommand(const std::vector<std::string>& words) {
                        std::to_string(trace.count() - 1));
     }
   }
-  trace.Finish();
   std::vector<EpisodeResult> results(lanes.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     results[static_cast<std::size_t>(order[k])] = lanes[k];
@@ -236,8 +242,8 @@ int ReplayCommand(const std::vector<std::string>& words) {
       ExtractNetwork(GrownEngine("reference", p, forced)->Dump(), forced, p.dendrite);
   const std::vector<Role> roles = ControllerRoles(net);
 
-  WriteFileAtomic(dir + "/trajectory.svg",
-                  robot::TrajectorySvg(world, trace.Path(), r.end == EpisodeEnd::kCrash));
+  outs.Add(dir + "/trajectory.svg",
+           robot::TrajectorySvg(world, trace.Path(), r.end == EpisodeEnd::kCrash));
   const auto& kept = trace.samples().kept();
   const long stride = trace.samples().stride();
   std::vector<double> xs;
@@ -272,27 +278,28 @@ int ReplayCommand(const std::vector<std::string>& words) {
     for (const SampleRecord& a : kept) se.y.push_back(a.acc[k]);
     panels.push_back({RoleLabel(static_cast<int>(k) + 1, roles[k]), {std::move(se)}, -8, 7, 44});
   }
-  WriteFileAtomic(dir + "/activations.svg",
-                  robot::PanelsSvg("neuron counters (acc, -8..7) after each sample, " + window,
-                                   "sample", panels, {close, turning}));
+  outs.Add(dir + "/activations.svg",
+           robot::PanelsSvg("neuron counters (acc, -8..7) after each sample, " + window, "sample",
+                            panels, {close, turning}));
   std::vector<robot::PlotPanel> wheels;
   for (int w = 0; w < 2; ++w) {
     robot::PlotSeries se{w == 0 ? "left wheel" : "right wheel", xs, {}, true};
     for (const SampleRecord& a : kept) se.y.push_back(a.speeds[static_cast<std::size_t>(w)]);
     wheels.push_back({w == 0 ? "left wheel" : "right wheel", {std::move(se)}, -6, 6, 110});
   }
-  WriteFileAtomic(dir + "/wheels.svg", robot::PanelsSvg("wheel speeds (-5, 0, +5), " + window,
-                                                        "sample", wheels, {close, turning}));
+  outs.Add(dir + "/wheels.svg", robot::PanelsSvg("wheel speeds (-5, 0, +5), " + window, "sample",
+                                                 wheels, {close, turning}));
   for (const auto& [sample, pose] : trace.snapshots()) {
     int readings[robot::kSensorCount];
     const int all[robot::kSensorCount] = {0, 1, 2, 3, 4, 5, 6, 7};
     robot::ReadSensors(world, pose, all, robot::kSensorCount, readings, nullptr);
-    WriteFileAtomic(
+    outs.Add(
         dir + "/snapshot-" + std::to_string(sample) + ".svg",
         robot::SnapshotSvg(world, trace.Path(), pose, readings,
                            "sample " + std::to_string(sample) + " (noise-free readings 0..1023)"));
   }
-  WriteFileAtomic(dir + "/report.txt", Report(trace, net, roles, r, window));
+  outs.Add(dir + "/report.txt", Report(trace, net, roles, r, window));
+  outs.Commit();
   std::printf("trial %d: fitness %.6f, episode ended by %s after %d samples; pictures in %s/\n",
               trial, r.fitness, EpisodeEndName(r.end), r.samples, dir.c_str());
   if (p.trials > 1) {

@@ -1,12 +1,9 @@
 #include "host/replay_trace.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
-#include "common/files.h"
 #include "common/printf.h"
 
 namespace codi {
@@ -26,22 +23,8 @@ double Correlation::r() const {
   return std::clamp((n * sxy - sx * sy) / std::sqrt(vx * vy), -1.0, 1.0);
 }
 
-ReplayTrace::ReplayTrace(std::string csv_path, long first, long last, std::vector<long> snapshots)
-    : path_(std::move(csv_path)),
-      tmp_(TempPathFor(path_)),
-      first_(first),
-      last_sample_(last),
-      want_shots_(std::move(snapshots)) {
-  file_ = std::fopen(tmp_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
-}
-
-ReplayTrace::~ReplayTrace() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(tmp_.c_str());
-  }
-}
+ReplayTrace::ReplayTrace(std::FILE* csv, long first, long last, std::vector<long> snapshots)
+    : file_(csv), first_(first), last_sample_(last), want_shots_(std::move(snapshots)) {}
 
 void ReplayTrace::Grown(const std::vector<int>& neurons) {
   neurons_ = neurons;
@@ -116,16 +99,6 @@ void ReplayTrace::Ended(const robot::Pose& pose) {
     approaches_.back().turn += std::remainder(pose.heading - last_heading_, 2 * M_PI);
   in_approach_ = false;
   last_ = pose;
-}
-
-void ReplayTrace::Finish() {
-  const bool ok = std::ferror(file_) == 0 && std::fflush(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok || !closed || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error(path_ + ": cannot write");
-  }
 }
 
 std::vector<robot::Pose> ReplayTrace::Path() const {

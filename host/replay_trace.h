@@ -55,24 +55,20 @@ struct Approach {
   double turn = 0;  // heading change over the approach, radians, counter-clockwise positive
 };
 
-// Writes steps.csv to a temporary file beside path as the samples come, and renames it to
-// path in Finish(); a replay that fails leaves no partial steps.csv. Keeps, in bounded memory,
-// what the pictures and the report need: the path (decimated), the samples of the window
-// [first, last] (decimated past Decimated::kMaxPoints), the poses of the snapshot samples,
+// Writes steps.csv to a stream as the samples come (an OutputFile's, which the replay commits
+// only when everything succeeded, so a replay that fails leaves no partial steps.csv). Keeps, in
+// bounded memory, what the pictures and the report need: the path (decimated), the samples of the
+// window [first, last] (decimated past Decimated::kMaxPoints), the poses of the snapshot samples,
 // each neuron's correlation with the inputs and wheels over the window, and the wall
 // approaches that start in the window (at most kMaxApproaches).
 class ReplayTrace : public EpisodeObserver {
  public:
   static constexpr std::size_t kMaxApproaches = 1000;
-  ReplayTrace(std::string csv_path, long first, long last, std::vector<long> snapshots);
-  ~ReplayTrace() override;
-  ReplayTrace(const ReplayTrace&) = delete;
-  ReplayTrace& operator=(const ReplayTrace&) = delete;
+  ReplayTrace(std::FILE* csv, long first, long last, std::vector<long> snapshots);
 
   void Grown(const std::vector<int>& neurons) override;
   void Sample(const SampleRecord& record) override;
   void Ended(const robot::Pose& pose) override;
-  void Finish();
 
   const std::vector<int>& neurons() const { return neurons_; }
   // The path through the poses kept, and the last pose.
@@ -89,8 +85,7 @@ class ReplayTrace : public EpisodeObserver {
   const std::vector<Approach>& approaches() const { return approaches_; }
 
  private:
-  std::string path_, tmp_;
-  std::FILE* file_ = nullptr;
+  std::FILE* file_;
   std::vector<int> neurons_;
   long first_, last_sample_;
   std::vector<long> want_shots_;

@@ -137,6 +137,9 @@ int DriveCommand(const std::vector<std::string>& words) {
   SplitMix64 rng(o.seed);
   SplitMix64* noise = o.noisy ? &rng : nullptr;
   const robot::World world = robot::ReadWorldFile(o.world);
+  // The picture's file checked before any step is printed.
+  OutputSet outs;
+  if (!o.svg.empty()) outs.Reserve(o.svg);
 
   robot::Pose pose = world.start();
   robot::LapFitness fitness(world.centre(), pose.p);
@@ -165,7 +168,8 @@ int DriveCommand(const std::vector<std::string>& words) {
     }
   }
   std::cout << out;
-  if (!o.svg.empty()) WriteFileAtomic(o.svg, robot::TrajectorySvg(world, path, crashed));
+  if (!o.svg.empty()) outs.Add(o.svg, robot::TrajectorySvg(world, path, crashed));
+  outs.Commit();
   return 0;
 }
 

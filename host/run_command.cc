@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "common/files.h"
+#include "common/progress.h"
 #include "format/text_format.h"
 #include "host/cli.h"
 #include "host/commands.h"
@@ -111,10 +112,12 @@ int RunCommand(const std::vector<std::string>& words) {
     }
   }
 
+  // The outputs checked before the run; both appear at the end, or neither.
+  OutputSet outs;
+  if (!o.dump.empty()) outs.Reserve(o.dump);
   std::unique_ptr<Engine> engine = MakeEngine(engine_name, params);
-  const std::string vcd_path = o.vcd;
-  const std::string vcd_tmp = have_vcd ? TempPathFor(vcd_path) : "";
-  if (have_vcd) engine->StartTrace(vcd_tmp);
+  if (have_vcd) engine->StartTrace(outs.Reserve(o.vcd).write_path());
+  Progress progress("codi run", signal_steps);
 
   Summary summary;
   engine->Load(genome);
@@ -134,21 +137,20 @@ int RunCommand(const std::vector<std::string>& words) {
   for (long step = 0; step < signal_steps; ++step) {
     auto it = schedule.steps.find(static_cast<int>(step));
     engine->Signal(it == schedule.steps.end() ? none : it->second);
+    progress.Update(step + 1);
   }
+  progress.Done();
 
   StateDump dump{genome.size, engine->Dump()};
   for (CellWord w : dump.cells) ++summary.counts[CellTypeOf(w)];
   engine.reset();  // closes the waveform
-  if (have_vcd && std::rename(vcd_tmp.c_str(), vcd_path.c_str()) != 0) {
-    std::remove(vcd_tmp.c_str());
-    throw std::runtime_error(vcd_path + ": cannot write");
-  }
   const std::string text = FormatStateDump(dump);
   if (!o.dump.empty()) {
-    WriteFileAtomic(o.dump, text);
+    outs.Add(o.dump, text);
   } else {
     std::cout << text;
   }
+  outs.Commit();
   std::cerr << "codi run: " << engine_name << " " << genome.size.str() << ", growth "
             << summary.grow_steps << " steps" << (summary.grown ? " (complete)" : " (not complete)")
             << ", signaling " << signal_steps << " steps; blank " << summary.counts[kBlank]

@@ -8,11 +8,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "format/genome.h"
 #include "host/checkpoint.h"
+#include "host/evolution.h"
 #include "host/evolve_options.h"
+#include "sim/engine.h"
 
 namespace codi {
 
@@ -26,8 +29,32 @@ struct SweepRun {
   int lap_generation = 0;
 };
 
-// Runs params once per seed (params.seed is ignored). progress, when set, is called after every
-// generation of the sweep with the generation done and the number of runs still going.
+// The runs of a sweep, each at generation 0 (Evolution::Start) until restored from its
+// checkpoint (run(k).Restore).
+class Sweep {
+ public:
+  // params once per seed (params.seed is ignored); throws std::invalid_argument for no seeds or
+  // more lanes than an engine takes.
+  Sweep(const EvolutionParams& params, const std::vector<std::uint64_t>& seeds);
+
+  std::size_t size() const { return runs_.size(); }
+  Evolution& run(std::size_t k) { return *runs_[k]; }
+  const Evolution& run(std::size_t k) const { return *runs_[k]; }
+  bool Done() const;
+  // One generation of every run still going, as one batch; returns how many were going.
+  int Step();
+  std::vector<SweepRun> Results() const;
+
+ private:
+  EvolutionParams params_;
+  std::vector<std::uint64_t> seeds_;
+  std::vector<std::unique_ptr<Evolution>> runs_;
+  std::unique_ptr<Engine> engine_;
+  std::size_t batch_ = 0;  // the episodes the engine was made for
+};
+
+// A whole sweep from generation 0. progress, when set, is called after every generation of the
+// sweep with the generation done and the number of runs still going.
 std::vector<SweepRun> RunSweep(
     const EvolutionParams& params, const std::vector<std::uint64_t>& seeds,
     const std::function<void(int generation, int running)>& progress = {});

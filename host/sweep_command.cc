@@ -1,5 +1,6 @@
 // codi sweep: one evolution per seed, side by side in one batch (host/sweep.h), and the table
 // of seeds, laps and generations.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,11 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/files.h"
+#include "common/input_error.h"
 #include "common/printf.h"
+#include "common/tokenizer.h"
 #include "format/text_format.h"
 #include "host/cli.h"
 #include "host/commands.h"
@@ -23,14 +27,18 @@ namespace {
 
 const char kSweepUsage[] =
     R"(usage: codi sweep --seeds A-B [--out DIR] [evolve options but --seed]
+       codi sweep --resume DIR
 
 Runs one evolution per seed A..B (at most 64 seeds) with the options of codi evolve,
 all of them side by side: every generation of every run still going is one batch on
 one engine, so a sweep fills the machine's lanes where one run would not. Each run
 gives the results codi evolve --seed S gives with the same options. Prints, per seed,
 whether the best controller completed a lap, the generations it took and the best
-fitness, then the summary line of the README's tables. With --out, writes DIR/sweep.csv
-and DIR/seed<S>.genome (each run's best).
+fitness, then the summary line of the README's tables. With --out, DIR holds the
+sweep's params.txt and sweep.txt (its seeds) from the start, a checkpoint of every run
+(checkpoint-S) after every generation, and at the end sweep.csv and seed<S>.genome
+(each run's best); --resume DIR continues a stopped or killed sweep to the results the
+uninterrupted one gives. One codi at a time works in DIR (DIR/lock).
 
 )";
 
@@ -38,46 +46,95 @@ std::string SweepHelp() {
   return kSweepUsage + HelpLine("--seeds A-B", "the runs' seeds, A <= B, at most 64 of them") +
          ParamHelp(false, "seed") +
          HelpLine("--worlds DIR", "every *.world file in DIR (instead of --world)") +
-         HelpLine("--out DIR", "where sweep.csv and the best genomes go (default: none)");
+         HelpLine("--out DIR", "where the sweep's files go (default: none)") +
+         HelpLine("--resume DIR", "continue the sweep in DIR (no other option)");
 }
 
 struct SweepOptions {
   bool help = false;
+  bool resume = false;
   std::vector<std::uint64_t> seeds;
   std::string dir;
   EvolutionParams params;
 };
+
+// "A-B": seeds A to B, A <= B, at most 64 of them; errors name what (a flag or a file's line).
+std::vector<std::uint64_t> SeedRange(const std::string& text, const std::string& what) {
+  const std::size_t dash = text.find('-');
+  std::vector<std::uint64_t> seeds;
+  try {
+    if (dash == std::string::npos) throw InputError("");
+    const std::uint64_t a = ToUnsigned(text.substr(0, dash), "a seed");
+    const std::uint64_t b = ToUnsigned(text.substr(dash + 1), "a seed");
+    if (b < a || b - a >= 64) throw InputError("");
+    for (std::uint64_t s = a;; ++s) {
+      seeds.push_back(s);
+      if (s == b) break;
+    }
+  } catch (const InputError&) {
+    throw UsageError(what + ": expected A-B with A <= B and at most 64 seeds, found '" +
+                     ShownPath(text.substr(0, 60)) + "'");
+  }
+  return seeds;
+}
+
+// sweep.txt: "codi-sweep 1", then "seeds A-B".
+std::string FormatSweepFile(const std::vector<std::uint64_t>& seeds) {
+  return "codi-sweep 1\nseeds " + std::to_string(seeds.front()) + "-" +
+         std::to_string(seeds.back()) + "\n";
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> ParseSweepFile(const std::string& text, const std::string& name) {
+  const Tokenizer tz(text, name);
+  const std::vector<Line>& lines = tz.lines();
+  if (lines.empty() || lines[0].tokens.size() != 2 || lines[0].tokens[0].text != "codi-sweep" ||
+      lines[0].tokens[1].text != "1") {
+    tz.Fail(lines.empty() ? 1 : lines[0].number, "expected the header 'codi-sweep 1'");
+  }
+  if (lines.size() != 2 || lines[1].tokens.size() != 2 || lines[1].tokens[0].text != "seeds") {
+    tz.Fail(lines.size() > 1 ? lines[1].number : tz.last_line(),
+            "expected one line 'seeds A-B' after the header");
+  }
+  try {
+    return SeedRange(lines[1].tokens[1].text, "seeds");
+  } catch (const UsageError& e) {
+    tz.Fail(lines[1].number, e.what());
+  }
+}
+
+namespace {
 
 SweepOptions ParseSweep(const std::vector<std::string>& words) {
   std::vector<FlagSpec> flags = ParamFlags(false, "seed");
   flags.push_back({"seeds", 1});
   flags.push_back({"worlds", 1});
   flags.push_back({"out", 1});
+  flags.push_back({"resume", 1});
   const Args args(words, flags);
   SweepOptions o;
   o.help = args.help();
   if (o.help) return o;
+  if (args.has("resume")) {
+    for (const FlagSpec& f : flags) {
+      if (f.name != "resume" && args.has(f.name)) {
+        throw UsageError("--" + f.name +
+                         " cannot be combined with --resume (the sweep's options are in its "
+                         "params.txt and sweep.txt)");
+      }
+    }
+    o.resume = true;
+    o.dir = args.get("resume", "");
+    return o;
+  }
   args.require("seeds");
-  const std::string text = args.get("seeds", "");
-  const std::size_t dash = text.find('-');
-  if (dash == std::string::npos) {
-    throw UsageError("--seeds: expected A-B (seeds A to B), found '" + text + "'");
-  }
-  const std::uint64_t a = args.seed("seeds", text.substr(0, dash));
-  const std::uint64_t b = args.seed("seeds", text.substr(dash + 1));
-  if (b < a || b - a >= 64) {
-    throw UsageError("--seeds: expected A-B with A <= B and at most 64 seeds, found '" + text +
-                     "'");
-  }
-  for (std::uint64_t s = a;; ++s) {
-    o.seeds.push_back(s);
-    if (s == b) break;
-  }
+  o.seeds = SeedRange(args.get("seeds", ""), "--seeds");
   o.dir = args.get("out", "");
   ApplyParamFlags(args, false, &o.params);
   const std::vector<std::string> worlds = WorldFlags(args, true);
   if (!worlds.empty()) o.params.worlds = worlds;
-  CheckParams(o.params);
+  CheckCommandLineParams(o.params);
   const long lanes = GenerationLaneCount(o.params) * static_cast<long>(o.seeds.size());
   if (lanes > kMaxLanes) {
     throw UsageError("--seeds: " + std::to_string(o.seeds.size()) + " runs of population x " +
@@ -85,6 +142,10 @@ SweepOptions ParseSweep(const std::vector<std::string>& words) {
                      std::to_string(kMaxLanes));
   }
   return o;
+}
+
+std::string CheckpointPath(const std::string& dir, std::uint64_t seed) {
+  return dir + "/checkpoint-" + std::to_string(seed);
 }
 
 }  // namespace
@@ -98,18 +159,83 @@ int SweepCommand(const std::vector<std::string>& words) {
     return 0;
   }
   EvolutionParams& p = o.params;
-  for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
+  const std::string& dir = o.dir;
+  // One process at a time in the sweep's folder, checked before any run starts.
+  std::unique_ptr<DirLock> lock;
+  if (o.resume) {
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+      throw UsageError("--resume: '" + ShownPath(dir) + "' is not a folder");
+    }
+    lock = std::make_unique<DirLock>(dir);
+    o.seeds = ParseSweepFile(ReadTextFile(dir + "/sweep.txt"), dir + "/sweep.txt");
+    p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
+  } else {
+    for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
+    if (!dir.empty()) CheckOutputDir(dir);
+  }
+  const auto holds_sweep = [&] {
+    if (!o.resume && !dir.empty() && std::filesystem::exists(dir + "/sweep.txt")) {
+      throw UsageError(ShownPath(dir) + " already holds a sweep (use --resume " + ShownPath(dir) +
+                       " to continue it, or another --out)");
+    }
+  };
+  holds_sweep();
+  Sweep sweep(p, o.seeds);  // reads the worlds: a bad file fails here
+  if (!o.resume && !dir.empty()) {
+    MakeOutputDir(dir);
+    lock = std::make_unique<DirLock>(dir);
+    holds_sweep();
+  }
+  std::vector<int> saved(o.seeds.size(), -1);  // the generation of each run's checkpoint
+  if (o.resume) {
+    for (std::size_t k = 0; k < o.seeds.size(); ++k) {
+      const std::string cp = CheckpointPath(dir, o.seeds[k]);
+      if (!std::filesystem::exists(cp)) continue;
+      sweep.run(k).Restore(ReadTextFile(cp), cp);
+      saved[k] = sweep.run(k).generation();
+    }
+  }
+  auto save = [&] {
+    if (dir.empty()) return;
+    for (std::size_t k = 0; k < o.seeds.size(); ++k) {
+      if (saved[k] == sweep.run(k).generation()) continue;
+      WriteFileAtomic(CheckpointPath(dir, o.seeds[k]), sweep.run(k).Checkpoint());
+      saved[k] = sweep.run(k).generation();
+    }
+  };
+  if (!dir.empty()) {
+    RemoveStaleTemps(dir);
+    if (!o.resume) {
+      EvolutionParams first = p;
+      first.seed = o.seeds.front();
+      WriteFileAtomic(dir + "/params.txt", FormatParams(first));
+    }
+    save();
+    // sweep.txt last: a folder with it holds everything a resume needs.
+    if (!o.resume) WriteFileAtomic(dir + "/sweep.txt", FormatSweepFile(o.seeds));
+  }
   const bool tty = ::isatty(2) != 0;
   std::cerr << "codi sweep: " << o.seeds.size() << " runs (seeds " << o.seeds.front() << "-"
             << o.seeds.back() << "), " << p.engine << " engine, population " << p.population
             << " x " << p.trials << " trial(s), "
-            << GenerationLaneCount(p) * static_cast<long>(o.seeds.size()) << " lanes\n";
+            << GenerationLaneCount(p) * static_cast<long>(o.seeds.size()) << " lanes"
+            << (o.resume ? ", resumed" : "") << "\n";
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<SweepRun> runs = RunSweep(p, o.seeds, [&](int generation, int running) {
-    if (!tty) return;
-    std::cerr << "\rgeneration " << generation << ", " << running << " run(s) going   "
-              << std::flush;
-  });
+  int generation = 0;
+  for (std::size_t k = 0; k < sweep.size(); ++k) {
+    generation = std::max(generation, sweep.run(k).generation());
+  }
+  while (!sweep.Done()) {
+    const int running = sweep.Step();
+    save();
+    ++generation;
+    if (tty) {
+      std::cerr << "\rgeneration " << generation << ", " << running << " run(s) going   "
+                << std::flush;
+    }
+  }
+  const std::vector<SweepRun> runs = sweep.Results();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (tty) std::cerr << "\n";
@@ -129,12 +255,13 @@ int SweepCommand(const std::vector<std::string>& words) {
   }
   std::printf("%d of %zu seeds with a full lap; generations to the lap, per seed: %s; %.1f s\n",
               laps, runs.size(), gens.c_str(), seconds);
-  if (!o.dir.empty()) {
-    std::filesystem::create_directories(o.dir);
+  if (!dir.empty()) {
+    OutputSet outs;
     for (const SweepRun& r : runs) {
-      WriteFileAtomic(o.dir + "/seed" + std::to_string(r.seed) + ".genome", FormatGenome(r.best));
+      outs.Add(dir + "/seed" + std::to_string(r.seed) + ".genome", FormatGenome(r.best));
     }
-    WriteFileAtomic(o.dir + "/sweep.csv", table);
+    outs.Add(dir + "/sweep.csv", table);
+    outs.Commit();
   }
   return 0;
 }

@@ -95,6 +95,9 @@ WorldOptions ParseWorld(const std::vector<std::string>& words) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  if (args.get("out", "") == args.get("svg", "")) {
+    throw UsageError("--out and --svg name the same file");
+  }
   o.path = args.get("out", "");
   o.svg = args.get("svg", "");
   return o;
@@ -113,18 +116,23 @@ int WorldCommand(const std::vector<std::string>& words) {
   if (o.check) {
     const robot::World world = robot::ReadWorldFile(o.path);
     const bool loop = robot::HasLoop(world);
-    std::printf("%s: %s\n", o.path.c_str(),
+    std::printf("%s: %s\n", ShownPath(o.path).c_str(),
                 loop ? "a loop round the centre from the start"
                      : "no loop round the centre from the start");
     return loop ? 0 : 1;
   }
+  // Both outputs checked before the work; both appear, or neither.
+  OutputSet outs;
+  outs.Reserve(o.path);
+  if (!o.svg.empty()) outs.Reserve(o.svg);
   const robot::RandomArena arena = robot::RandomWorld(o.seed, o.random);
   // The text goes through the parser, so a file written is a file every command reads.
   const robot::World world = robot::ParseWorld(arena.text, o.path);
   if (!robot::HasLoop(world)) throw std::logic_error("the random arena has no loop");
-  WriteFileAtomic(o.path, arena.text);
-  if (!o.svg.empty()) WriteFileAtomic(o.svg, robot::TrajectorySvg(world, {world.start()}, false));
-  std::printf("%s: %s, corridor %.0f mm, %.0f x %.0f mm\n", o.path.c_str(),
+  outs.Add(o.path, arena.text);
+  if (!o.svg.empty()) outs.Add(o.svg, robot::TrajectorySvg(world, {world.start()}, false));
+  outs.Commit();
+  std::printf("%s: %s, corridor %.0f mm, %.0f x %.0f mm\n", ShownPath(o.path).c_str(),
               robot::ArenaShapeName(arena.shape), arena.width, world.width(), world.height());
   return 0;
 }

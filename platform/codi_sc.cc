@@ -2,13 +2,13 @@
 // options of codi replay; writes the same steps.csv.
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <systemc>
 #include <vector>
 
+#include "common/files.h"
 #include "host/cli.h"
 #include "host/controller.h"
 #include "host/evolution.h"
@@ -73,13 +73,15 @@ int Main(const std::vector<std::string>& words) {
   setup.episode = p.episode;
   const bool steps = !args.has("no-steps");
   std::unique_ptr<ReplayTrace> trace;
+  OutputSet outs;
   if (steps) {
-    std::filesystem::create_directories(dir);
-    trace = std::make_unique<ReplayTrace>(dir + "/steps.csv", 0, 10000000, std::vector<long>{});
+    MakeOutputDir(dir);
+    std::FILE* csv = outs.Reserve(dir + "/steps.csv").Open();
+    trace = std::make_unique<ReplayTrace>(csv, 0, 10000000, std::vector<long>{});
     setup.observer = trace.get();
   }
   const platform::PlatformReport r = platform::RunPlatformEpisode(setup);
-  if (trace) trace->Finish();
+  outs.Commit();
 
   const double samples = static_cast<double>(r.samples);
   const double bus = static_cast<double>(r.reads + r.writes);
@@ -103,16 +105,8 @@ int Main(const std::vector<std::string>& words) {
 }  // namespace codi
 
 int sc_main(int argc, char* argv[]) {
-  std::vector<std::string> words(argv + 1, argv + argc);
-  try {
-    return codi::Main(words);
-  } catch (const codi::UsageError& e) {
-    std::cerr << "codi-sc: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "codi-sc: error: " << e.what() << "\n";
-    return 1;
-  }
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  return codi::GuardedMain("codi-sc", [&] { return codi::Main(words); });
 }
 
 int main(int argc, char** argv) { return codi::platform::PlatformMain(argc, argv); }

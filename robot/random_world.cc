@@ -248,6 +248,7 @@ bool HasLoop(const World& world) {
     return f == 1;
   };
   if (!is_free(si, sj)) return false;
+  bool loop = false;
   std::deque<std::pair<int, int>> queue{{si, sj}};
   label[index(si, sj)] = 0;
   while (!queue.empty()) {
@@ -268,11 +269,17 @@ bool HasLoop(const World& world) {
         seen = next;
         queue.emplace_back(a, b);
       } else if (seen != next) {
-        return true;
+        loop = true;
       }
     }
   }
-  return false;
+  // A loop counts only round a centre the robot cannot reach: inside an island, not in the
+  // free space it drives in (where any small circle would wind round it).
+  const int ci = static_cast<int>(std::floor(o.x() / cell));
+  const int cj = static_cast<int>(std::floor(o.y() / cell));
+  const bool centre_reached =
+      ci >= 0 && cj >= 0 && ci < nx && cj < ny && label[index(ci, cj)] != kUnseen;
+  return loop && !centre_reached;
 }
 
 }  // namespace codi::robot

@@ -45,7 +45,8 @@ RandomArena RandomWorld(std::uint64_t seed, const RandomWorldOptions& options);
 
 // Whether a robot body (kBodyRadius) can drive from the world's start round its centre and back:
 // the free space reachable from the start, on a grid of at most 5 mm, holds a closed path that
-// winds once round the centre.
+// winds once round the centre, and the centre is not in that space (it is inside an island the
+// robot drives round, so the start is away from it and the lap angle is defined).
 bool HasLoop(const World& world);
 
 }  // namespace codi::robot

@@ -319,7 +319,7 @@ TEST(Cli, EvolveAndReplayRejectBadInput) {
       {"evolve --population 1", 2, "--population"},
       {"evolve --engine foo", 2, "--engine"},
       {"evolve --settle 0", 2, "--settle"},
-      {"evolve --resume /nonexistent-run", 1, "params.txt"},
+      {"evolve --resume /nonexistent-run", 2, "is not a folder"},
       {"evolve --resume /nonexistent-run --seed 3", 2, "--seed"},
       {"evolve --world /nonexistent.world --out " + TempDir() + "/never", 1, "cannot open"},
       {"replay", 2, "--genome"},
@@ -380,12 +380,12 @@ TEST(Cli, BinaryWorldAndCheckpointInputsFailCleanly) {
                 .status,
             0);
   std::string cp = Slurp(run + "/checkpoint");
-  Write(run + "/checkpoint", "codi-checkpoint 1\ngeneration 0\nbest-fitness 1\nbest none\n" +
+  Write(run + "/checkpoint", cp.substr(0, cp.find("generation ")) +
+                                 "generation 0\nbest-fitness 1\nbest none\n" +
                                  cp.substr(cp.find("genome ")));
   Result bad = RunCodi("evolve --resume " + run);
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.err.find("checkpoint:3: the best fitness 1 is not the log's best so far -1"),
-            std::string::npos)
+  EXPECT_NE(bad.err.find(": the best fitness 1 is not the log's best so far -1"), std::string::npos)
       << bad.err;
   EXPECT_EQ(Lines(bad.err).size(), 1u) << bad.err;
 }
@@ -456,7 +456,7 @@ TEST(Cli, ReplayOfANoisyRunGivesTheLoggedFitness) {
   EXPECT_NE(quiet.out.substr(quiet.out.find("trials:")), rep.out.substr(rep.out.find("trials:")));
   ExpectOneLineError(
       RunCodi("replay --params " + run + "/params.txt --genome " + run + "/best.genome --trial 3"),
-      "--trial: expected an integer 0..2");
+      "--trial: expected an integer (0..2)");
 }
 
 // SIGKILL at random moments (seeded), then resume, until the run is done: the results are
@@ -714,8 +714,8 @@ TEST(Cli, EvolveOnSeveralWorldsLogsEachWorldAndEvaluateAgrees) {
       {"evolve --random-worlds 65" + never, 2, "--random-worlds"},
       {"evolve --validation-worlds 65" + never, 2, "--validation-worlds"},
       {"evolve --random-size-range 900:800" + never, 2, "LO <= HI"},
-      {"evolve --random-size-range 600:1500" + never, 1, "2.5 x the widest corridor"},
-      {"evolve --validation-worlds 1 --elite 0" + never, 1, "elite 1 or more"},
+      {"evolve --random-size-range 600:1500" + never, 2, "2.5 x the widest corridor"},
+      {"evolve --validation-worlds 1 --elite 0" + never, 2, "elite 1 or more"},
       {"evolve --resume " + dir + " --world " + kWorld, 2, "--world cannot be combined"},
       {"evolve --resume " + dir + " --worlds " + empty, 2, "--worlds cannot be combined"},
       {"evaluate --genome " + dir + "/best.genome --world " + blocked, 1, "no loop"},

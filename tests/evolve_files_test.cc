@@ -102,11 +102,25 @@ TEST(Params, CheckUsesTheTablesRanges) {
   EXPECT_NE(ErrorOf([&] { CheckParams(p); }).find("262144 lanes"), std::string::npos);
 }
 
+// A checkpoint without its "run" lines (the identity, which a parse does not require), so that
+// the line numbers below are the GA state's.
+std::string WithoutIdentity(const std::string& cp) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < cp.size()) {
+    const std::size_t end = cp.find('\n', at);
+    const std::string line = cp.substr(at, end - at + 1);
+    if (line.rfind("run ", 0) != 0) out += line;
+    at = end + 1;
+  }
+  return out;
+}
+
 std::string CheckpointAfter(int generations) {
   Evolution ev(Small());
   ev.Start();
   for (int g = 0; g < generations; ++g) ev.Step();
-  return ev.Checkpoint();
+  return WithoutIdentity(ev.Checkpoint());
 }
 
 TEST(Checkpoint, RoundTripAtEveryGeneration) {
@@ -162,7 +176,7 @@ TEST(Checkpoint, ValidationRoundTripsAndMustBeTheRunningMaximum) {
   Evolution ev(p);
   ev.Start();
   for (int g = 0; g < 2; ++g) ev.Step();
-  const std::string cp = ev.Checkpoint();
+  const std::string cp = WithoutIdentity(ev.Checkpoint());
   const RunState s = ParseCheckpoint(cp, "cp", 4, 1, true);
   EXPECT_EQ(FormatCheckpoint(s), cp);
   ASSERT_EQ(s.log.size(), 2u);

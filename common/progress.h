@@ -1,0 +1,32 @@
+// progress.h: a progress line on standard error for a long loop of known length: nothing for
+// the first two seconds, then (on a terminal) one line rewritten in place, or (otherwise) a
+// line every ten seconds; each says how far the loop is and how long is left.
+#ifndef CODI_COMMON_PROGRESS_H_
+#define CODI_COMMON_PROGRESS_H_
+
+#include <chrono>
+#include <string>
+
+namespace codi {
+
+class Progress {
+ public:
+  // name: the line's prefix ("codi run"); total: the loop's length (what Update counts to).
+  Progress(std::string name, long total, std::string unit = "steps");
+  // done of total finished.
+  void Update(long done);
+  // Ends the line on a terminal, if one was printed.
+  void Done();
+
+ private:
+  std::string name_, unit_;
+  long total_;
+  bool tty_;
+  bool shown_ = false;
+  long calls_ = 0;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace codi
+
+#endif  // CODI_COMMON_PROGRESS_H_

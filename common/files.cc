@@ -268,7 +268,9 @@ void CheckOutputDir(const std::string& dir) {
       }
       return;
     }
-    if (errno != ENOENT) Fail(dir, "cannot examine " + ShownPath(p.string()) + ": " + Why());
+    if (errno != ENOENT && errno != ENOTDIR) {
+      Fail(dir, "cannot examine " + ShownPath(p.string()) + ": " + Why());
+    }
     const std::filesystem::path parent = p.parent_path();
     if (parent.empty() || parent == p) return;  // a relative path: the current folder
     p = parent;

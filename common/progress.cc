@@ -7,10 +7,12 @@
 
 namespace codi {
 
-Progress::Progress(std::string name, long total, std::string unit)
+Progress::Progress(std::string name, long total, std::string unit, double delay, double every)
     : name_(std::move(name)),
       unit_(std::move(unit)),
       total_(total),
+      delay_(delay),
+      every_(every),
       tty_(::isatty(2) != 0),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
@@ -21,7 +23,8 @@ void Progress::Update(long done) {
   const auto now = std::chrono::steady_clock::now();
   const double since_start = std::chrono::duration<double>(now - start_).count();
   const double since_last = std::chrono::duration<double>(now - last_).count();
-  if (since_start < 2 || since_last < (tty_ ? 0.2 : 10) || total_ <= 0) return;
+  if (total_ <= 0 || since_start < delay_) return;
+  if (shown_ && since_last < (tty_ ? 0.2 : every_)) return;
   last_ = now;
   const double left =
       done > 0 ? since_start * static_cast<double>(total_ - done) / static_cast<double>(done) : 0;
@@ -35,7 +38,7 @@ void Progress::Update(long done) {
 }
 
 void Progress::Done() {
-  if (shown_ && tty_) std::fputc('\n', stderr);
+  if (shown_ && tty_) std::fputs("\r\x1b[K", stderr);
   shown_ = false;
 }
 

@@ -11,16 +11,19 @@ namespace codi {
 
 class Progress {
  public:
-  // name: the line's prefix ("codi run"); total: the loop's length (what Update counts to).
-  Progress(std::string name, long total, std::string unit = "steps");
+  // name: the line's prefix ("codi run"); total: the loop's length (what Update counts to);
+  // delay: seconds before the first line; every: seconds between lines off a terminal.
+  Progress(std::string name, long total, std::string unit = "steps", double delay = 2,
+           double every = 10);
   // done of total finished.
   void Update(long done);
-  // Ends the line on a terminal, if one was printed.
+  // Clears the line on a terminal, if one was printed.
   void Done();
 
  private:
   std::string name_, unit_;
   long total_;
+  double delay_, every_;
   bool tty_;
   bool shown_ = false;
   long calls_ = 0;

@@ -107,35 +107,56 @@ std::string Dot(const Network& net, const std::vector<Role>& roles, bool robot) 
   return s;
 }
 
-// Runs Graphviz dot on the file in, writing out (an OutputFile's write_path). The child dies
-// with codi (PR_SET_PDEATHSIG), however codi ends; its messages go to /dev/null, so an error is
-// the one line below.
-void RunDot(const std::string& in, const OutputFile& out) {
+// Runs Graphviz dot on the graph text, writing out (an OutputFile's write_path). The text goes
+// through a pipe, so dot reads nothing that another output may be; the child dies with codi
+// (PR_SET_PDEATHSIG), however codi ends; its messages go to /dev/null, so an error is the one
+// line below.
+void RunDot(const std::string& graph, const OutputFile& out) {
   std::fprintf(stderr, "codi analyze: drawing %s with Graphviz\n", ShownPath(out.path()).c_str());
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) {
+    throw std::runtime_error("cannot start Graphviz 'dot': " + std::string(std::strerror(errno)));
+  }
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid < 0)
+  if (pid < 0) {
     throw std::runtime_error("cannot start Graphviz 'dot': " + std::string(std::strerror(errno)));
+  }
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(127);
-    const int null = ::open("/dev/null", O_RDWR);
-    if (null >= 0) {
-      ::dup2(null, 0);
-      ::dup2(null, 2);
-    }
-    ::execlp("dot", "dot", "-Tsvg", in.c_str(), "-o", out.write_path().c_str(),
-             static_cast<char*>(nullptr));
+    ::dup2(pipe_fds[0], 0);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2);
+    ::execlp("dot", "dot", "-Tsvg", "-o", out.write_path().c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
+  ::close(pipe_fds[0]);
+  // dot reads its whole input before it writes: the pipe cannot fill both ways. A dot that
+  // died early makes the write fail (EPIPE, SIGPIPE ignored here), and the status says why.
+  struct sigaction ignore {
+  }, old{};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &old);
+  const char* at = graph.data();
+  std::size_t left = graph.size();
+  while (left > 0) {
+    const ssize_t n = ::write(pipe_fds[1], at, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    at += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  ::close(pipe_fds[1]);
+  ::sigaction(SIGPIPE, &old, nullptr);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
     throw std::runtime_error("cannot run Graphviz 'dot' (apt-get install graphviz)");
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error(ShownPath(out.path()) + ": Graphviz 'dot' failed on " + ShownPath(in));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || left > 0) {
+    throw std::runtime_error(ShownPath(out.path()) + ": Graphviz 'dot' failed");
   }
 }
 
@@ -274,9 +295,9 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
   if (draw) outs.Reserve(o.dir + "/network.svg");
   if (o.lesion) outs.Reserve(o.dir + "/lesions.csv");
   outs.Add(o.dir + "/network.json", NetworkJson(net, extra));
-  outs.Add(o.dir + "/network.dot", Dot(net, roles, o.robot));
-  if (draw)
-    RunDot(outs.Reserve(o.dir + "/network.dot").write_path(), outs.Reserve(o.dir + "/network.svg"));
+  const std::string graph = Dot(net, roles, o.robot);
+  outs.Add(o.dir + "/network.dot", graph);
+  if (draw) RunDot(graph, outs.Reserve(o.dir + "/network.svg"));
 
   int excitatory = 0;
   for (const Link& l : net.links) excitatory += l.sign > 0;

@@ -36,6 +36,10 @@ void CheckRenderCommandLine(const std::vector<std::string>& args);
 void CheckWorldCommandLine(const std::vector<std::string>& args);
 void CheckSweepCommandLine(const std::vector<std::string>& args);
 
+// sweep.txt of a sweep's folder: its seeds. Throws InputError "NAME:LINE: ..." unless it is
+// "codi-sweep 1" and one line "seeds A-B" (A <= B, at most 64 seeds).
+std::vector<std::uint64_t> ParseSweepFile(const std::string& text, const std::string& name);
+
 }  // namespace codi
 
 #endif  // CODI_HOST_COMMANDS_H_

@@ -1,9 +1,11 @@
 #include "host/controller.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -339,6 +341,8 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
   constexpr std::size_t kLaneReads = 8;
   std::vector<int> group_early(groups, 0);
   std::vector<std::exception_ptr> group_error(groups);
+  std::atomic<long> ended_total{0};
+  std::mutex progress_mutex;
   auto run_group = [&](std::size_t gi) {
     Group& group = group_state[gi];
     const std::size_t w0 = gi * group_words, w1 = std::min(words, w0 + group_words);
@@ -355,7 +359,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
     };
     const int left_cell = LeftOutput(), right_cell = RightOutput();
     SampleRecord record;
-    for (;;) {
+    for (long sample = 0;; ++sample) {
       busy.clear();
       for (std::size_t w = w0; w < w1; ++w) {
         if (word[w].driving != 0) busy.push_back(static_cast<int>(w));
@@ -369,8 +373,13 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         Word& wd = word[w];
         if (wd.error) std::rethrow_exception(wd.error);
         running_here -= static_cast<std::size_t>(wd.ended);
+        ended_total += wd.ended;
         early_here += wd.early;
         wd.ended = wd.early = 0;
+      }
+      if (extras.progress && (sample % 16 == 0 || running_here == 0)) {
+        const std::lock_guard<std::mutex> hold(progress_mutex);
+        extras.progress(ended_total.load());
       }
       if (running_here == 0) break;
       if (grouped) {

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -143,6 +144,9 @@ struct EpisodeExtras {
   EpisodeObserver* observer = nullptr;  // watches lane 0
   const LaneInject* clamp = nullptr;    // clamp bits per lane (spec 7), set after growth
   std::vector<std::vector<TrackPoint>>* tracks = nullptr;  // per lane, one point per sample
+  // Called now and then during the batch, from the threads that run it (one call at a time),
+  // with the number of episodes ended so far: a long batch's progress.
+  std::function<void(long ended)> progress = nullptr;
   // The exact early end (RunEpisodes): off, every episode runs sample by sample to its end.
   bool early_end = true;
   int* early_ends = nullptr;  // when not null, counts the episodes that ended early

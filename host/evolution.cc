@@ -216,7 +216,9 @@ const GenerationLog& Evolution::Step() {
   std::vector<Genome> lanes;
   std::vector<LaneStart> starts;
   GenerationLanes(&lanes, &starts);
-  return Consume(RunEpisodes(*engine_, lanes, worlds_[0], starts, params_.episode, nullptr));
+  EpisodeExtras extras;
+  extras.progress = episode_progress_;
+  return Consume(RunEpisodes(*engine_, lanes, worlds_[0], starts, params_.episode, extras));
 }
 
 void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStart>* starts) {

@@ -7,8 +7,10 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/checkpoint.h"
@@ -75,6 +77,10 @@ class Evolution {
   void GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStart>* starts);
   const GenerationLog& Consume(const std::vector<EpisodeResult>& results);
   bool Done() const;
+  // Called during Step's batch with the episodes ended so far (EpisodeExtras::progress).
+  void SetEpisodeProgress(std::function<void(long ended)> progress) {
+    episode_progress_ = std::move(progress);
+  }
 
   int generation() const { return state_.generation; }  // the next to evaluate
   const std::vector<GenerationLog>& log() const { return state_.log; }
@@ -115,6 +121,7 @@ class Evolution {
   std::vector<LaneStart> validation_starts_;  // every validation world's trials, in order
   int random_set_ = -1;                       // the set of random arenas in worlds_
   std::unique_ptr<Engine> engine_;
+  std::function<void(long)> episode_progress_;
   RunState state_;
   std::chrono::steady_clock::time_point step_start_;
 };

@@ -12,6 +12,7 @@
 #include "common/files.h"
 #include "common/input_error.h"
 #include "common/printf.h"
+#include "common/progress.h"
 #include "format/text_format.h"
 #include "host/cli.h"
 #include "host/commands.h"
@@ -134,7 +135,7 @@ std::string Clock(double seconds) {
   return Printf("%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
 }
 
-void Progress(const Evolution& ev, bool tty) {
+void ShowGeneration(const Evolution& ev, bool tty) {
   const GenerationLog& e = ev.log().back();
   const int total = ev.params().generations;
   const double per_gen = e.elapsed / static_cast<double>(ev.log().size());
@@ -219,6 +220,8 @@ int EvolveCommand(const std::vector<std::string>& words) {
   } else {
     for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
     CheckOutputDir(dir);
+    // An existing folder is locked first, so that a run going on in it is named as such.
+    if (std::filesystem::is_directory(dir)) lock = std::make_unique<DirLock>(dir);
   }
   const auto holds_run = [&] {
     if (!resume && std::filesystem::exists(dir + "/checkpoint")) {
@@ -231,7 +234,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
   Evolution ev(p);  // reads the worlds: a bad file fails here, before anything is written
   if (!resume) {
     MakeOutputDir(dir);
-    lock = std::make_unique<DirLock>(dir);
+    if (!lock) lock = std::make_unique<DirLock>(dir);
     holds_run();  // again, now that no other codi can start a run here
   }
   const std::string checkpoint = dir + "/checkpoint";
@@ -266,15 +269,24 @@ int EvolveCommand(const std::vector<std::string>& words) {
                     : "")
             << (resume ? ", resumed at generation " + std::to_string(ev.generation()) : "")
             << (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") << "\n";
+  // A generation that takes long (a large batch) shows how many of its episodes have ended.
+  std::unique_ptr<Progress> episodes;
+  ev.SetEpisodeProgress([&](long ended) {
+    if (episodes) episodes->Update(ended);
+  });
   while (!ev.Done()) {
+    episodes =
+        std::make_unique<Progress>("codi evolve: generation " + std::to_string(ev.generation() + 1),
+                                   GenerationLaneCount(p), "episodes");
     ev.Step();
+    episodes->Done();
     const bool validation = p.validation_worlds > 0;
     WriteFileAtomic(dir + "/log.csv", Csv(ev.log(), ev.world_names(), validation));
     WriteFileAtomic(dir + "/log.json", Json(ev.log(), ev.world_names(), validation));
     WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));
     WriteFileAtomic(dir + "/fitness.svg", FitnessSvg(ev.log()));
     WriteFileAtomic(checkpoint, ev.Checkpoint());
-    Progress(ev, tty);
+    ShowGeneration(ev, tty);
   }
   if (tty) std::cerr << "\n";
   if (ev.log().empty()) {

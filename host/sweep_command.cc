@@ -173,6 +173,7 @@ int SweepCommand(const std::vector<std::string>& words) {
   } else {
     for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
     if (!dir.empty()) CheckOutputDir(dir);
+    if (!dir.empty() && std::filesystem::is_directory(dir)) lock = std::make_unique<DirLock>(dir);
   }
   const auto holds_sweep = [&] {
     if (!o.resume && !dir.empty() && std::filesystem::exists(dir + "/sweep.txt")) {
@@ -184,7 +185,7 @@ int SweepCommand(const std::vector<std::string>& words) {
   Sweep sweep(p, o.seeds);  // reads the worlds: a bad file fails here
   if (!o.resume && !dir.empty()) {
     MakeOutputDir(dir);
-    lock = std::make_unique<DirLock>(dir);
+    if (!lock) lock = std::make_unique<DirLock>(dir);
     holds_sweep();
   }
   std::vector<int> saved(o.seeds.size(), -1);  // the generation of each run's checkpoint

@@ -5,13 +5,13 @@
 # fuzz-findings/<target>/ and the script exits non-zero: reduce it (the harness with
 # -minimize_crash=1), fix the cause, and add the input to tests/regressions/<target>/.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET ...]   (targets: genome state inject world params
-# checkpoint cli; default all)
+# checkpoint sweep cli; default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(genome state inject world params checkpoint cli)
+[ ${#targets[@]} -eq 0 ] && targets=(genome state inject world params checkpoint sweep cli)
 if [ ! -x build-asan/tests/fuzz/fuzz_genome ]; then
   CODI_FUZZ_SECONDS=1 scripts/sanitize.sh asan >/dev/null
 fi

@@ -23,6 +23,7 @@ endfunction()
 
 codi_add_test(layout_test LIBS codi_common SOURCES layout_test.cc)
 codi_add_test(tokenizer_test LIBS codi_common SOURCES tokenizer_test.cc)
+codi_add_test(files_test LIBS codi_common SOURCES files_test.cc)
 codi_add_test(process_counters_test LIBS codi_common SOURCES process_counters_test.cc)
 codi_add_test(text_format_test LIBS codi_format SOURCES text_format_test.cc)
 codi_add_test(rule_test LIBS codi_engine_factory SOURCES rule_test.cc)
@@ -45,6 +46,10 @@ codi_add_test(golden_test LIBS codi_host SOURCES golden_test.cc)
 codi_add_test(network_test LIBS codi_analysis codi_engine_factory SOURCES network_test.cc)
 codi_add_test(cli_test LIBS codi_format SOURCES cli_test.cc)
 add_dependencies(cli_test codi)
+codi_add_test(reliability_test LIBS codi_common SOURCES reliability_test.cc)
+add_dependencies(reliability_test codi)
+codi_add_test(command_files_test LIBS codi_common SOURCES command_files_test.cc)
+add_dependencies(command_files_test codi)
 
 # The RTL under Icarus Verilog, against the reference engine.
 find_program(CODI_IVERILOG_BIN iverilog REQUIRED)

@@ -2,9 +2,11 @@
 // the same steps.csv (pose, inputs, every neuron's counter, outputs and wheels per sample),
 // the same fitness and end, for several genomes, with noise on and off.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -77,6 +79,20 @@ TEST(PlatformEpisode, BadCommandLinesGetOneLineErrors) {
     EXPECT_EQ(r.err.find("codi-sc: error: "), 0u) << args << ": " << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
   }
+  // A FIFO genome is refused at once; a write that fails says why, and leaves no steps.csv.
+  const std::string dir = TempDir() + "/sc-files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/out");
+  ASSERT_EQ(::mkfifo((dir + "/fifo").c_str(), 0644), 0);
+  const Result fifo =
+      RunProgram("timeout 60 " + std::string(CODI_SC_BIN), "--genome " + dir + "/fifo");
+  EXPECT_EQ(fifo.status, 1);
+  EXPECT_NE(fifo.err.find("is a FIFO, not a regular file"), std::string::npos) << fifo.err;
+  std::filesystem::create_symlink("/dev/full", dir + "/out/steps.csv");
+  const Result full = RunProgram(
+      CODI_SC_BIN, "--genome " + kController + " --max-samples 100 --out " + dir + "/out");
+  EXPECT_EQ(full.status, 1);
+  EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
   const Result help = RunProgram(CODI_SC_BIN, "--help");
   EXPECT_EQ(help.status, 0);
   EXPECT_EQ(help.out.find("usage: codi-sc"), 0u);

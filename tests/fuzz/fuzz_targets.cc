@@ -103,6 +103,15 @@ void FuzzCheckpoint(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void FuzzSweep(const std::uint8_t* data, std::size_t size) {
+  try {
+    const std::vector<std::uint64_t> seeds = ParseSweepFile(Text(data, size), "fuzz");
+    Require(!seeds.empty() && seeds.size() <= 64, "sweep seed count");
+    for (std::size_t k = 1; k < seeds.size(); ++k) Require(seeds[k] == seeds[k - 1] + 1, "seeds");
+  } catch (const InputError&) {
+  }
+}
+
 void FuzzCli(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> words;
   std::string word;
@@ -138,7 +147,7 @@ const std::vector<FuzzTarget>& FuzzTargets() {
   static const std::vector<FuzzTarget> kTargets = {
       {"genome", FuzzGenome}, {"state", FuzzState},   {"inject", FuzzInject},
       {"world", FuzzWorld},   {"params", FuzzParams}, {"checkpoint", FuzzCheckpoint},
-      {"cli", FuzzCli},
+      {"sweep", FuzzSweep},   {"cli", FuzzCli},
   };
   return kTargets;
 }

@@ -17,7 +17,7 @@ struct FuzzTarget {
   void (*run)(const std::uint8_t* data, std::size_t size);
 };
 
-// genome, state, inject, world, params, checkpoint, cli.
+// genome, state, inject, world, params, checkpoint, sweep, cli.
 const std::vector<FuzzTarget>& FuzzTargets();
 
 void FuzzGenome(const std::uint8_t* data, std::size_t size);
@@ -26,6 +26,8 @@ void FuzzInject(const std::uint8_t* data, std::size_t size);
 void FuzzWorld(const std::uint8_t* data, std::size_t size);
 void FuzzParams(const std::uint8_t* data, std::size_t size);
 void FuzzCheckpoint(const std::uint8_t* data, std::size_t size);
+// A sweep folder's sweep.txt.
+void FuzzSweep(const std::uint8_t* data, std::size_t size);
 // The command line of every subcommand: one word per line, the first the subcommand.
 void FuzzCli(const std::uint8_t* data, std::size_t size);
 

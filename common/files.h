@@ -53,7 +53,6 @@ class OutputFile {
   bool in_place_ = false, committed_ = false;
   int hold_fd_ = -1;  // a FIFO's or device's descriptor, held from the check to Commit
   std::FILE* stream_ = nullptr;
-  bool stream_failed_ = false;
 };
 
 // Writes content to path as an OutputFile: the old file or the whole new one, never a part.

@@ -38,6 +38,16 @@ void HoldStandardDescriptors() {
   }
 }
 
+// A message on one line: control bytes (a newline in a path) escaped as \n, \t, \xHH.
+std::string OneLine(const std::string& message) {
+  std::string out;
+  for (char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    out += u < 0x20 || u == 0x7f ? ShownPath(std::string(1, c)) : std::string(1, c);
+  }
+  return out;
+}
+
 }  // namespace
 
 int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
@@ -46,13 +56,13 @@ int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
   try {
     status = body();
   } catch (const UsageError& e) {
-    std::cerr << prefix << ": error: " << e.what() << "\n";
+    std::cerr << prefix << ": error: " << OneLine(e.what()) << "\n";
     status = 2;
   } catch (const std::bad_alloc&) {
     std::cerr << prefix << ": error: out of memory\n";
     status = 1;
   } catch (const std::exception& e) {
-    std::cerr << prefix << ": error: " << e.what() << "\n";
+    std::cerr << prefix << ": error: " << OneLine(e.what()) << "\n";
     status = 1;
   }
   std::cout.flush();

@@ -373,6 +373,11 @@ TEST(ExitCodes, CommandLineErrorsExitTwoWithOneStrictNumberParser) {
   // A newline in a path is printed escaped: the message stays one line.
   ExpectError(Codi(kGenomeArgs + " --out \"$(printf '" + TempDir() + "/no\\nsuch/x')\""), 1,
               "no\\nsuch", "newline");
+  // Whatever the message, it stays on one line.
+  const std::string odd = TempDir() + "/odd\nname.genome";
+  Write(odd, "codi-genome 1\nsize 0 0 0\n");
+  ExpectError(Codi("run --genome \"$(printf '" + TempDir() + "/odd\\nname.genome')\""), 1,
+              "odd\\nname.genome:2:", "newline in a file's name");
   // evaluate's help lists --world once.
   const std::string help = Codi("evaluate --help").out;
   EXPECT_NE(help.find("\n  --world W "), std::string::npos) << help;

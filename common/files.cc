@@ -113,7 +113,12 @@ std::string ReadTextFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) throw InputError(ShownPath(path) + ": cannot open: " + Why());
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+  if (::fstat(fd, &st) != 0) {
+    const std::string why = Why();
+    ::close(fd);
+    throw InputError(ShownPath(path) + ": cannot examine: " + why);
+  }
+  if (!S_ISREG(st.st_mode)) {
     ::close(fd);
     const char* what = S_ISDIR(st.st_mode)    ? "is a folder, not a file"
                        : S_ISFIFO(st.st_mode) ? "is a FIFO, not a regular file"
@@ -144,27 +149,39 @@ std::string ReadTextFile(const std::string& path) {
 
 OutputFile::OutputFile(const std::string& path) : path_(path) {
   if (path.empty()) throw std::runtime_error("an output path is empty");
-  const Target t = Follow(path);
-  target_ = t.path;
-  if (!t.exists || S_ISREG(t.st.st_mode)) {
-    CheckWritableFolder(path, ParentOf(target_));
-    write_path_ = TempPathFor(target_);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // Not a regular file: what the path names (through any links, /dev/stdout included) is
+    // written in place, or refused.
+    if (S_ISDIR(st.st_mode)) Fail(path, "is a folder, not a file");
+    if (S_ISCHR(st.st_mode)) {
+      hold_fd_ = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    } else if (S_ISFIFO(st.st_mode)) {
+      // Without a reader, opening a FIFO for writing would wait for ever: refuse it instead.
+      hold_fd_ = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+      if (hold_fd_ < 0 && errno == ENXIO) Fail(path, "a FIFO with no reader");
+      if (hold_fd_ >= 0) ::fcntl(hold_fd_, F_SETFL, ::fcntl(hold_fd_, F_GETFL) & ~O_NONBLOCK);
+    } else {
+      Fail(path, "is not a regular file, a character device or a FIFO");
+    }
+    if (hold_fd_ < 0) Fail(path, "cannot write: " + Why());
+    in_place_ = true;
+    target_ = write_path_ = path;
     return;
   }
-  if (S_ISDIR(t.st.st_mode)) Fail(path, "is a folder, not a file");
-  if (S_ISCHR(t.st.st_mode)) {
-    hold_fd_ = ::open(target_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-  } else if (S_ISFIFO(t.st.st_mode)) {
-    // Without a reader, opening a FIFO for writing would wait for ever: refuse it instead.
-    hold_fd_ = ::open(target_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
-    if (hold_fd_ < 0 && errno == ENXIO) Fail(path, "a FIFO with no reader");
-    if (hold_fd_ >= 0) ::fcntl(hold_fd_, F_SETFL, ::fcntl(hold_fd_, F_GETFL) & ~O_NONBLOCK);
-  } else {
-    Fail(path, "is not a regular file, a character device or a FIFO");
-  }
-  if (hold_fd_ < 0) Fail(path, "cannot write: " + Why());
-  in_place_ = true;
-  write_path_ = target_;
+  // A regular file or a missing one (perhaps behind a dangling link): its temporary file goes
+  // beside the file the links lead to, so that the rename replaces that file, not a link.
+  const Target t = Follow(path);
+  if (t.exists && !S_ISREG(t.st.st_mode)) Fail(path, "changed while it was examined");
+  target_ = t.path;
+  CheckWritableFolder(path, ParentOf(target_));
+  write_path_ = TempPathFor(target_);
+}
+
+std::string OutputFile::target_key() const {
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(target_, ec);
+  return ec ? target_ : abs.lexically_normal().string();
 }
 
 OutputFile::~OutputFile() {
@@ -184,30 +201,48 @@ void OutputFile::Write(const std::string& content) {
     if (!WriteAll(hold_fd_, content.data(), content.size())) Fail(path_, "cannot write: " + Why());
     return;
   }
-  const int fd = ::open(write_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // A fresh file: whatever an earlier process left under the temporary name (a link even) is
+  // removed, not written through.
+  std::remove(write_path_.c_str());
+  const int fd =
+      ::open(write_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (fd < 0) Fail(path_, "cannot write: " + Why());
   bool ok = WriteAll(fd, content.data(), content.size());
   ok = ok && ::fsync(fd) == 0;
-  const std::string why = ok ? "" : Why();
-  ok = (::close(fd) == 0) && ok;
+  std::string why = ok ? "" : Why();
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    why = Why();
+  }
   if (!ok) {
     std::remove(write_path_.c_str());
-    Fail(path_, "cannot write: " + (why.empty() ? Why() : why));
+    Fail(path_, "cannot write: " + why);
   }
 }
 
 std::FILE* OutputFile::Open() {
   if (stream_) return stream_;
-  stream_ = in_place_ ? ::fdopen(::dup(hold_fd_), "wb") : std::fopen(write_path_.c_str(), "wb");
+  if (in_place_) {
+    const int fd = ::fcntl(hold_fd_, F_DUPFD_CLOEXEC, 3);
+    if (fd >= 0) stream_ = ::fdopen(fd, "wb");
+    if (!stream_ && fd >= 0) ::close(fd);
+  } else {
+    std::remove(write_path_.c_str());
+    const int fd =
+        ::open(write_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) stream_ = ::fdopen(fd, "wb");
+    if (!stream_ && fd >= 0) ::close(fd);
+  }
   if (!stream_) Fail(path_, "cannot write: " + Why());
   return stream_;
 }
 
-void OutputFile::Commit() {
-  if (committed_) return;
+void OutputFile::Finish() {
+  if (finished_) return;
   if (stream_) {
+    errno = 0;
     bool ok = std::fflush(stream_) == 0 && std::ferror(stream_) == 0;
-    std::string why = ok ? "" : Why();
+    std::string why = ok ? "" : (errno != 0 ? Why() : "write error");
     if (ok && !in_place_ && ::fsync(::fileno(stream_)) != 0) {
       ok = false;
       why = Why();
@@ -220,18 +255,26 @@ void OutputFile::Commit() {
       Fail(path_, "cannot write: " + why);
     }
   }
+  finished_ = true;
+}
+
+void OutputFile::Publish() {
+  Finish();
+  if (committed_) return;
   if (!in_place_ && std::rename(write_path_.c_str(), target_.c_str()) != 0) {
     const std::string why = Why();
     Discard();
     Fail(path_, "cannot write: " + why);
   }
-  if (hold_fd_ >= 0 && ::close(hold_fd_) != 0) {
-    hold_fd_ = -1;
-    Fail(path_, "cannot write: " + Why());
-  }
+  const int fd = hold_fd_;
   hold_fd_ = -1;
   committed_ = true;
+  if (fd >= 0 && ::close(fd) != 0) Fail(path_, "cannot write: " + Why());
 }
+
+void OutputFile::Commit() { Publish(); }
+
+void CheckOutputFile(const std::string& path) { OutputFile check(path); }
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
   OutputFile out(path);
@@ -243,7 +286,13 @@ OutputFile& OutputSet::Reserve(const std::string& path) {
   for (auto& f : files_) {
     if (f->path() == path) return *f;
   }
-  files_.push_back(std::make_unique<OutputFile>(path));
+  auto file = std::make_unique<OutputFile>(path);
+  for (auto& f : files_) {
+    if (!f->in_place() && f->target_key() == file->target_key()) {
+      throw std::runtime_error(ShownPath(path) + ": the same file as " + ShownPath(f->path()));
+    }
+  }
+  files_.push_back(std::move(file));
   return *files_.back();
 }
 
@@ -252,7 +301,9 @@ void OutputSet::Add(const std::string& path, const std::string& content) {
 }
 
 void OutputSet::Commit() {
-  for (auto& f : files_) f->Commit();
+  // Every file written out and synced first, so that a failure still publishes none.
+  for (auto& f : files_) f->Finish();
+  for (auto& f : files_) f->Publish();
 }
 
 void CheckOutputDir(const std::string& dir) {
@@ -285,7 +336,7 @@ void MakeOutputDir(const std::string& dir) {
 }
 
 DirLock::DirLock(const std::string& dir) {
-  const std::string path = dir + "/lock";
+  const std::string path = dir + "/codi.lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0) Fail(dir, "cannot open its lock file: " + Why());
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {

@@ -42,18 +42,26 @@ class OutputFile {
   void Write(const std::string& content);
   // A stream open on write_path() for writing as results come; Commit closes it.
   std::FILE* Open();
-  // Flushes and closes the stream (if open), syncs a temporary file and renames it over the
-  // target; throws "PATH: cannot write: WHY" (the temporary file removed).
-  void Commit();
+  // Flushes, syncs and closes the stream (if open); throws "PATH: cannot write: WHY" (the
+  // temporary file removed).
+  void Finish();
+  // Finish, then renames the temporary file over the target (same errors).
+  void Publish();
+  void Commit();  // Publish
+  // The file a rename would replace, as an absolute path (to tell two outputs apart).
+  std::string target_key() const;
 
  private:
   void Discard();
 
   std::string path_, target_, write_path_;
-  bool in_place_ = false, committed_ = false;
+  bool in_place_ = false, finished_ = false, committed_ = false;
   int hold_fd_ = -1;  // a FIFO's or device's descriptor, held from the check to Commit
   std::FILE* stream_ = nullptr;
 };
+
+// Checks, before any work, that path can be written (as OutputFile does), writing nothing.
+void CheckOutputFile(const std::string& path);
 
 // Writes content to path as an OutputFile: the old file or the whole new one, never a part.
 void WriteFileAtomic(const std::string& path, const std::string& content);
@@ -80,8 +88,8 @@ void CheckOutputDir(const std::string& dir);
 // CheckOutputDir, then makes the folder and any missing parents (errors as above).
 void MakeOutputDir(const std::string& dir);
 
-// A lock on a run's folder, held while the object lives (flock on DIR/lock, which records the
-// owner's pid). Throws std::runtime_error "DIR: in use by another codi (pid N)" when another
+// A lock on a run's folder, held while the object lives (flock on DIR/codi.lock, which records
+// the owner's pid). Throws std::runtime_error "DIR: in use by another codi (pid N)" when another
 // process holds it.
 class DirLock {
  public:

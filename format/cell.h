@@ -23,6 +23,10 @@ struct Size {
 inline constexpr int kMaxDim = 64;
 bool SizeIsValid(const Size& s);
 
+// The neuron threshold T (spec section 6): 0..kMaxThreshold, kDefaultThreshold unless given.
+inline constexpr int kMaxThreshold = 6;
+inline constexpr int kDefaultThreshold = 2;
+
 // Directions d: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z.
 inline constexpr int kDirections = 6;
 constexpr int Opp(int d) { return d ^ 1; }

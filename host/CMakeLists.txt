@@ -15,6 +15,7 @@ codi_set_warnings(codi_host)
 add_library(codi_cli STATIC
   analyze_command.cc
   cli.cc
+  commands.cc
   evolve_command.cc
   replay_command.cc
   evaluate_command.cc

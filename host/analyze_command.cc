@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -107,37 +108,59 @@ std::string Dot(const Network& net, const std::vector<Role>& roles, bool robot) 
   return s;
 }
 
+// The path of program name on PATH, or "" (found before fork, so the child only calls
+// async-signal-safe functions).
+std::string OnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t at = 0;
+  while (at <= dirs.size()) {
+    const std::size_t colon = std::min(dirs.find(':', at), dirs.size());
+    const std::string dir = dirs.substr(at, colon - at);
+    const std::string full = (dir.empty() ? "." : dir) + "/" + name;
+    if (::access(full.c_str(), X_OK) == 0) return full;
+    at = colon + 1;
+  }
+  return "";
+}
+
 // Runs Graphviz dot on the graph text, writing out (an OutputFile's write_path). The text goes
 // through a pipe, so dot reads nothing that another output may be; the child dies with codi
 // (PR_SET_PDEATHSIG), however codi ends; its messages go to /dev/null, so an error is the one
 // line below.
 void RunDot(const std::string& graph, const OutputFile& out) {
+  const std::string dot = OnPath("dot");
+  if (dot.empty()) throw std::runtime_error("cannot run Graphviz 'dot' (apt-get install graphviz)");
   std::fprintf(stderr, "codi analyze: drawing %s with Graphviz\n", ShownPath(out.path()).c_str());
+  const std::string target = out.write_path();
+  const char* argv[] = {"dot", "-Tsvg", "-o", target.c_str(), nullptr};
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0) {
     throw std::runtime_error("cannot start Graphviz 'dot': " + std::string(std::strerror(errno)));
   }
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
-    throw std::runtime_error("cannot start Graphviz 'dot': " + std::string(std::strerror(errno)));
+    const std::string why = std::strerror(errno);
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    if (null >= 0) ::close(null);
+    throw std::runtime_error("cannot start Graphviz 'dot': " + why);
   }
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(127);
+    ::signal(SIGPIPE, SIG_DFL);
     ::dup2(pipe_fds[0], 0);
-    const int null = ::open("/dev/null", O_WRONLY);
     if (null >= 0) ::dup2(null, 2);
-    ::execlp("dot", "dot", "-Tsvg", "-o", out.write_path().c_str(), static_cast<char*>(nullptr));
+    ::execv(dot.c_str(), const_cast<char* const*>(argv));
     ::_exit(127);
   }
   ::close(pipe_fds[0]);
+  if (null >= 0) ::close(null);
   // dot reads its whole input before it writes: the pipe cannot fill both ways. A dot that
-  // died early makes the write fail (EPIPE, SIGPIPE ignored here), and the status says why.
-  struct sigaction ignore {
-  }, old{};
-  ignore.sa_handler = SIG_IGN;
-  ::sigaction(SIGPIPE, &ignore, &old);
+  // died early makes the write fail (EPIPE: codi ignores SIGPIPE), and the status says why.
   const char* at = graph.data();
   std::size_t left = graph.size();
   while (left > 0) {
@@ -148,14 +171,11 @@ void RunDot(const std::string& graph, const OutputFile& out) {
     left -= static_cast<std::size_t>(n);
   }
   ::close(pipe_fds[1]);
-  ::sigaction(SIGPIPE, &old, nullptr);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  pid_t waited = 0;
+  while ((waited = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    throw std::runtime_error("cannot run Graphviz 'dot' (apt-get install graphviz)");
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || left > 0) {
+  if (waited != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || left > 0) {
     throw std::runtime_error(ShownPath(out.path()) + ": Graphviz 'dot' failed");
   }
 }

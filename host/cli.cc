@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -52,6 +54,12 @@ std::string OneLine(const std::string& message) {
 
 int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
   HoldStandardDescriptors();
+  // A reader that went away (a pipe, a FIFO written in place) is a write error with a message
+  // and status 1, not a silent death by SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
+  // Off a terminal, output is written in large pieces, mostly at the flush below, whose errno
+  // then says why it failed.
+  if (::isatty(1) == 0) std::setvbuf(stdout, nullptr, _IOFBF, 1 << 20);
   int status = 0;
   try {
     status = body();
@@ -70,10 +78,8 @@ int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
   const bool flushed = std::fflush(stdout) == 0;
   int why = errno;
   if (!flushed || std::ferror(stdout) || !std::cout.good()) {
-    // A write that failed earlier left no errno: the output is lost, so a probe of one byte
-    // costs nothing and names the reason.
+    // A write that failed earlier left no errno; an empty write still names a closed stream.
     if (why == 0 && ::write(1, "", 0) < 0) why = errno;
-    if (why == 0 && ::write(1, "\n", 1) < 0) why = errno;
     std::cerr << prefix
               << ": error: standard output: " << (why != 0 ? std::strerror(why) : "write error")
               << "\n";
@@ -193,6 +199,14 @@ std::vector<std::string> WorldFlags(const Args& args, bool list_folder) {
     if (twice) throw UsageError("--world: '" + ShownPath(w) + "' is given twice");
   }
   return worlds;
+}
+
+bool HoldsRun(const std::string& dir) {
+  std::error_code ec;
+  for (const char* f : {"params.txt", "checkpoint", "sweep.txt"}) {
+    if (std::filesystem::exists(std::filesystem::symlink_status(dir + "/" + f, ec))) return true;
+  }
+  return false;
 }
 
 Dendrite DendriteFlag(const Args& args, Dendrite fallback) {

@@ -100,6 +100,10 @@ std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionPa
 // the path): a UsageError otherwise. Empty when neither flag is given.
 std::vector<std::string> WorldFlags(const Args& args, bool list_folder);
 
+// Whether folder dir holds a run of codi evolve or codi sweep (its params.txt, checkpoint or
+// sweep.txt), which a new run there would overwrite.
+bool HoldsRun(const std::string& dir);
+
 // The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
 Dendrite DendriteFlag(const Args& args, Dendrite fallback);
 

@@ -10,6 +10,22 @@
 
 namespace codi {
 
+// One subcommand: its name, its line in codi --help, the command, and its command line checked
+// alone (as the command checks it, without reading a file or running anything).
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args);
+  void (*check)(const std::vector<std::string>& args);
+};
+
+// Every subcommand, in the order codi --help lists them.
+const std::vector<Command>& Commands();
+// The subcommand called name, or null.
+const Command* FindCommand(const std::string& name);
+// codi --help.
+std::string ProgramHelp();
+
 int RunCommand(const std::vector<std::string>& args);
 int RandomGenomeCommand(const std::vector<std::string>& args);
 int SenseCommand(const std::vector<std::string>& args);

@@ -369,7 +369,7 @@ std::vector<std::pair<std::string, std::string>> Evolution::Identity() const {
   std::vector<std::pair<std::string, std::string>> id;
   for (const ParamOption& o : ParamOptions()) {
     if (o.name == "generations" || o.name == "keep-going" || o.name == "engine" ||
-        o.name == "threads") {
+        o.name == "threads" || o.name == "world") {
       continue;
     }
     for (const std::string& v : OptionValues(o, params_)) id.emplace_back(o.name, v);

@@ -104,8 +104,8 @@ class Evolution {
   std::string Checkpoint() const;
   void Restore(const std::string& text, const std::string& name);
   // What decides this run's results: the parameters but generations, keep-going, engine and
-  // threads (which say how far it runs and on what, not what it finds), then a digest of each
-  // world file as it was read.
+  // threads (which say how far it runs and on what, not what it finds) and the worlds' paths,
+  // then a digest of each world file's contents as it was read (a moved world is the same).
   std::vector<std::pair<std::string, std::string>> Identity() const;
 
  private:

@@ -49,7 +49,7 @@ generation log.csv, log.json, fitness.svg (best, mean and spread per generation)
 best.genome (the best so far, I/O neurons forced), each written atomically; --resume
 DIR continues a stopped or killed run with the same results. The checkpoint records the
 run's parameters and a digest of each world file: a resume whose params.txt or worlds
-differ is refused, naming what differs. One codi at a time works in DIR (DIR/lock).
+differ is refused, naming what differs. One codi at a time works in DIR (DIR/codi.lock).
 
 )";
 
@@ -224,7 +224,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
     if (std::filesystem::is_directory(dir)) lock = std::make_unique<DirLock>(dir);
   }
   const auto holds_run = [&] {
-    if (!resume && std::filesystem::exists(dir + "/checkpoint")) {
+    if (!resume && HoldsRun(dir)) {
       throw UsageError(ShownPath(dir) + " already holds a run (use --resume " + ShownPath(dir) +
                        " to continue it, or another --out)");
     }
@@ -253,6 +253,11 @@ int EvolveCommand(const std::vector<std::string>& words) {
     }
     throw InputError(ShownPath(dir) + "/params.txt: generations " + std::to_string(p.generations) +
                      " is fewer than the " + done + " the checkpoint has done");
+  }
+  // Every file the run writes, checked before its first generation.
+  for (const char* f :
+       {"params.txt", "checkpoint", "log.csv", "log.json", "best.genome", "fitness.svg"}) {
+    CheckOutputFile(dir + "/" + f);
   }
   const int stale = RemoveStaleTemps(dir);
   if (!resume || args.has("generations")) WriteFileAtomic(dir + "/params.txt", FormatParams(p));

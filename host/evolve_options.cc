@@ -165,7 +165,7 @@ const std::vector<ParamOption>& Table() {
         o.optional = true;
         return o;
       }(),
-      Int("threshold", "T", "neuron threshold", true, 0, 6,
+      Int("threshold", "T", "neuron threshold", true, 0, kMaxThreshold,
           [](EvolutionParams& p) -> int& { return p.threshold; }),
       {"dendrite", "M", "dendrite combine, xor or or", true,
        [](const EvolutionParams& p) {

@@ -55,7 +55,7 @@ struct EvolutionParams {
   int elite = 2;
   int trials = 1;
   EpisodeParams episode;
-  int threshold = 2;
+  int threshold = kDefaultThreshold;
   Dendrite dendrite = Dendrite::kXor;
   std::string engine = "packed";
   int threads = 2;

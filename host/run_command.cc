@@ -25,7 +25,7 @@ cell type. Every engine gives the same dump for the same inputs.
   --genome G          genome file (codi-genome 1)
   --engine E          reference (plain C++), verilator (the RTL, cycle-accurate) or
                       packed (bit planes, SIMD); default reference
-  --threshold T       neuron threshold, 0..6 (default 2)
+  --threshold T       neuron threshold, 0..MAX (default DEFAULT)
   --dendrite M        dendrite combine: xor (CoDi-1Bit, default) or or
   --grow auto|N       auto (default): growth steps until a step changes nothing;
                       N: exactly N growth steps
@@ -65,8 +65,8 @@ RunOptions ParseRun(const std::vector<std::string>& words) {
   if (o.help) return o;
   args.require("genome");
   o.engine = args.choice("engine", args.get("engine", "reference"), EngineNames());
-  o.params.threshold =
-      static_cast<int>(args.integer("threshold", args.get("threshold", "2"), 0, 6));
+  o.params.threshold = static_cast<int>(args.integer(
+      "threshold", args.get("threshold", std::to_string(kDefaultThreshold)), 0, kMaxThreshold));
   o.params.dendrite = DendriteFlag(args, Dendrite::kXor);
   const std::string grow = args.get("grow", "auto");
   o.grow_steps = grow == "auto" ? -1 : args.integer("grow", grow, 0, 1000000);
@@ -88,7 +88,11 @@ void CheckRunCommandLine(const std::vector<std::string>& words) { ParseRun(words
 int RunCommand(const std::vector<std::string>& words) {
   const RunOptions o = ParseRun(words);
   if (o.help) {
-    std::cout << kHelp;
+    std::string help = kHelp;
+    help.replace(help.find("0..MAX (default DEFAULT)"), 24,
+                 "0.." + std::to_string(kMaxThreshold) + " (default " +
+                     std::to_string(kDefaultThreshold) + ")");
+    std::cout << help;
     return 0;
   }
   const std::string engine_name = o.engine;

@@ -38,7 +38,7 @@ fitness, then the summary line of the README's tables. With --out, DIR holds the
 sweep's params.txt and sweep.txt (its seeds) from the start, a checkpoint of every run
 (checkpoint-S) after every generation, and at the end sweep.csv and seed<S>.genome
 (each run's best); --resume DIR continues a stopped or killed sweep to the results the
-uninterrupted one gives. One codi at a time works in DIR (DIR/lock).
+uninterrupted one gives. One codi at a time works in DIR (DIR/codi.lock).
 
 )";
 
@@ -176,8 +176,8 @@ int SweepCommand(const std::vector<std::string>& words) {
     if (!dir.empty() && std::filesystem::is_directory(dir)) lock = std::make_unique<DirLock>(dir);
   }
   const auto holds_sweep = [&] {
-    if (!o.resume && !dir.empty() && std::filesystem::exists(dir + "/sweep.txt")) {
-      throw UsageError(ShownPath(dir) + " already holds a sweep (use --resume " + ShownPath(dir) +
+    if (!o.resume && !dir.empty() && HoldsRun(dir)) {
+      throw UsageError(ShownPath(dir) + " already holds a run (use --resume " + ShownPath(dir) +
                        " to continue it, or another --out)");
     }
   };
@@ -206,6 +206,13 @@ int SweepCommand(const std::vector<std::string>& words) {
     }
   };
   if (!dir.empty()) {
+    // Every file the sweep writes, checked before its first generation.
+    for (const std::string f : {"params.txt", "sweep.txt", "sweep.csv"})
+      CheckOutputFile(dir + "/" + f);
+    for (std::uint64_t seed : o.seeds) {
+      CheckOutputFile(CheckpointPath(dir, seed));
+      CheckOutputFile(dir + "/seed" + std::to_string(seed) + ".genome");
+    }
     RemoveStaleTemps(dir);
     if (!o.resume) {
       EvolutionParams first = p;

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "format/cell.h"
+
 namespace codi::platform {
 
 // Fixed registers.
@@ -47,7 +49,8 @@ constexpr std::uint32_t kStatusDone = 0x4;     // IRQ_STATUS.DONE
 constexpr std::uint32_t kIrqDone = 0x1;
 
 // Reset values of the RW registers.
-constexpr std::uint32_t kResetConfig = 0x2;  // threshold 2, dendrite XOR
+// The default threshold, dendrite XOR.
+constexpr std::uint32_t kResetConfig = static_cast<std::uint32_t>(kDefaultThreshold);
 constexpr std::uint32_t kResetSteps = 0x1;
 
 // Timing. The machine's clock, and the time each bus access adds (annotated in the

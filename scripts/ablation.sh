@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds="${1:-10}"
 codi=build/host/codi
-[ -x "$codi" ] || scripts/setup.sh >/dev/null
+[ -x "$codi" ] || scripts/setup.sh codi >/dev/null
 median() { sort -g | awk '{v[NR]=$1} END {if (NR==0) print "-"; else if (NR%2) print v[(NR+1)/2]; else print (v[NR/2]+v[NR/2+1])/2}'; }
 printf '| coding | settle | seeds with a full lap | median generations to the lap | median best fitness | median wall time (s) |\n'
 printf '|---|---|---|---|---|---|\n'

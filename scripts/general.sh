@@ -20,7 +20,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 codi=build/host/codi
-[ -x "$codi" ] || scripts/setup.sh >/dev/null
+[ -x "$codi" ] || scripts/setup.sh codi >/dev/null
 seeds=("$@")
 [ ${#seeds[@]} -eq 0 ] && seeds=(1 2 3 4 5)
 generations=${GENERATIONS:-220}

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: builds the project, evolves a 5x5x5 CoDi-1Bit controller that drives the
+# The main job: builds the codi program (only), evolves a 5x5x5 CoDi-1Bit controller that drives the
 # Khepera clockwise round the default world (default settings, packed engine), replays the
 # best genome (trajectory, neuron counters, wheels, snapshots at samples 0 and 250, the
 # report of its wall approaches) and analyzes it: its network with every neuron's role and
@@ -7,7 +7,7 @@
 # Extra arguments go to codi evolve (for example --seed 3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+scripts/setup.sh codi
 run="out/evolve-$(date -u +%Y%m%d-%H%M%S)"
 build/host/codi evolve --out "$run" "$@"
 build/host/codi replay --genome "$run/best.genome" --params "$run/params.txt" --out "$run/replay" \

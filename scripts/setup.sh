@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian packages the project needs (only those missing) and configures and
-# builds it in build/. Used by run-example.sh and test.sh.
+# Installs the Debian packages the project needs (only those missing), configures the project
+# in build/ and builds the targets named (default: all). Used by run-example.sh (which builds
+# only codi) and test.sh.
+# Usage: scripts/setup.sh [TARGET ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(g++ cmake make verilator yosys libgtest-dev libbenchmark-dev libeigen3-dev clang-format
@@ -18,4 +20,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCODI_WERROR=ON >/dev/null
-cmake --build build -j "$(nproc)"
+if [ $# -eq 0 ]; then
+  cmake --build build -j "$(nproc)"
+else
+  cmake --build build -j "$(nproc)" --target "$@"
+fi

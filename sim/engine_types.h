@@ -16,7 +16,7 @@ enum class Dendrite { kXor, kOr };
 // The machine's parameters (spec section 6).
 struct MachineParams {
   Size size;
-  int threshold = 2;  // T, 0..6
+  int threshold = kDefaultThreshold;  // T, 0..kMaxThreshold
   Dendrite dendrite = Dendrite::kXor;
 };
 

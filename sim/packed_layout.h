@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "format/cell.h"
+
 namespace codi::packed {
 
 struct Geometry {
@@ -170,7 +172,7 @@ inline bool RecordsCached(const CellGeometry& g) {
 enum class SignalLogic { kMux, kTree, kAdders };
 
 struct SignalConfig {
-  int threshold = 2;
+  int threshold = kDefaultThreshold;
   bool dendrite_or = false;
   // The signaling logic (packed_kernel.h), all with the same results: kMux, each input one
   // multiplexer of the signal between two record bits, then one carry-save tree over them and

@@ -164,7 +164,7 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
         case 6: {
           const std::string run = s.dir + "/run";
           fs::copy(good_run, run);
-          fs::remove(run + "/lock");
+          fs::remove(run + "/codi.lock");
           const std::string cp = s.Input(good_run + "/checkpoint", "cp");
           fs::remove(run + "/checkpoint");
           if (fs::exists(fs::symlink_status(cp))) fs::rename(cp, run + "/checkpoint");
@@ -195,7 +195,7 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
       EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
       EXPECT_EQ(r.err.rfind("codi ", 0), 0u) << r.err;
       for (const std::string& p : Listing(s.dir)) {
-        const bool own = p.size() > 5 && p.compare(p.size() - 5, 5, "/lock") == 0;
+        const bool own = fs::path(p).filename() == "codi.lock";
         EXPECT_TRUE(before.count(p) || own) << "left " << p << " after: " << r.err;
       }
     }

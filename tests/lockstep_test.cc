@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -11,6 +14,7 @@
 #include "format/random_genome.h"
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
+#include "sim/rtl_host_interface.h"
 #include "sim/verilator_engine.h"
 #include "tests/engine_compare.h"
 
@@ -209,3 +213,24 @@ TEST(SingleMachineEngine, PerLaneCallsTakeExactlyOneLane) {
 
 }  // namespace
 }  // namespace codi
+
+// The host interface's C++ constants are the RTL's own: every localparam OP_* of
+// rtl/codi_defs.vh, by name and value, and no other.
+TEST(RtlHostInterface, OpcodesAreTheRtlsOwn) {
+  std::ifstream in(std::string(CODI_SOURCE_DIR) + "/rtl/codi_defs.vh");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::regex op(R"(localparam \[2:0\] OP_([A-Z]+) = 3'd([0-9]+);)");
+  const std::map<std::string, int> cpp = {
+      {"NOP", codi::rtl::kOpNop},       {"GENE", codi::rtl::kOpGene},
+      {"INJECT", codi::rtl::kOpInject}, {"CONFIG", codi::rtl::kOpConfig},
+      {"LOAD", codi::rtl::kOpLoad},     {"GROW", codi::rtl::kOpGrow},
+      {"SIGNAL", codi::rtl::kOpSignal}, {"CLAMP", codi::rtl::kOpClamp},
+  };
+  std::map<std::string, int> rtl;
+  const std::string s = text.str();
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), op); it != std::sregex_iterator(); ++it) {
+    rtl[(*it)[1].str()] = std::stoi((*it)[2].str());
+  }
+  EXPECT_EQ(rtl, cpp);
+}

@@ -107,6 +107,10 @@ TEST(Outputs, ALinkToAFileIsFollowedAndAFolderIsRefused) {
   EXPECT_TRUE(std::filesystem::is_symlink(d + "/link"));
   EXPECT_EQ(Slurp(d + "/real").rfind("codi-genome 1", 0), 0u);
   ExpectError(Codi(kGenomeArgs + " --out " + d), 1, "is a folder, not a file", "folder");
+  // Two names of one file are one output, not two that overwrite each other.
+  ExpectError(Codi("world --random --seed 1 --out " + d + "/a.world --svg " + d + "/./a.world"), 1,
+              "the same file as", "one file twice");
+  EXPECT_FALSE(Exists(d + "/a.world"));
   ExpectError(Codi(kGenomeArgs + " --out " + d + "/missing/x"), 1, "missing", "no folder");
 }
 
@@ -293,8 +297,15 @@ TEST(Sweep, AKilledSweepResumesToTheUninterruptedTable) {
   EXPECT_EQ(file.out, "");
   ExpectError(Codi("sweep --resume " + d + "/whole --population 4"), 2, "cannot be combined",
               "resume and options");
-  ExpectError(Codi("sweep --seeds 1-3" + opts + "--out " + d + "/whole"), 2,
-              "already holds a sweep", "twice");
+  ExpectError(Codi("sweep --seeds 1-3" + opts + "--out " + d + "/whole"), 2, "already holds a run",
+              "twice");
+  // Neither command starts in a folder that holds the other's run.
+  ExpectError(Codi("evolve --population 4 --out " + d + "/whole"), 2, "already holds a run",
+              "evolve on a sweep");
+  ASSERT_EQ(
+      Codi("evolve --population 4 --generations 1 --max-samples 20 --out " + d + "/run").status, 0);
+  ExpectError(Codi("sweep --seeds 1-2 --out " + d + "/run"), 2, "already holds a run",
+              "sweep on a run");
 }
 
 TEST(Analyze, TheLesionRunsMemoryIsBoundedBeforeItStarts) {

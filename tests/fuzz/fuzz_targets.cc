@@ -127,17 +127,7 @@ void FuzzCli(const std::uint8_t* data, std::size_t size) {
   const std::string cmd = words[0];
   words.erase(words.begin());
   try {
-    if (cmd == "run") CheckRunCommandLine(words);
-    if (cmd == "random-genome") CheckRandomGenomeCommandLine(words);
-    if (cmd == "sense") CheckSenseCommandLine(words);
-    if (cmd == "drive") CheckDriveCommandLine(words);
-    if (cmd == "evolve") CheckEvolveCommandLine(words);
-    if (cmd == "replay") CheckReplayCommandLine(words);
-    if (cmd == "evaluate") CheckEvaluateCommandLine(words);
-    if (cmd == "analyze") CheckAnalyzeCommandLine(words);
-    if (cmd == "render") CheckRenderCommandLine(words);
-    if (cmd == "world") CheckWorldCommandLine(words);
-    if (cmd == "sweep") CheckSweepCommandLine(words);
+    if (const Command* c = FindCommand(cmd)) c->check(words);
   } catch (const UsageError&) {
   } catch (const std::invalid_argument&) {
   }

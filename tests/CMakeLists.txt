@@ -6,10 +6,11 @@ include(GoogleTest)
 # against 8.2 s, GCC 12), a third of the tests' build time.
 add_compile_options($<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-O1>)
 
-# codi_add_test(name LIBS libraries... SOURCES sources...): a GoogleTest program, linked with
-# only the libraries it tests, whose cases are each a ctest test.
+# codi_add_test(name [SLOW] LIBS libraries... SOURCES sources...): a GoogleTest program, linked
+# with only the libraries it tests, whose cases are each a ctest test, labelled "unit" (every
+# case a few seconds at most, `ctest -L unit` well under two minutes) unless SLOW.
 function(codi_add_test name)
-  cmake_parse_arguments(arg "" "" "LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(arg "SLOW" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE CODI_BIN="$<TARGET_FILE:codi>"
@@ -18,7 +19,11 @@ function(codi_add_test name)
     target_compile_definitions(${name} PRIVATE CODI_SANITIZED=1)
   endif()
   codi_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  endif()
 endfunction()
 
 codi_add_test(layout_test LIBS codi_common SOURCES layout_test.cc)
@@ -28,7 +33,7 @@ codi_add_test(process_counters_test LIBS codi_common SOURCES process_counters_te
 codi_add_test(text_format_test LIBS codi_format SOURCES text_format_test.cc)
 codi_add_test(rule_test LIBS codi_engine_factory SOURCES rule_test.cc)
 codi_add_test(lockstep_test LIBS codi_engine_factory SOURCES lockstep_test.cc)
-codi_add_test(packed_test LIBS codi_engine_factory SOURCES packed_test.cc)
+codi_add_test(packed_test SLOW LIBS codi_engine_factory SOURCES packed_test.cc)
 codi_add_test(worker_pool_test LIBS codi_engines SOURCES worker_pool_test.cc)
 codi_add_test(packed_lanes_test LIBS codi_engines SOURCES packed_lanes_test.cc)
 # Every one-cell input of both signaling logics at every threshold: pure vector logic, no memory
@@ -54,7 +59,7 @@ add_dependencies(command_files_test codi)
 # The RTL under Icarus Verilog, against the reference engine.
 find_program(CODI_IVERILOG_BIN iverilog REQUIRED)
 find_program(CODI_VVP_BIN vvp REQUIRED)
-codi_add_test(icarus_test LIBS codi_engine_factory SOURCES icarus_test.cc)
+codi_add_test(icarus_test SLOW LIBS codi_engine_factory SOURCES icarus_test.cc)
 target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BIN}"
                                                CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
 
@@ -109,6 +114,7 @@ set_tests_properties(bench.signal-luts PROPERTIES
 
 add_test(NAME format.clang-format
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
+set_tests_properties(format.clang-format PROPERTIES LABELS unit)
 
 # The SystemC platform: the register interface and the machine behind it (platform_test runs
 # its cases inside the simulation: its own sc_main, not gtest_main), and codi-sc against
@@ -116,7 +122,7 @@ add_test(NAME format.clang-format
 add_executable(platform_test platform_test.cc)
 target_link_libraries(platform_test PRIVATE codi_platform codi_engine_factory GTest::gtest)
 codi_set_warnings(platform_test)
-gtest_discover_tests(platform_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(platform_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 codi_add_test(platform_episode_test LIBS codi_format SOURCES platform_episode_test.cc)
 target_compile_definitions(platform_episode_test PRIVATE CODI_SC_BIN="$<TARGET_FILE:codi-sc>")
 add_dependencies(platform_episode_test codi codi-sc)

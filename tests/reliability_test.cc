@@ -361,23 +361,27 @@ TEST(Analyze, ALargeNetworkIsSummarizedAndGraphvizDiesWithCodi) {
 }
 
 TEST(ExitCodes, CommandLineErrorsExitTwoWithOneStrictNumberParser) {
+  const std::string scratch = Dir("exit-codes");  // where a command that wrongly ran would write
   const std::string w = " --world " + kWorld;
   const std::pair<std::string, std::string> cases[] = {
       {"evolve --population 10 --tournament 11", "tournament"},
       {"evolve --population 10 --elite 10", "elite"},
       {"evolve --population 4096 --trials 20", "65536"},
       {"evolve --random-worlds 1 --random-size-range 300:400", "2.5 x the widest corridor"},
-      {"world --random --seed 1 --size-range 300:400 --out x.world", "2.5 x the widest corridor"},
+      {"world --random --seed 1 --size-range 300:400 --out " + scratch + "/x.world",
+       "2.5 x the widest corridor"},
       {"sense" + w + " --pose 0x1F4 125 0", "found '0x1F4'"},
       {"random-genome --size 5 5 5 --seed 1 --neuron-density 0x1p-1", "found '0x1p-1'"},
-      {"world --random --seed 1 --width-range 0xb4:300 --out x.world", "found '0xb4'"},
+      {"world --random --seed 1 --width-range 0xb4:300 --out " + scratch + "/x.world",
+       "found '0xb4'"},
       {"evolve --density 0x0.2", "found '0x0.2'"},
       {"random-genome --size +5 5 5 --seed 1", "found '+5'"},
       {"drive" + w + " --speeds 1 1 --steps +2", "found '+2'"},
       {"random-genome --size 5 5 5 --seed +1", "found '+1'"},
-      {"render --genome " + kGenome + " --slab 0:10", "z layers 0..4"},
+      {"render --genome " + kGenome + " --slab 0:10 --out " + scratch + "/c.svg", "z layers 0..4"},
   };
   for (const auto& [args, words] : cases) ExpectError(Codi(args), 2, words, args);
+  EXPECT_TRUE(std::filesystem::is_empty(scratch));
   // The smallest positive double is a number (the pose is then against the wall: exit 1).
   const Result tiny = Codi("sense" + w + " --pose 4.9e-324 125 0");
   EXPECT_EQ(tiny.err.find("expected"), std::string::npos) << tiny.err;

@@ -20,7 +20,6 @@
 
 #include "format/cell.h"
 #include "format/genome.h"
-#include "sim/engine_types.h"
 
 namespace codi {
 

@@ -23,6 +23,9 @@ struct Size {
 inline constexpr int kMaxDim = 64;
 bool SizeIsValid(const Size& s);
 
+// How a dendrite cell combines what its children send (spec section 6): XOR (CoDi-1Bit) or OR.
+enum class Dendrite { kXor, kOr };
+
 // The neuron threshold T (spec section 6): 0..kMaxThreshold, kDefaultThreshold unless given.
 inline constexpr int kMaxThreshold = 6;
 inline constexpr int kDefaultThreshold = 2;

@@ -11,8 +11,6 @@
 
 namespace codi {
 
-enum class Dendrite { kXor, kOr };
-
 // The machine's parameters (spec section 6).
 struct MachineParams {
   Size size;

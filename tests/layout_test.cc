@@ -35,7 +35,7 @@ const std::vector<Library>& Libraries() {
        {"sim/engine_factory"},
        {"codi_common", "codi_format", "codi_engines", "codi_verilator"}},
       {"codi_robot", {"robot/"}, {"codi_common"}},
-      {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format", "codi_engines"}},
+      {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format"}},
       {"codi_host",
        {"host/checkpoint", "host/controller", "host/evolution", "host/evolve_options",
         "host/network_roles", "host/sweep.h", "host/sweep.cc"},

@@ -34,7 +34,7 @@ all of them side by side: every generation of every run still going is one batch
 one engine, so a sweep fills the machine's lanes where one run would not. Each run
 gives the results codi evolve --seed S gives with the same options. Prints, per seed,
 whether the best controller completed a lap, the generations it took and the best
-fitness, then the summary line of the README's tables. With --out, DIR holds the
+fitness, then a summary line. With --out, DIR holds the
 sweep's params.txt and sweep.txt (its seeds) from the start, a checkpoint of every run
 (checkpoint-S) after every generation, and at the end sweep.csv and seed<S>.genome
 (each run's best); --resume DIR continues a stopped or killed sweep to the results the

@@ -21,7 +21,7 @@ for coding in range binary; do
     laps=0; gens=(); bests=(); times=()
     for s in $(seq 1 "$seeds"); do
       dir="out/ablation/$coding-settle$settle-seed$s"
-      if [ -f "$dir/checkpoint" ]; then
+      if [ -f "$dir/params.txt" ]; then
         "$codi" evolve --resume "$dir" >/dev/null 2>&1
       else
         "$codi" evolve --seed "$s" --input-coding "$coding" --settle "$settle" --out "$dir" \

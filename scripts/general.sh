@@ -30,7 +30,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 for seed in "${seeds[@]}"; do
   dir=$out/seed-$seed
   start=$(date +%s.%N)
-  if [ -f "$dir/checkpoint" ]; then
+  if [ -f "$dir/params.txt" ]; then
     "$codi" evolve --resume "$dir" --generations "$generations"
   else
     "$codi" evolve --worlds worlds --random-worlds 4 --random-every 10 \

@@ -258,7 +258,7 @@ void OutputFile::Finish() {
   finished_ = true;
 }
 
-void OutputFile::Publish() {
+void OutputFile::Commit() {
   Finish();
   if (committed_) return;
   if (!in_place_ && std::rename(write_path_.c_str(), target_.c_str()) != 0) {
@@ -271,8 +271,6 @@ void OutputFile::Publish() {
   committed_ = true;
   if (fd >= 0 && ::close(fd) != 0) Fail(path_, "cannot write: " + Why());
 }
-
-void OutputFile::Commit() { Publish(); }
 
 void CheckOutputFile(const std::string& path) { OutputFile check(path); }
 
@@ -303,7 +301,7 @@ void OutputSet::Add(const std::string& path, const std::string& content) {
 void OutputSet::Commit() {
   // Every file written out and synced first, so that a failure still publishes none.
   for (auto& f : files_) f->Finish();
-  for (auto& f : files_) f->Publish();
+  for (auto& f : files_) f->Commit();
 }
 
 void CheckOutputDir(const std::string& dir) {

@@ -46,8 +46,7 @@ class OutputFile {
   // temporary file removed).
   void Finish();
   // Finish, then renames the temporary file over the target (same errors).
-  void Publish();
-  void Commit();  // Publish
+  void Commit();
   // The file a rename would replace, as an absolute path (to tell two outputs apart).
   std::string target_key() const;
 

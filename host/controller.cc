@@ -373,7 +373,7 @@ std::vector<EpisodeResult> RunLaneEpisodes(Engine& engine, const std::vector<Gen
         Word& wd = word[w];
         if (wd.error) std::rethrow_exception(wd.error);
         running_here -= static_cast<std::size_t>(wd.ended);
-        ended_total += wd.ended;
+        if (extras.progress) ended_total += wd.ended;
         early_here += wd.early;
         wd.ended = wd.early = 0;
       }

@@ -12,7 +12,7 @@
 namespace codi {
 
 namespace {
-const char kHelp[] =
+const char kHelpHead[] =
     R"(usage: codi run --genome G [--engine reference|verilator|packed] [--threshold T]
                 [--dendrite xor|or] [--grow auto|N] [--signal S] [--inject FILE]
                 [--dump OUT] [--vcd OUT.vcd]
@@ -25,8 +25,9 @@ cell type. Every engine gives the same dump for the same inputs.
   --genome G          genome file (codi-genome 1)
   --engine E          reference (plain C++), verilator (the RTL, cycle-accurate) or
                       packed (bit planes, SIMD); default reference
-  --threshold T       neuron threshold, 0..MAX (default DEFAULT)
-  --dendrite M        dendrite combine: xor (CoDi-1Bit, default) or or
+)";
+const char kHelpTail[] =
+    R"(  --dendrite M        dendrite combine: xor (CoDi-1Bit, default) or or
   --grow auto|N       auto (default): growth steps until a step changes nothing;
                       N: exactly N growth steps
   --signal S          signaling steps after growth, 0..100000000 (default 0)
@@ -35,6 +36,13 @@ cell type. Every engine gives the same dump for the same inputs.
   --dump OUT          write the state dump to OUT atomically (default: standard output)
   --vcd OUT.vcd       with --engine verilator: write a waveform of the whole run
 )";
+
+std::string Help() {
+  return kHelpHead +
+         HelpLine("--threshold T", "neuron threshold, 0.." + std::to_string(kMaxThreshold) +
+                                       " (default " + std::to_string(kDefaultThreshold) + ")") +
+         kHelpTail;
+}
 
 struct Summary {
   int grow_steps = 0;
@@ -88,11 +96,7 @@ void CheckRunCommandLine(const std::vector<std::string>& words) { ParseRun(words
 int RunCommand(const std::vector<std::string>& words) {
   const RunOptions o = ParseRun(words);
   if (o.help) {
-    std::string help = kHelp;
-    help.replace(help.find("0..MAX (default DEFAULT)"), 24,
-                 "0.." + std::to_string(kMaxThreshold) + " (default " +
-                     std::to_string(kDefaultThreshold) + ")");
-    std::cout << help;
+    std::cout << Help();
     return 0;
   }
   const std::string engine_name = o.engine;

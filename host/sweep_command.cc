@@ -61,19 +61,22 @@ struct SweepOptions {
 // "A-B": seeds A to B, A <= B, at most 64 of them; errors name what (a flag or a file's line).
 std::vector<std::uint64_t> SeedRange(const std::string& text, const std::string& what) {
   const std::size_t dash = text.find('-');
-  std::vector<std::uint64_t> seeds;
+  std::uint64_t a = 0, b = 0;
+  bool ok = dash != std::string::npos;
   try {
-    if (dash == std::string::npos) throw InputError("");
-    const std::uint64_t a = ToUnsigned(text.substr(0, dash), "a seed");
-    const std::uint64_t b = ToUnsigned(text.substr(dash + 1), "a seed");
-    if (b < a || b - a >= 64) throw InputError("");
-    for (std::uint64_t s = a;; ++s) {
-      seeds.push_back(s);
-      if (s == b) break;
-    }
+    if (ok) a = ToUnsigned(text.substr(0, dash), "a seed");
+    if (ok) b = ToUnsigned(text.substr(dash + 1), "a seed");
   } catch (const InputError&) {
+    ok = false;
+  }
+  if (!ok || b < a || b - a >= 64) {
     throw UsageError(what + ": expected A-B with A <= B and at most 64 seeds, found '" +
                      ShownPath(text.substr(0, 60)) + "'");
+  }
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = a;; ++s) {
+    seeds.push_back(s);
+    if (s == b) break;
   }
   return seeds;
 }

@@ -248,6 +248,12 @@ bool HasLoop(const World& world) {
     return f == 1;
   };
   if (!is_free(si, sj)) return false;
+  // A loop counts only round a centre the robot cannot reach: inside an island, not in the
+  // free space it drives in (where any small circle would wind round it). A centre in a free
+  // cell needs the whole search to tell whether the robot reaches it; one in an island, none.
+  const int ci = static_cast<int>(std::floor(o.x() / cell));
+  const int cj = static_cast<int>(std::floor(o.y() / cell));
+  const bool centre_free = ci >= 0 && cj >= 0 && ci < nx && cj < ny && is_free(ci, cj);
   bool loop = false;
   std::deque<std::pair<int, int>> queue{{si, sj}};
   label[index(si, sj)] = 0;
@@ -269,17 +275,12 @@ bool HasLoop(const World& world) {
         seen = next;
         queue.emplace_back(a, b);
       } else if (seen != next) {
+        if (!centre_free) return true;
         loop = true;
       }
     }
   }
-  // A loop counts only round a centre the robot cannot reach: inside an island, not in the
-  // free space it drives in (where any small circle would wind round it).
-  const int ci = static_cast<int>(std::floor(o.x() / cell));
-  const int cj = static_cast<int>(std::floor(o.y() / cell));
-  const bool centre_reached =
-      ci >= 0 && cj >= 0 && ci < nx && cj < ny && label[index(ci, cj)] != kUnseen;
-  return loop && !centre_reached;
+  return loop && centre_free && label[index(ci, cj)] == kUnseen;
 }
 
 }  // namespace codi::robot

@@ -21,6 +21,7 @@ struct Batch {
   std::vector<EpisodeResult> results;
   std::vector<std::vector<TrackPoint>> tracks;
   int early_ends = 0;
+  std::vector<long> progress;  // what EpisodeExtras::progress was told, call by call
 };
 
 // spread: the engine from MakeEpisodeEngine (more lanes than episodes), else one lane each.
@@ -41,7 +42,14 @@ Batch RunBatch(int threads, const robot::World& w, const std::vector<Genome>& ge
   extras.early_ends = &b.early_ends;
   extras.clamp = clamp;
   if (tracks) extras.tracks = &b.tracks;
+  extras.progress = [&b](long ended) { b.progress.push_back(ended); };
   b.results = RunEpisodes(*e, genomes, w, starts, p, extras);
+  // The progress callback, called from every thread one at a time, counts up to the batch.
+  EXPECT_FALSE(b.progress.empty());
+  for (std::size_t k = 1; k < b.progress.size(); ++k) EXPECT_LE(b.progress[k - 1], b.progress[k]);
+  if (!b.progress.empty()) {
+    EXPECT_EQ(b.progress.back(), static_cast<long>(genomes.size()));
+  }
   return b;
 }
 

@@ -5,24 +5,14 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "sim/reference_rule.h"
+
 namespace codi {
 
 namespace {
 
-// Does a cell (word w) pass its sig to its neighbour in direction d (spec 6, seen from the
-// cell)? An axon to every neighbour, a dendrite to its parent, a neuron along its axon axis.
-bool Sends(CellWord w, int d) {
-  switch (CellTypeOf(w)) {
-    case kAxon:
-      return true;
-    case kDendrite:
-      return CellGateOf(w) == d;
-    case kNeuron:
-      return Axis(d) == Axis(CellGateOf(w));
-    default:
-      return false;
-  }
-}
+// Does a cell (word w) pass its sig to its neighbour in direction d (spec 6)?
+bool Sends(CellWord w, int d) { return rule::PassesSignal(CellTypeOf(w), CellGateOf(w), d); }
 
 struct TreeCell {
   int owner = -1;      // neuron cell, -1 none

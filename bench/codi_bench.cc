@@ -2,11 +2,10 @@
 // controller's size (5x5x5) and a CBM module's (24x24x24); the packed engine with 64 to 512
 // lanes on 1 and 2 threads. items_per_second is cell updates per second (cells x lanes x
 // steps). After the runs a summary gives every figure as a ratio to the CAM-Brain Machine and
-// to CAM-8, and the packed engine's figures as ratios to the other engines and to its previous
-// layout and signaling logic from the same run. Before the runs it measures the machine's peak
-// 512-bit logic rate (independent vpternlog chains on every thread) and gives every figure as peak
-// bit-operations per cell update: the machine's logic spent on one update, comparable across
-// machines.
+// to CAM-8, and the packed engine's figures as ratios to the other engines from the same run.
+// Before the runs it measures the machine's peak 512-bit logic rate (independent vpternlog chains
+// on every thread) and gives every figure as peak bit-operations per cell update: the machine's
+// logic spent on one update, comparable across machines.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -43,11 +42,7 @@ struct Setup {
   std::string engine;
   int lanes = 1;
   int threads = 1;
-  std::string isa = "auto";
-  std::string layout = "cells";
-  std::string signaling = "mux";
-  std::string growth = "auto";
-  std::string records = "auto";
+  Isa isa = Isa::kAuto;
 };
 
 std::unique_ptr<Engine> Made(const Setup& s, int n) {
@@ -57,10 +52,6 @@ std::unique_ptr<Engine> Made(const Setup& s, int n) {
   o.lanes = s.lanes;
   o.threads = s.threads;
   o.isa = s.isa;
-  o.layout = s.layout;
-  o.signaling = s.signaling;
-  o.growth = s.growth;
-  o.records = s.records;
   return MakeEngine(s.engine, p, o);
 }
 
@@ -146,25 +137,11 @@ void Register() {
            {"packed", lanes, threads}});
     }
   }
-  // The previous layout and the previous signaling logic at 512 lanes.
-  for (int threads : {1, 2}) {
-    setups.push_back({"packed-planes/lanes:512/threads:" + std::to_string(threads),
-                      {"packed", 512, threads, "auto", "planes"}});
-  }
-  for (int threads : {1, 2}) {
-    setups.push_back({"packed-tree/lanes:512/threads:" + std::to_string(threads),
-                      {"packed", 512, threads, "auto", "cells", "tree"}});
-  }
-  // The previous growth form in the cells layout (growth only: it signals as "packed").
-  std::vector<std::pair<std::string, Setup>> sent;
-  for (int threads : {1, 2}) {
-    sent.push_back({"packed-sent/lanes:512/threads:" + std::to_string(threads),
-                    {"packed", 512, threads, "auto", "cells", "mux", "sent"}});
-  }
   // The other kernels this CPU runs, at 512 lanes on one thread.
-  for (const std::string& isa : PackedIsas()) {
+  for (const Isa isa : PackedIsas()) {
     if (isa != PackedIsas().front()) {
-      setups.push_back({"packed-" + isa + "/lanes:512/threads:1", {"packed", 512, 1, isa}});
+      setups.push_back({std::string("packed-") + IsaName(isa) + "/lanes:512/threads:1",
+                        {"packed", 512, 1, isa}});
     }
   }
   for (const auto& [label, setup] : setups) {
@@ -172,35 +149,19 @@ void Register() {
       benchmark::RegisterBenchmark(("BM_Signal/" + label).c_str(), BM_Signal, setup, 64)->Arg(n);
     }
   }
-  // The previous signaling records at 24x24x24, the block's cell records in waves (at 5x5x5
-  // the default records are those).
-  for (int threads : {1, 2}) {
-    Setup waves{"packed", 512, threads};
-    waves.records = "cells";
-    benchmark::RegisterBenchmark(
-        ("BM_Signal/packed-waves/lanes:512/threads:" + std::to_string(threads)).c_str(), BM_Signal,
-        waves, 64)
-        ->Arg(24);
-  }
   // The long calls for the packed engine at 512 lanes and 5x5x5 (where a 64-step call lasts
-  // tens of microseconds; at 24x24x24 it lasts tens of milliseconds), with the previous logic.
+  // tens of microseconds; at 24x24x24 it lasts tens of milliseconds).
   for (const auto& [label, setup] : setups) {
-    if (label.rfind("packed/lanes:512/", 0) != 0 && label.rfind("packed-tree/", 0) != 0) continue;
+    if (label.rfind("packed/lanes:512/", 0) != 0) continue;
     benchmark::RegisterBenchmark(("BM_SignalLong/" + label).c_str(), BM_Signal, setup, 1024)
         ->Arg(5);
   }
-  // Growth: the tree logic grows as "packed" does, the sent form instead.
-  std::vector<std::pair<std::string, Setup>> growing;
-  for (const auto& entry : setups) {
-    if (entry.first.rfind("packed-tree/", 0) != 0) growing.push_back(entry);
-  }
-  growing.insert(growing.end(), sent.begin(), sent.end());
-  for (const auto& [label, setup] : growing) {
+  for (const auto& [label, setup] : setups) {
     for (int n : {5, 24}) {
       benchmark::RegisterBenchmark(("BM_Grow/" + label).c_str(), BM_Grow, setup)->Arg(n);
     }
   }
-  for (const auto& [label, setup] : growing) {
+  for (const auto& [label, setup] : setups) {
     for (int n : {5, 24}) {
       // LoadLanes, untimed, takes 20 times as long as the growth it precedes.
       benchmark::RegisterBenchmark(("BM_GrowUp/" + label).c_str(), BM_GrowUp, setup)
@@ -291,32 +252,15 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                  "core-to-core round trip: %.0f ns before the runs, %.0f ns after (a cache line; "
                  "a call on two threads pays about one)\n",
                  round_trip_ns_, CoreRoundTripNs());
-    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %8s %9s %7s %9s\n", "benchmark", "G/s", "x CBM",
-                 "x CAM-8", "/verilator", "/reference", "/planes", "/previous", "/waves",
-                 "peak/upd");
+    std::fprintf(out, "%-46s %10s %8s %8s %10s %10s %9s\n", "benchmark", "G/s", "x CBM", "x CAM-8",
+                 "/verilator", "/reference", "peak/upd");
     for (const auto& [name, rate] : rate_) {
       const std::string op = name.substr(0, name.find('/'));
       const std::string size = name.substr(name.rfind('/'));
-      std::string vs_v = "", vs_r = "", vs_p = "", vs_a = "", vs_w = "";
+      std::string vs_v = "", vs_r = "";
       if (name.find("/packed") != std::string::npos) {
         vs_v = Ratio(rate, op + "/verilator" + size);
         vs_r = Ratio(rate, op + "/reference" + size);
-      }
-      // The cells layout against the planes layout at the same lanes and threads.
-      const std::string cells = op + "/packed/lanes:512/";
-      if (name.rfind(cells, 0) == 0) {
-        vs_p = Ratio(rate, op + "/packed-planes/lanes:512/" + name.substr(cells.size()), 2);
-        // Against the previous kernel, the same layout, lanes and threads: the mux signaling
-        // logic against the tree, the growth form against the sent one.
-        const bool signal = op.rfind("BM_Signal", 0) == 0;
-        vs_a = Ratio(rate,
-                     op + (signal ? "/packed-tree/lanes:512/" : "/packed-sent/lanes:512/") +
-                         name.substr(cells.size()),
-                     2);
-        // The signaling records against the cell records in waves (24x24x24).
-        if (op == "BM_Signal") {
-          vs_w = Ratio(rate, op + "/packed-waves/lanes:512/" + name.substr(cells.size()), 2);
-        }
       }
       std::string per = "-";
       if (peak_ > 0 && rate > 0) {
@@ -324,13 +268,9 @@ class SummaryReporter : public benchmark::ConsoleReporter {
         std::snprintf(buf, sizeof buf, "%.0f", peak_ / rate);
         per = buf;
       }
-      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %8s %9s %7s %9s\n", name.c_str(),
-                   rate / 1e9, rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str(), vs_p.c_str(),
-                   vs_a.c_str(), vs_w.c_str(), per.c_str());
+      std::fprintf(out, "%-46s %10.3f %8.4f %8.1f %10s %10s %9s\n", name.c_str(), rate / 1e9,
+                   rate / kCbm, rate / kCam8, vs_v.c_str(), vs_r.c_str(), per.c_str());
     }
-    std::fprintf(out,
-                 "/previous: signaling against the tree logic, growth against the sent growth "
-                 "form; /waves: signaling against the block's cell records in waves\n");
     if (peak_ > 0) {
       std::fprintf(out, "1.0x the CBM on this machine: %.0f peak bit-operations per update\n",
                    peak_ / kCbm);
@@ -352,11 +292,11 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   }
 
  private:
-  std::string Ratio(double rate, const std::string& other, int digits = 1) const {
+  std::string Ratio(double rate, const std::string& other) const {
     const auto it = rate_.find(other);
     if (it == rate_.end() || it->second <= 0) return "-";
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, rate / it->second);
+    std::snprintf(buf, sizeof buf, "%.1f", rate / it->second);
     return buf;
   }
 
@@ -446,7 +386,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   std::string kernels;
-  for (const std::string& k : codi::PackedIsas()) kernels += (kernels.empty() ? "" : ",") + k;
+  for (const codi::Isa k : codi::PackedIsas())
+    kernels += (kernels.empty() ? "" : ",") + std::string(codi::IsaName(k));
   const std::string cpu = codi::CpuModel();
   benchmark::AddCustomContext("cpu_model", cpu);
   benchmark::AddCustomContext("packed_kernels", kernels);

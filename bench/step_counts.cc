@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "common/tokenizer.h"
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
+#include "sim/packed_engine.h"
 
 namespace codi {
 namespace {
@@ -35,17 +37,12 @@ constexpr const char* kUsage =
     "  steps=64          steps counted, 1..100000\n"
     "  lanes=64          machines in the batch, 1..4096\n"
     "  threads=1         1..64\n"
-    "  isa=auto          packed kernels: auto, avx512, avx2 or generic\n"
-    "  layout=cells      packed storage: cells or planes\n"
-    "  signaling=mux     packed signaling logic: mux, tree or adders\n"
-    "  growth=auto       packed growth form: auto, sources or sent\n"
-    "  records=auto      packed signaling records: auto, cells or lanes\n";
+    "  isa=auto          packed kernels: auto, avx512, avx2 or generic\n";
 
 struct Args {
   std::map<std::string, std::string> values = {
-      {"engine", "packed"}, {"op", "signal"},   {"size", "5"},      {"steps", "64"},
-      {"lanes", "64"},      {"threads", "1"},   {"isa", "auto"},    {"layout", "cells"},
-      {"signaling", "mux"}, {"growth", "auto"}, {"records", "auto"}};
+      {"engine", "packed"}, {"op", "signal"}, {"size", "5"},  {"steps", "64"},
+      {"lanes", "64"},      {"threads", "1"}, {"isa", "auto"}};
 
   int Int(const std::string& name, int lo, int hi) const {
     const std::string& v = values.at(name);
@@ -76,11 +73,10 @@ int Run(const Args& a) {
   EngineOptions o;
   o.lanes = a.Int("lanes", 1, 4096);
   o.threads = a.Int("threads", 1, 64);
-  o.isa = a.values.at("isa");
-  o.layout = a.values.at("layout");
-  o.signaling = a.values.at("signaling");
-  o.growth = a.values.at("growth");
-  o.records = a.values.at("records");
+  const std::string& isa = a.values.at("isa");
+  const std::optional<Isa> named = IsaFromName(isa);
+  if (!named) throw InputError("isa=" + isa + ": expected auto, avx512, avx2 or generic");
+  o.isa = *named;
   auto e = MakeEngine(a.values.at("engine"), p, o);
   // As codi-bench: grown, and for signaling set going (bench_machines.h).
   GrowBenchMachine(*e, n);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Instructions and cache misses per cell update of every engine and kernel variant, counted by
+# Instructions and cache misses per cell update of every engine and packed kernel, counted by
 # callgrind over a fixed number of steps (build/bench/step-counts, which codi-bench's set-up):
 # the instructions exactly, the misses of a simulated first-level data cache and second-level
 # cache with this machine's sizes (getconf; least recently used, no prefetching), so the figures
@@ -67,26 +67,13 @@ count() {
   for n in 5 24; do
     count "signal/reference/$n" engine=reference size=$n lanes=1 steps="$steps"
     count "signal/verilator/$n" engine=verilator size=$n lanes=1 steps="$steps"
-    for logic in mux tree adders; do
-      count "signal/packed-avx2/cells/$logic/512/$n" size=$n lanes=512 isa=avx2 \
-        signaling=$logic steps="$steps"
-    done
-    count "signal/packed-avx2/planes/512/$n" size=$n lanes=512 isa=avx2 layout=planes \
-      steps="$steps"
-    count "signal/packed-generic/cells/mux/512/$n" size=$n lanes=512 isa=generic steps="$steps"
-    count "signal/packed-avx2/cells/mux/64/$n" size=$n lanes=64 isa=avx2 steps="$steps"
+    count "signal/packed-avx2/512/$n" size=$n lanes=512 isa=avx2 steps="$steps"
+    count "signal/packed-generic/512/$n" size=$n lanes=512 isa=generic steps="$steps"
+    count "signal/packed-avx2/64/$n" size=$n lanes=64 isa=avx2 steps="$steps"
   done
-  # At 24x24x24 the default records are the lanes form; the block's cell records in waves:
-  count "signal/packed-avx2/cells-waves/mux/512/24" size=24 lanes=512 isa=avx2 records=cells \
-    steps="$steps"
   for n in 5 24; do
     count "grow/reference/$n" engine=reference op=grow size=$n lanes=1 steps="$grow_steps"
-    for form in sources sent; do
-      count "grow/packed-avx2/cells/$form/512/$n" op=grow size=$n lanes=512 isa=avx2 \
-        growth=$form steps="$grow_steps"
-    done
-    count "grow/packed-avx2/planes/512/$n" op=grow size=$n lanes=512 isa=avx2 layout=planes \
-      steps="$grow_steps"
+    count "grow/packed-avx2/512/$n" op=grow size=$n lanes=512 isa=avx2 steps="$grow_steps"
   done
   echo "instr/512: instructions per 512 cell updates (a 512-bit vector of eight cells x 64 lanes)"
 } >"$report"

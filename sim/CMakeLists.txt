@@ -1,4 +1,5 @@
-# The engines, in three libraries:
+# The engines, in four libraries:
+#   codi_rule            the rule of one cell as the reference engine applies it
 #   codi_engines         the interface, its checks, the reference and packed engines
 #   codi_verilator       the engine that runs the Verilator models of the RTL (codi_vmodels)
 #   codi_engine_factory  every engine by name
@@ -101,6 +102,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mprefer-vector-width=512")
 endif()
 
+add_library(codi_rule STATIC reference_rule.cc)
+target_link_libraries(codi_rule PUBLIC codi_format)
+codi_set_warnings(codi_rule)
+
 find_package(Threads REQUIRED)
 add_library(codi_engines STATIC
   engine.cc
@@ -108,11 +113,12 @@ add_library(codi_engines STATIC
   lane_loop_engine.cc
   packed_engine.cc
   packed_lanes.cc
+  packed_layout.cc
   ${packed_kernels}
   reference_engine.cc
   single_machine_engine.cc
   worker_pool.cc)
-target_link_libraries(codi_engines PUBLIC codi_format Threads::Threads)
+target_link_libraries(codi_engines PUBLIC codi_format codi_rule Threads::Threads)
 codi_set_warnings(codi_engines)
 
 add_library(codi_verilator STATIC verilator_engine.cc)

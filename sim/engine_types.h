@@ -18,32 +18,14 @@ struct MachineParams {
   Dendrite dendrite = Dendrite::kXor;
 };
 
+// The packed engine's kernel: the best this CPU runs, or one instruction set.
+enum class Isa { kAuto, kAvx512, kAvx2, kGeneric };
+
 // How an engine is built; none of these change results.
 struct EngineOptions {
-  int lanes = 1;             // machines in the batch, 1..kMaxLanes
-  int threads = 1;           // worker threads (packed engine), 1..kMaxThreads
-  std::string isa = "auto";  // packed engine kernel: auto, avx512, avx2 or generic
-  // Packed engine storage (packed_layout.h): "cells", 64-lane blocks of cell-major words that
-  // stay in the first-level cache at the controller's sizes, or "planes", blocks of up to 512
-  // lanes of K-word vectors per cell on the padded grid.
-  std::string layout = "cells";
-  // Packed engine signaling logic (packed_kernel.h): "mux", each input one multiplexer of its
-  // signal between two record bits, then one carry-save adder tree over them and the counter;
-  // "tree", the previous kernel, the same tree over the excitatory and complemented inhibitory
-  // inputs; or "adders", the one before, input counts, then an adder and a subtractor.
-  std::string signaling = "mux";
-  // Packed engine growth data in the cells layout (packed_kernel.h): "sources", what each cell
-  // can receive from each direction and what its neighbours are; "sent", the previous form, the
-  // growth signals each cell sends toward each direction; "auto", sources, whose growth phases
-  // are the faster on every grid measured (bench/README.md). The planes layout has one form.
-  std::string growth = "auto";
-  // Packed engine signaling records in the cells layout (packed_layout.h, LaneGeometry):
-  // "lanes", each lane's grid a bit plane of its own for signaling, one bit per cell (a
-  // 24x24x24 lane's planes and records stay in the first-level cache through a call's steps);
-  // "cells", the block's cell-major records, in waves of several steps where they do not fit a
-  // core's second-level cache (the previous form); "auto", lanes where a block's records
-  // exceed 256 KB (larger than the controller's 5x5x5), else cells.
-  std::string records = "auto";
+  int lanes = 1;         // machines in the batch, 1..kMaxLanes
+  int threads = 1;       // worker threads (packed engine), 1..kMaxThreads
+  Isa isa = Isa::kAuto;  // packed engine kernel
   // Verilator engine: 0, the registers power up zero; otherwise the model built with
   // --x-initial unique (CODI_VERILATOR_XINIT_SIZES), every register powering up random from
   // this seed before the reset, as real hardware's would.

@@ -1,13 +1,9 @@
 // packed_layout.h: the storage the packed engine's kernels work on, independent of the
 // instruction set they are compiled for.
 //
-// Two layouts. In both, every field of the cell state is a bit plane: bit j of a cell's word is
-// lane j of a block. The planes layout cuts a batch into blocks of 64*K lanes (K = 1, 2, 4 or 8
-// words), one K-word vector per cell, on a grid padded by one BLANK cell on every side, so the
-// neighbour of a cell in direction d is always at the fixed index offset Geometry::offset[d] and
-// the padding cells, which are never written, stand for the outside of the grid (spec 1). The
-// cells layout (CellGeometry, below) cuts it into blocks of 64 lanes, one word per cell, and
-// the kernels step eight neighbouring cells per vector.
+// Every field of the cell state is a bit plane: bit j of a cell's word is lane j of a block of
+// 64 lanes, one word per cell (CellGeometry, below), and the kernels step eight neighbouring
+// cells per vector. A large grid signals in the lanes form instead (LaneGeometry, below).
 #ifndef CODI_SIM_PACKED_LAYOUT_H_
 #define CODI_SIM_PACKED_LAYOUT_H_
 
@@ -17,18 +13,6 @@
 #include "format/cell.h"
 
 namespace codi::packed {
-
-struct Geometry {
-  int x = 0, y = 0, z = 0;  // the grid
-  int px = 0, pxy = 0;      // padded row and slice lengths: x + 2, (x + 2) * (y + 2)
-  int padded = 0;           // padded cells: (x + 2) * (y + 2) * (z + 2)
-  int offset[6] = {};       // index offset of the neighbour in direction d
-
-  explicit Geometry(int gx = 1, int gy = 1, int gz = 1);
-  int Padded(int cx, int cy, int cz) const {
-    return (cx + 1) + px * ((cy + 1) + (y + 2) * (cz + 1));
-  }
-};
 
 // The cells layout: blocks of 64 lanes, one word per cell in every plane, the cells in index
 // order (x fastest, no padding), so that one 512-bit vector holds eight neighbouring cells and
@@ -54,10 +38,9 @@ struct CellGeometry {
   int span() const { return 8 * vectors; }  // words of a record plane
 };
 
-// The planes of a block, each `padded` vectors of K words (planes layout) or `stride` words
-// (cells layout). The growth step reads the current
-// type/gate planes and writes the next ones; a signaling step reads kSig and writes kSigNext.
-// The kernels swap the pointers, not the data.
+// The planes of a block, each `stride` words. Growth updates the type and gate planes in place;
+// a signaling step reads kSig and writes kSigNext, and the kernels swap the pointers, not the
+// data.
 enum Plane : int {
   kT0,
   kT1,
@@ -69,35 +52,24 @@ enum Plane : int {
   kM2,
   kM3,
   kM4,
-  kM5,  // gene mask M, bit d in plane kM0 + d (cells layout: 0 where d leaves the grid)
-  kNextT0,
-  kNextT1,
-  kNextG0,
-  kNextG1,
-  kNextG2,
+  kM5,  // gene mask M, bit d in plane kM0 + d (0 where d leaves the grid)
   kSig,
   kSigNext,  // signal, current and next
   kInj,      // inject bits of the coming steps
   kClamp,    // clamp bits, kept until set again (spec 7)
-  kPlanes,
-  // The cells layout's growth (GrowthForm below): kSent, the growth signals that each cell
-  // sends toward direction e; kSources, the lanes in which the cell is an AXON or a NEURON,
-  // and a DENDRITE or a NEURON, as its neighbours read them, and in the memory of the sent
-  // planes what each cell can receive from each direction (six vectors a group of eight cells,
-  // within the first six planes; planes kSentDendrite.. serve as scratch while it is derived;
-  // after a whole growth phase the first three of a lane that grew in it hold its gate).
-  kSentAxon = kPlanes,
-  kSentDendrite = kSentAxon + 6,
-  kSendsAxon = kSentDendrite + 6,
+  // The growth data (packed_growth.h): kFrom, six planes' memory holding what each cell can
+  // receive from each direction (six vectors a group of eight cells; after a whole growth phase
+  // the first three of a lane that grew in it hold its gate); kToward + e, scratch while it is
+  // derived; kSendsAxon and kSendsDendrite, the lanes in which the cell is an AXON or a NEURON,
+  // and a DENDRITE or a NEURON, as its neighbours read them.
+  kFrom,
+  kToward = kFrom + 6,
+  kSendsAxon = kToward + 6,
   kSendsDendrite,
-  kCellPlanes
+  kPlanes
 };
 
-// The two forms of the cells layout's growth data (packed_kernel.h): the signals each cell
-// sends, or what each cell can receive and what its neighbours are.
-enum class GrowthForm { kSent, kSources };
-
-// The cell record (in the cells layout, kRecord vectors of eight cells per group of eight): what
+// The cell record (kRecord vectors of eight cells per group of eight): what
 // the signaling step reads and writes of a cell besides the signals, kept together so that one
 // pointer reaches all of it. The first 14 vectors are derived from the grown structure (spec 6)
 // before signaling: kPass + d, the lanes in which the cell takes the signal from direction d
@@ -105,10 +77,9 @@ enum class GrowthForm { kSent, kSources };
 // d (a neighbour that sends to it); kNeuron, the lanes in which the cell is a NEURON. A neuron
 // lane also has both kPass + d and kInhibit + d set in some directions it takes nothing from
 // (its constant inputs), and kBias set or not, so that its number of inhibitory inputs plus its
-// constant inputs plus 2 kBias is 4 (BalanceInputs in packed_kernel.h): the mux logic adds each
-// input as one bit and needs no other correction; the tree and adders logics count such a
-// direction once as excitatory and once as inhibitory, which cancels. kAcc + k: bit k of the
-// activation counter (two's complement).
+// constant inputs plus 2 kBias is 4 (BalanceInputs in packed_signal.h): the signaling step adds
+// each input as one bit and needs no other correction. kAcc + k: bit k of the activation
+// counter (two's complement).
 inline constexpr int kPass = 0;
 inline constexpr int kInhibit = 6;
 inline constexpr int kNeuron = 12;
@@ -119,28 +90,27 @@ inline constexpr int kRecord = 18;
 // A cache line or more each, so that the lists one thread changes every step are never in a line
 // another thread's block reads.
 struct alignas(64) Block {
-  int words = 1;                           // K
-  std::uint64_t* plane[kCellPlanes] = {};  // kPlanes (or kCellPlanes) planes, 64-byte aligned
-  std::uint64_t* record = nullptr;         // padded * kRecord * K words
-  std::vector<int> injected;               // padded cells whose kInj vector may be non-zero
-  std::vector<int> clamped;                // padded cells whose kClamp vector may be non-zero
-  // Cells layout: the vectors of eight cells that hold an injected or clamped cell, ascending
-  // (set before each signaling job from the two lists above).
+  std::uint64_t* plane[kPlanes] = {};  // 64-byte aligned, `stride` words apart
+  std::uint64_t* record = nullptr;     // span() * kRecord words
+  // The words (halo + cell index) of the cells whose kInj or kClamp word may be non-zero.
+  std::vector<int> injected;
+  std::vector<int> clamped;
+  // The vectors of eight cells that hold an injected or clamped cell, ascending (set before each
+  // signaling job from the two lists above).
   std::vector<int> fixed;
   bool fixed_ready = false;  // the lists above are already sorted and `fixed` is set from them
 };
 
-// The lanes form of the signaling records (EngineOptions::records): each lane of a cells-layout
-// block has a grid of its own for signaling, one bit per cell in cell index order, so that a
-// 512-bit vector holds 512 cells of one lane and the neighbour in direction d is the plane read
-// offset[d] bits further (a 24x24x24 lane's planes and records, 36 KB, stay in the first-level
-// cache while it runs all the steps of a call; the block's cell-major records, 2.0 MB, do not
-// fit the second level). A lane's storage, in 64-byte vectors: two signal planes of `halo`,
-// `vectors` and `halo` vectors each (the halo covers the farthest neighbour), the kRecord
-// record vectors of each vector of cells together, then the inject and clamp planes. The
-// records are the block's cell records (CellBuild), one lane's bits each; a link to outside the
-// grid is zero in them, so what a read finds across a row's or slice's end, in the halo or past
-// the cells, never counts.
+// The lanes form of the signaling records: each lane of a has a grid of its own for signaling, one
+// bit per cell in cell index order, so that a 512-bit vector holds 512 cells of one lane and the
+// neighbour in direction d is the plane read offset[d] bits further (a 24x24x24 lane's planes and
+// records, 36 KB, stay in the first-level cache while it runs all the steps of a call; the block's
+// cell-major records, 2.0 MB, do not fit the second level). A lane's storage, in 64-byte vectors:
+// two signal planes of `halo`, `vectors` and `halo` vectors each (the halo covers the farthest
+// neighbour), the kRecord record vectors of each vector of cells together, then the inject and
+// clamp planes. The records are the block's cell records (CellBuild), one lane's bits each; a link
+// to outside the grid is zero in them, so what a read finds across a row's or slice's end, in the
+// halo or past the cells, never counts.
 struct LaneGeometry {
   int x = 0, y = 0, z = 0;
   int cells = 0;       // x * y * z
@@ -160,62 +130,39 @@ struct LaneGeometry {
   long RecordWord(int c, int k) const { return 8L * (kRecord * (c >> 9) + k) + ((c >> 6) & 7); }
 };
 
-// A cells-layout block whose records are at most this many bytes steps in place, each step
-// over the whole block; a larger one steps in waves (packed_kernel.h, CellSignal) or, with the
-// "auto" records, in the lanes form.
+// A block whose records are at most this many bytes (the controller's 5x5x5 block's are 18 KB)
+// signals in place, each step over the whole block; a larger one signals in the lanes form,
+// whose lane's planes and records stay in the first-level cache through a call's steps.
 inline constexpr long kCachedRecordBytes = 256 * 1024;
 inline constexpr long kRecordVectorBytes = 64L * kRecord;  // a vector of eight cells' records
 inline bool RecordsCached(const CellGeometry& g) {
   return g.vectors * kRecordVectorBytes <= kCachedRecordBytes;
 }
 
-enum class SignalLogic { kMux, kTree, kAdders };
-
 struct SignalConfig {
   int threshold = kDefaultThreshold;
   bool dendrite_or = false;
-  // The signaling logic (packed_kernel.h), all with the same results: kMux, each input one
-  // multiplexer of the signal between two record bits, then one carry-save tree over them and
-  // the counter; kTree, the previous kernel, the same tree over the excitatory and the
-  // complemented inhibitory inputs; kAdders, the one before, input counts, then an adder and a
-  // subtractor.
-  SignalLogic logic = SignalLogic::kMux;
 };
 
-// One instruction set's kernels, for K = 1, 2, 4, 8 (index log2 K). Rows are the x-rows of the
-// grid, row = y + Y * z; a range of rows lets threads share one block.
+// One instruction set's kernels, over vectors [v0, v1) of eight cells where they take a range
+// (which lets threads share one block). growth_sources derives the growth data from the loaded
+// cells; a growth step is grow on every vector, which updates the type and gate planes in place
+// and sets grew[v] for the vectors in which a lane grew (*changed: some lane grew), then
+// growth_seen, which writes those vectors' part of the growth data again. grow_block does both
+// for a whole block in one pass.
 struct KernelTable {
   const char* isa;
-  // One growth step of rows [row0, row1): reads the current type and gate planes, writes the
-  // next ones (the caller swaps them when every row is done); *changed: some lane grew.
-  void (*grow[4])(Block& b, const Geometry& g, int row0, int row1, bool* changed);
-  // Derives the signaling planes of the cell records of rows [row0, row1).
-  void (*build[4])(Block& b, const Geometry& g, int row0, int row1);
-  // steps signaling steps of the whole block.
-  void (*signal[4])(Block& b, const Geometry& g, const SignalConfig& c, int steps);
-  // One signaling step of rows [row0, row1) from the signal plane sig into out, the injected
-  // cells of those rows included.
-  void (*signal_rows[4])(Block& b, const Geometry& g, const SignalConfig& c, int row0, int row1,
-                         const std::uint64_t* sig, std::uint64_t* out);
-  // The same on the cells layout, over vectors [v0, v1) of eight cells, with the growth data in
-  // the given form. cell_growth_sent derives it from the loaded cells; a growth step is
-  // cell_grow on every vector, which updates the type and gate planes in place and sets grew[v]
-  // for the vectors in which a lane grew, then cell_growth_resend, which derives those vectors'
-  // part of it again. cell_grow_block does both for a whole block in one pass.
-  void (*cell_growth_sent)(Block& b, const CellGeometry& g, GrowthForm form, int v0, int v1);
-  void (*cell_grow)(Block& b, const CellGeometry& g, GrowthForm form, int v0, int v1,
-                    std::uint8_t* grew, bool* changed);
-  void (*cell_growth_resend)(Block& b, const CellGeometry& g, GrowthForm form, int v0, int v1,
-                             const std::uint8_t* grew);
-  void (*cell_grow_block)(Block& b, const CellGeometry& g, GrowthForm form, std::uint8_t* grew,
-                          bool* changed);
-  // A whole growth phase of a block in the kSources form, its growth data derived: steps until
-  // one grows nothing or max_steps have run; returns whether the last step grew nothing.
-  bool (*cell_grow_phase)(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew);
-  void (*cell_build)(Block& b, const CellGeometry& g, int v0, int v1);
-  void (*cell_signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
-  void (*cell_signal_range)(Block& b, const CellGeometry& g, const SignalConfig& c, int v0, int v1,
-                            const std::uint64_t* sig, std::uint64_t* out);
+  void (*growth_sources)(Block& b, const CellGeometry& g, int v0, int v1);
+  void (*grow)(Block& b, const CellGeometry& g, int v0, int v1, std::uint8_t* grew, bool* changed);
+  void (*growth_seen)(Block& b, const CellGeometry& g, int v0, int v1, const std::uint8_t* grew);
+  void (*grow_block)(Block& b, const CellGeometry& g, std::uint8_t* grew, bool* changed);
+  // A whole growth phase of a block, its growth data derived: steps until one grows nothing or
+  // max_steps have run; returns whether the last step grew nothing.
+  bool (*grow_phase)(Block& b, const CellGeometry& g, int max_steps, std::uint8_t* grew);
+  // Derives the signaling records of vectors [v0, v1) from the grown cells.
+  void (*build)(Block& b, const CellGeometry& g, int v0, int v1);
+  // steps signaling steps of a whole block whose records are RecordsCached.
+  void (*signal)(Block& b, const CellGeometry& g, const SignalConfig& c, int steps);
   // steps signaling steps of one lane in the lanes form (LaneGeometry), from its signal plane
   // `plane` (0 or 1; the other then holds the result if steps is odd); fixed lists, ascending,
   // the vectors whose inject or clamp bits are not all zero.

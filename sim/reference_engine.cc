@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "sim/engine_checks.h"
+#include "sim/reference_rule.h"
 
 namespace codi {
 
@@ -51,18 +52,6 @@ void ReferenceEngine::SetClamp(const std::vector<int>& cells) {
   clamped_ = std::move(clamped);
 }
 
-bool ReferenceEngine::SendsAxonGrowth(const CellState& n, int e) {
-  if (n.type == kAxon) return (n.mask >> e) & 1;
-  if (n.type == kNeuron) return Axis(e) == Axis(n.gate);
-  return false;
-}
-
-bool ReferenceEngine::SendsDendriteGrowth(const CellState& n, int e) {
-  if (n.type == kDendrite) return (n.mask >> e) & 1;
-  if (n.type == kNeuron) return Axis(e) != Axis(n.gate);
-  return false;
-}
-
 // Section 5: a BLANK cell takes the single axon signal it receives, else the single dendrite
 // signal; collisions of one kind annihilate. Nothing else changes.
 bool ReferenceEngine::Grow() {
@@ -77,11 +66,11 @@ bool ReferenceEngine::Grow() {
       if (n < 0) continue;
       const CellState& nc = cells_[static_cast<std::size_t>(n)];
       const int e = Opp(d);  // where this cell lies, seen from n
-      if (SendsAxonGrowth(nc, e)) {
+      if (rule::SendsAxonGrowth(nc.type, nc.gate, nc.mask, e)) {
         ++axon_count;
         axon_dir = d;
       }
-      if (SendsDendriteGrowth(nc, e)) {
+      if (rule::SendsDendriteGrowth(nc.type, nc.gate, nc.mask, e)) {
         ++dend_count;
         dend_dir = d;
       }
@@ -105,17 +94,7 @@ int ReferenceEngine::Receive(int i, int d) const {
   const int n = Neighbour(i, d);
   if (n < 0) return 0;
   const CellState& nc = cells_[static_cast<std::size_t>(n)];
-  const int e = Opp(d);
-  switch (nc.type) {
-    case kAxon:
-      return nc.sig;
-    case kDendrite:
-      return nc.gate == e ? nc.sig : 0;
-    case kNeuron:
-      return Axis(d) == Axis(nc.gate) ? nc.sig : 0;
-    default:
-      return 0;
-  }
+  return rule::PassesSignal(nc.type, nc.gate, Opp(d)) ? nc.sig : 0;
 }
 
 // Sections 6 and 7.
@@ -137,46 +116,19 @@ void ReferenceEngine::Signal(const std::vector<int>& inject) {
     for (int d = 0; d < kDirections; ++d) rx[d] = Receive(i, d);
     switch (c.type) {
       case kAxon:
-        out.sig = rx[c.gate];
+        out.sig = rule::AxonSignal(c.gate, rx);
         break;
-      case kDendrite: {
-        int v = 0;
-        for (int d = 0; d < kDirections; ++d) {
-          if (d == c.gate) continue;
-          v = params_.dendrite == Dendrite::kXor ? (v ^ rx[d]) : (v | rx[d]);
-        }
-        out.sig = v;
+      case kDendrite:
+        out.sig = rule::DendriteSignal(c.gate, rx, params_.dendrite);
+        break;
+      case kNeuron: {
+        const rule::NeuronNext n = rule::NeuronStep(c.gate, c.mask, c.acc, rx, params_.threshold,
+                                                    injected[static_cast<std::size_t>(i)] != 0,
+                                                    clamped_[static_cast<std::size_t>(i)]);
+        out.sig = n.sig;
+        out.acc = n.acc;
         break;
       }
-      case kNeuron:
-        if (clamped_[static_cast<std::size_t>(i)]) {  // clamp wins over inject
-          out.sig = 0;
-          out.acc = 0;
-          break;
-        }
-        if (injected[static_cast<std::size_t>(i)]) {
-          out.sig = 1;
-          out.acc = 0;
-          break;
-        }
-        {
-          int s = c.acc;
-          for (int d = 0; d < kDirections; ++d) {
-            if (Axis(d) == Axis(c.gate)) continue;  // its own axon faces are not inputs
-            s += ((c.mask >> d) & 1) ? rx[d] : -rx[d];
-          }
-          if (s > params_.threshold) {
-            out.sig = 1;
-            out.acc = 0;
-          } else if (s < -8) {
-            out.sig = 0;
-            out.acc = -8;
-          } else {
-            out.sig = 0;
-            out.acc = s;
-          }
-        }
-        break;
       default:
         break;  // BLANK: sig stays 0
     }

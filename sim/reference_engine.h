@@ -1,5 +1,6 @@
 // reference_engine.h: the oracle. Plain C++ that follows spec sections 4-7 clause by clause,
-// one cell at a time, double-buffered; written to be read, not to be fast.
+// one cell at a time (each cell's rule in reference_rule.h), double-buffered; written to be
+// read, not to be fast.
 #ifndef CODI_SIM_REFERENCE_ENGINE_H_
 #define CODI_SIM_REFERENCE_ENGINE_H_
 
@@ -33,9 +34,6 @@ class ReferenceEngine : public SingleMachineEngine {
 
   // The neighbour of cell i in direction d, or -1 outside the grid.
   int Neighbour(int i, int d) const;
-  // Spec section 5: does n send an axon (dendrite) growth signal toward direction e?
-  static bool SendsAxonGrowth(const CellState& n, int e);
-  static bool SendsDendriteGrowth(const CellState& n, int e);
   // Spec section 6: what cell i receives from its neighbour in direction d.
   int Receive(int i, int d) const;
 

@@ -15,16 +15,6 @@ inline void Relax() {
 
 }  // namespace
 
-void SpinBarrier::Wait() {
-  const unsigned phase = phase_.load(std::memory_order_acquire);
-  if (arrived_.fetch_add(1, std::memory_order_acq_rel) == n_ - 1) {
-    arrived_.store(0, std::memory_order_relaxed);
-    phase_.store(phase + 1, std::memory_order_release);
-  } else {
-    while (phase_.load(std::memory_order_acquire) == phase) Relax();
-  }
-}
-
 WorkerPool::WorkerPool(int threads)
     : threads_(threads < 1 ? 1 : threads), done_(new Done[static_cast<std::size_t>(threads_)]) {
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { Work(t); });

@@ -14,18 +14,6 @@
 
 namespace codi {
 
-// n threads wait at Wait() until all n have arrived; reusable.
-class SpinBarrier {
- public:
-  explicit SpinBarrier(int n) : n_(n) {}
-  void Wait();
-
- private:
-  int n_;
-  std::atomic<int> arrived_{0};
-  std::atomic<unsigned> phase_{0};
-};
-
 // A job's handoff costs what the cache lines it moves between cores cost: on a machine whose
 // cores are a quarter of a microsecond apart, each line a worker must fetch before it can start
 // (and each pointer it must follow to find the next) delays it by as much. So a job is one

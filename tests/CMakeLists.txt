@@ -105,13 +105,6 @@ endif()
 
 add_subdirectory(fuzz)
 
-# One cell's signaling step mapped to 3-input LUTs (the count bench/README.md compares with the
-# packed kernels' operations): the script runs and finds a count for both dendrite modes, from
-# both logics' records.
-add_test(NAME bench.signal-luts COMMAND ${PROJECT_SOURCE_DIR}/scripts/signal-luts.sh 2)
-set_tests_properties(bench.signal-luts PROPERTIES
-  PASS_REGULAR_EXPRESSION "T=2 xor, the tree logic's record: [1-9][0-9]* LUTs\nT=2 or, the tree logic's record: [1-9][0-9]* LUTs\nT=2 xor, the mux logic's record: [1-9][0-9]* LUTs\nT=2 or, the mux logic's record: [1-9][0-9]* LUTs")
-
 add_test(NAME format.clang-format
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
 set_tests_properties(format.clang-format PROPERTIES LABELS unit)

@@ -29,7 +29,7 @@ inline std::vector<CellWord> CellsOfAllLanes(const Engine& e) {
   const int cells = e.params().size.cells();
   const auto lanes = static_cast<std::size_t>(e.lanes());
   std::vector<CellWord> out(static_cast<std::size_t>(cells) * lanes);
-  if (PackedBlockLanes(e) > 0) {
+  if (!PackedIsaOf(e).empty()) {
     std::vector<CellWord> v;
     for (int c = 0; c < cells; ++c) {
       e.CellInLanes(c, &v);

@@ -29,13 +29,14 @@ const std::vector<Library>& Libraries() {
   static const std::vector<Library> kLibraries = {
       {"codi_common", {"common/"}, {}},
       {"codi_format", {"format/"}, {"codi_common"}},
-      {"codi_engines", {"sim/"}, {"codi_common", "codi_format"}},
+      {"codi_rule", {"sim/reference_rule"}, {"codi_common", "codi_format"}},
+      {"codi_engines", {"sim/"}, {"codi_common", "codi_format", "codi_rule"}},
       {"codi_verilator", {"sim/verilator_engine"}, {"codi_common", "codi_format", "codi_engines"}},
       {"codi_engine_factory",
        {"sim/engine_factory"},
        {"codi_common", "codi_format", "codi_engines", "codi_verilator"}},
       {"codi_robot", {"robot/"}, {"codi_common"}},
-      {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format"}},
+      {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format", "codi_rule"}},
       {"codi_host",
        {"host/checkpoint", "host/controller", "host/evolution", "host/evolve_options",
         "host/network_roles", "host/sweep.h", "host/sweep.cc"},
@@ -207,11 +208,14 @@ TEST(Layout, TheLibraryTableSeesAViolation) {
   // must be a violation, and a format file including common must not.
   EXPECT_EQ(LibraryOf("robot/world.cc"), "codi_robot");
   EXPECT_EQ(LibraryOf("sim/engine.h"), "codi_engines");
+  EXPECT_EQ(LibraryOf("sim/reference_rule.h"), "codi_rule");
   EXPECT_EQ(LibraryOf("sim/verilator_engine.cc"), "codi_verilator");
   EXPECT_EQ(LibraryOf("host/evolution.h"), "codi_host");
   EXPECT_EQ(LibraryOf("host/run_command.cc"), "codi_cli");
   EXPECT_EQ(LibraryOf("tests/x.cc"), "");
-  const Library& robot = Libraries()[5];
+  const Library& robot =
+      *std::find_if(Libraries().begin(), Libraries().end(),
+                    [](const Library& l) { return std::string(l.name) == "codi_robot"; });
   EXPECT_EQ(LibraryOf("analysis/network.cc"), "codi_analysis");
   ASSERT_STREQ(robot.name, "codi_robot");
   EXPECT_EQ(std::count_if(robot.uses.begin(), robot.uses.end(),

@@ -19,8 +19,7 @@ namespace codi {
 namespace {
 
 struct Case {
-  std::string layout;
-  std::string isa;
+  Isa isa;
   int lanes;
   int threads;
   Size size;
@@ -28,25 +27,14 @@ struct Case {
   int threshold;
   std::uint64_t seed;
   int signal_steps;
-  std::string signaling = "mux";
   int max_repeat = 3;  // signaling steps per call: 1..max_repeat
-  std::string growth = "auto";
   bool phase = false;  // grown by GrowUntilStable (a whole phase at once), not step by step
-  std::string records = "auto";
 };
 
-// The signaling records a packed engine of this layout, size and EngineOptions::records has.
-std::string RecordsOf(const std::string& layout, const Size& size, const std::string& records) {
-  if (layout != "cells") return "";
-  if (records != "auto") return records;
-  // A block's cell records: 18 vectors of 64 bytes per 8 cells.
+// The signaling records a packed engine of this size has: the lanes form where a block's cell
+// records (18 vectors of 64 bytes per 8 cells) exceed 256 KB.
+std::string RecordsOf(const Size& size) {
   return (size.cells() + 7) / 8 * 18 * 64 > 256 * 1024 ? "lanes" : "cells";
-}
-
-// The growth form a packed engine of this layout and EngineOptions::growth has.
-std::string GrowthFormOf(const std::string& layout, const std::string& growth) {
-  if (layout != "cells") return "";
-  return growth == "auto" ? "sources" : growth;
 }
 
 // A batch of random genomes, lane l's from seed + l.
@@ -68,19 +56,12 @@ void RunLockstep(const Case& c, const std::string& oracle) {
   po.lanes = c.lanes;
   po.threads = c.threads;
   po.isa = c.isa;
-  po.layout = c.layout;
-  po.signaling = c.signaling;
-  po.growth = c.growth;
-  po.records = c.records;
   EngineOptions ro;
   ro.lanes = c.lanes;
   auto packed = MakeEngine("packed", p, po);
   auto ref = MakeEngine(oracle, p, ro);
-  ASSERT_EQ(PackedIsaOf(*packed), c.isa);
-  ASSERT_EQ(PackedLayoutOf(*packed), c.layout);
-  ASSERT_EQ(PackedSignalingOf(*packed), c.signaling);
-  ASSERT_EQ(PackedGrowthOf(*packed), GrowthFormOf(c.layout, c.growth));
-  ASSERT_EQ(PackedRecordsOf(*packed), RecordsOf(c.layout, c.size, c.records));
+  ASSERT_EQ(PackedIsaOf(*packed), IsaName(c.isa));
+  ASSERT_EQ(PackedRecordsOf(*packed), RecordsOf(c.size));
   SplitMix64 rng(c.seed * 104729 + 3);
   std::vector<Genome> genomes;
   for (int l = 0; l < c.lanes; ++l) {
@@ -118,7 +99,7 @@ void RunLockstep(const Case& c, const std::string& oracle) {
       ref->SetClampLanes(clamp);
       packed->SetClampLanes(clamp);
     }
-    // The host's settle steps, or longer runs (a large block steps in waves of several steps).
+    // The host's settle steps, or longer runs.
     const int repeat = 1 + static_cast<int>(rng.below(static_cast<std::uint32_t>(c.max_repeat)));
     ref->SignalLanes(inject, repeat);
     if (rng.below(2) == 0) {
@@ -178,82 +159,48 @@ std::vector<Case> Cases() {
   std::vector<Case> out;
   std::uint64_t seed = 1;
   const int lane_counts[] = {1, 63, 64, 65, 500, 512};
-  // The cells layout on every kernel; the planes layout (kept for comparison) on the best.
-  for (const std::string layout : {"cells", "planes"}) {
-    for (const std::string& isa : PackedIsas()) {
-      if (layout == "planes" && isa != PackedIsas().front()) continue;
-      int combo = 0;
-      for (int lanes : lane_counts) {
-        const Dendrite d = combo % 2 ? Dendrite::kOr : Dendrite::kXor;
-        const int t = (combo / 2) % 3 == 0 ? 0 : ((combo / 2) % 3 == 1 ? 2 : 6);
-        ++combo;
-        const int steps = lanes >= 500 ? 24 : 48;
-        out.push_back({layout, isa, lanes, 2, {5, 5, 5}, d, t, seed++, steps});
-      }
+  for (const Isa isa : PackedIsas()) {
+    int combo = 0;
+    for (int lanes : lane_counts) {
+      const Dendrite d = combo % 2 ? Dendrite::kOr : Dendrite::kXor;
+      const int t = (combo / 2) % 3 == 0 ? 0 : ((combo / 2) % 3 == 1 ? 2 : 6);
+      ++combo;
+      const int steps = lanes >= 500 ? 24 : 48;
+      out.push_back({isa, lanes, 2, {5, 5, 5}, d, t, seed++, steps});
+    }
+    // The threshold is compiled into the AVX-512 kernel: every one.
+    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
+      for (int t : {0, 2, 6}) out.push_back({isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
+    }
+    for (int t : {1, 3, 4, 5}) {
+      const Dendrite d = t % 2 == 0 ? Dendrite::kOr : Dendrite::kXor;
+      out.push_back({isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
+    }
+    // Grids whose rows, slices or cells are not whole vectors of eight cells, and a row of
+    // one vector exactly.
+    out.push_back({isa, 3, 1, {1, 1, 1}, Dendrite::kXor, 2, seed++, 10});
+    out.push_back({isa, 66, 1, {3, 2, 1}, Dendrite::kOr, 1, seed++, 10});
+    out.push_back({isa, 65, 1, {8, 1, 3}, Dendrite::kXor, 0, seed++, 20});
+    out.push_back({isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
+    // A whole growth phase at once, on the controller's geometry (compiled into the AVX-512
+    // kernel), grids whose cells, rows or slices are not whole vectors, and slices of many
+    // vectors.
+    for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
+                             Size{8, 1, 3}, Size{24, 16, 6}}) {
+      const bool two = size.x == 5 || size.x == 24;
+      Case c{isa, two ? 130 : 70, two ? 2 : 1, size, Dendrite::kXor, 2, seed++, 12};
+      c.phase = true;
+      out.push_back(c);
+    }
+    // The lanes form of the signaling records: rows of whole bytes (24x16x6), a CBM module's
+    // slice (24x24x4, compiled into the AVX-512 kernel), rows and cells that are not whole
+    // bytes or vectors (13x13x13); one and two threads, 64-lane blocks full and not.
+    for (const Size& size : {Size{24, 16, 6}, Size{24, 24, 4}, Size{13, 13, 13}}) {
       for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-        for (int t : {0, 2, 6}) out.push_back({layout, isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
-      }
-      // Grids whose rows, slices or cells are not whole vectors of eight cells, and a row of
-      // one vector exactly.
-      out.push_back({layout, isa, 3, 1, {1, 1, 1}, Dendrite::kXor, 2, seed++, 10});
-      out.push_back({layout, isa, 66, 1, {3, 2, 1}, Dendrite::kOr, 1, seed++, 10});
-      out.push_back({layout, isa, 65, 1, {8, 1, 3}, Dendrite::kXor, 0, seed++, 20});
-      out.push_back({layout, isa, 130, 2, {8, 8, 8}, Dendrite::kXor, 2, seed++, 20});
-      // The mux and tree kernels are compiled once per threshold in the cells layout: the
-      // others.
-      for (int t : {3, 4, 5}) {
-        const Dendrite d = t == 4 ? Dendrite::kOr : Dendrite::kXor;
-        out.push_back({layout, isa, 70, 1, {7, 3, 5}, d, t, seed++, 40});
-      }
-      // The previous signaling logics.
-      for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-        out.push_back({layout, isa, 130, 2, {5, 5, 5}, d, 2, seed++, 40, "tree"});
-        out.push_back(
-            {layout, isa, 70, 1, {7, 3, 5}, d, d == Dendrite::kOr ? 6 : 0, seed++, 40, "tree"});
-        out.push_back({layout, isa, 130, 2, {5, 5, 5}, d, 2, seed++, 40, "adders"});
-        out.push_back(
-            {layout, isa, 70, 1, {7, 3, 5}, d, d == Dendrite::kOr ? 0 : 6, seed++, 40, "adders"});
-      }
-      if (layout == "cells") {
-        // The growth form that is not the default, the signals each cell sends: on the
-        // controller's geometry (compiled into the AVX-512 kernel) and on others.
-        Case c{layout, isa, 130, 2, {5, 5, 5}, Dendrite::kXor, 2, seed++, 20};
-        c.growth = "sent";
+        const bool two = d == Dendrite::kXor;
+        Case c{isa, two ? 130 : 70, two ? 2 : 1, size, d, 2, seed++, 24};
+        c.max_repeat = 5;
         out.push_back(c);
-        for (const Size& size : {Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1}, Size{8, 1, 3}}) {
-          c = {layout, isa, 70, 1, size, Dendrite::kOr, 1, seed++, 20};
-          c.growth = "sent";
-          out.push_back(c);
-        }
-        // A whole growth phase at once (the sources form's own kernel), on the controller's
-        // geometry, grids whose cells, rows or slices are not whole vectors, and slices of many
-        // vectors; both forms.
-        // The lanes form of the signaling records on every grid above (rows and slices of
-        // whole bytes or not, cells fewer than a vector or several vectors), every logic, one
-        // and two threads, 64-lane blocks full and not.
-        // 24x24x3: a CBM module's slice, compiled into the AVX-512 kernel.
-        for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
-                                 Size{8, 1, 3}, Size{1, 1, 1}, Size{24, 16, 6}, Size{24, 24, 3}}) {
-          for (const std::string signaling : {"mux", "tree", "adders"}) {
-            if (size.x == 24 && signaling != "mux") continue;  // the longest: one logic
-            const bool two = size.x == 5 || size.x == 24;
-            const Dendrite d = signaling == "tree" ? Dendrite::kOr : Dendrite::kXor;
-            c = {layout, isa, two ? 130 : 70, two ? 2 : 1, size, d, 2, seed++, 24, signaling};
-            c.records = "lanes";
-            c.max_repeat = 5;
-            out.push_back(c);
-          }
-        }
-        for (const std::string growth : {"auto", "sent"}) {
-          for (const Size& size : {Size{5, 5, 5}, Size{7, 3, 5}, Size{8, 8, 8}, Size{3, 2, 1},
-                                   Size{8, 1, 3}, Size{24, 16, 6}}) {
-            const bool two = size.x == 5 || size.x == 24;
-            c = {layout, isa, two ? 130 : 70, two ? 2 : 1, size, Dendrite::kXor, 2, seed++, 12};
-            c.growth = growth;
-            c.phase = true;
-            out.push_back(c);
-          }
-        }
       }
     }
   }
@@ -262,135 +209,77 @@ std::vector<Case> Cases() {
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  return c.layout + "_" + c.isa + "Lanes" + std::to_string(c.lanes) + "Threads" +
+  return std::string(IsaName(c.isa)) + "Lanes" + std::to_string(c.lanes) + "Threads" +
          std::to_string(c.threads) + "_" + std::to_string(c.size.x) + "x" +
          std::to_string(c.size.y) + "x" + std::to_string(c.size.z) +
          (c.dendrite == Dendrite::kXor ? "Xor" : "Or") + "T" + std::to_string(c.threshold) +
-         (c.signaling == "mux" ? "" : "_" + c.signaling) +
-         (c.growth == "auto" ? "" : "_" + c.growth) + (c.phase ? "_Phase" : "") +
-         (c.records == "auto" ? "" : "_" + c.records);
+         (c.phase ? "_Phase" : "");
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomBatches, PackedLockstep, ::testing::ValuesIn(Cases()), CaseName);
 
-// The planes layout's 512-lane block is the only one whose kernel uses 512-bit vectors there:
-// against the reference in every lane, on one thread, and with two threads sharing its rows,
-// both dendrite modes. The cells layout's blocks are 64 lanes at every size; a 20x20x20 block
-// against the reference too (its jobs here are too short to be shared: OneAndTwoThreadsAgree
-// shares them).
-TEST(PackedEngine, The512LaneBlockAgreesWithReferenceInEveryLane) {
+// A block whose records do not fit a core's second-level cache (13x13x13: 299 KB) signals in
+// the lanes form: against the reference in every lane, with runs of up to 40 steps per call,
+// whole blocks per thread (two blocks, two threads; two blocks on one thread) and each block's
+// lanes split between the threads (three blocks, two threads), on slices of whole vectors
+// (16x8x16) and rows across vectors (12x10x16). A block of 20x20x20 against the reference too.
+TEST(PackedEngine, LargeBlocksSignalInTheLanesFormAsTheReferenceDoes) {
+  const Isa isa = PackedIsas().front();
+  const std::vector<Case> cases = {{isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90},
+                                   {isa, 128, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70},
+                                   {isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50},
+                                   {isa, 128, 2, {16, 8, 16}, Dendrite::kXor, 2, 903, 70},
+                                   {isa, 64, 1, {12, 10, 16}, Dendrite::kOr, 1, 904, 70}};
+  for (Case c : cases) {
+    c.max_repeat = 40;
+    RunLockstep(c, "reference");
+  }
+  RunLockstep({isa, 64, 2, {20, 20, 20}, Dendrite::kXor, 2, 905, 4}, "reference");
   MachineParams p;
-  p.size = {5, 5, 5};
-  EngineOptions o;
-  o.lanes = 512;
-  o.threads = 1;
-  o.layout = "planes";
-  EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 512);
-  o.layout = "cells";
-  EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 64);
-  EXPECT_EQ(PackedLayoutOf(*MakeEngine("packed", p, EngineOptions{})), "cells");
-  EXPECT_EQ(PackedSignalingOf(*MakeEngine("packed", p, EngineOptions{})), "mux");
-  EXPECT_EQ(PackedSignalingOf(*MakeEngine("reference", p)), "");
-  EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, EngineOptions{})), "sources");
-  EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, o)), "sources");
-  EXPECT_EQ(PackedGrowthOf(*MakeEngine("reference", p)), "");
-  p.size = {11, 11, 11};  // the smallest cube whose step is long enough to share its rows
-  o.threads = 2;
-  o.layout = "planes";
-  EXPECT_EQ(PackedBlockLanes(*MakeEngine("packed", p, o)), 512);
-  EXPECT_EQ(PackedBlockLanes(*MakeEngine("reference", p)), 0);
-  EXPECT_EQ(PackedLayoutOf(*MakeEngine("reference", p)), "");
-  EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, o)), "");
-  EXPECT_EQ(PackedGrowthOf(*MakeEngine("packed", p, EngineOptions{})), "sources");
-  std::uint64_t seed = 600;
-  for (const std::string& isa : PackedIsas()) {
-    for (Dendrite d : {Dendrite::kXor, Dendrite::kOr}) {
-      RunLockstep({"planes", isa, 512, 1, {5, 5, 5}, d, d == Dendrite::kXor ? 2 : 1, seed++, 24},
-                  "reference");
-      if (isa == PackedIsas().front()) {
-        RunLockstep({"planes", isa, 512, 2, {11, 11, 11}, d, 2, seed++, 6}, "reference");
-        if (d == Dendrite::kXor) {
-          RunLockstep({"cells", isa, 64, 2, {20, 20, 20}, d, 2, seed++, 4}, "reference");
-        }
-      }
-    }
-  }
-}
-
-// A cells-layout block whose records do not fit the second-level cache (13x13x13: 299 KB)
-// steps in waves, several steps per pass (packed_kernel.h), with the cell records: against the
-// reference in every lane, with runs of up to 40 steps per call (waves of 16 and what
-// remains), whole blocks per thread (two blocks, two threads; two blocks on one thread) and
-// blocks shared by the threads (three blocks, two threads), each signaling logic. Slices of
-// whole vectors step in tiled waves: 16x8x16 (rows of two vectors) and 12x10x16 (rows across
-// vectors), whose waves of up to 16 steps move the tiles back by more than a slice. With the
-// default records three of them signal in the lanes form, with the same runs and threads
-// (three blocks on two threads: each block's lanes split between them).
-TEST(PackedEngine, LargeBlocksStepInWavesAsTheReferenceDoes) {
-  const std::string isa = PackedIsas().front();
-  for (const std::string records : {"cells", "auto"}) {
-    const std::vector<Case> cases = {
-        {"cells", isa, 128, 2, {13, 13, 13}, Dendrite::kXor, 2, 900, 90},
-        {"cells", isa, 100, 1, {13, 13, 13}, Dendrite::kOr, 0, 901, 70, "tree"},
-        {"cells", isa, 150, 2, {13, 13, 13}, Dendrite::kXor, 6, 902, 50, "adders"},
-        {"cells", isa, 128, 2, {16, 8, 16}, Dendrite::kXor, 2, 903, 70},
-        {"cells", isa, 64, 1, {12, 10, 16}, Dendrite::kOr, 1, 904, 70, "tree"}};
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      if (records == "auto" && (i == 1 || i == 3)) continue;  // the lanes form has no waves
-      Case c = cases[i];
-      c.max_repeat = 40;
-      c.records = records;
-      RunLockstep(c, "reference");
-    }
-  }
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, EngineOptions{})), "cells");  // 18 KB
+  p.size = {13, 13, 13};
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, EngineOptions{})), "lanes");
+  EXPECT_EQ(PackedRecordsOf(*MakeEngine("reference", p)), "");
 }
 
 TEST(PackedEngine, AgreesWithVerilatorAtEverySizeBuilt) {
-  const std::string isa = PackedIsas().front();
+  const Isa isa = PackedIsas().front();
   std::uint64_t seed = 77;
   for (const Size& s : VerilatorSizes()) {
     const bool large = s.cells() > 4096;
-    RunLockstep(
-        {"cells", isa, large ? 2 : 4, large ? 1 : 2, s, seed % 2 ? Dendrite::kOr : Dendrite::kXor,
-         static_cast<int>(seed % 3) * 2, seed, large ? 10 : 40},
-        "verilator");
+    RunLockstep({isa, large ? 2 : 4, large ? 1 : 2, s, seed % 2 ? Dendrite::kOr : Dendrite::kXor,
+                 static_cast<int>(seed % 3) * 2, seed, large ? 10 : 40},
+                "verilator");
     ++seed;
   }
 }
 
-TEST(PackedEngine, EveryKernelAndLayoutGivesTheSameBits) {
-  // One batch, run on each kernel in each layout; the dumps of all lanes must be equal.
+TEST(PackedEngine, EveryKernelGivesTheSameBits) {
+  // One batch, run on each kernel; the dumps of all lanes must be equal.
   MachineParams p;
   p.size = {6, 5, 4};
   std::vector<Genome> genomes;
   for (int l = 0; l < 200; ++l)
     genomes.push_back(RandomGenome(p.size, 500 + static_cast<std::uint64_t>(l), 0.1));
   std::vector<std::vector<CellWord>> first;
-  for (const std::string& isa : PackedIsas()) {
-    for (const std::string layout : {"cells", "planes"}) {
-      for (const std::string signaling : {"mux", "tree", "adders"}) {
-        EngineOptions o;
-        o.lanes = 200;
-        o.isa = isa;
-        o.layout = layout;
-        o.signaling = signaling;
-        auto e = MakeEngine("packed", p, o);
-        e->LoadLanes(genomes);
-        while (e->Grow()) {
-        }
-        LaneInject inject(200);
-        for (int l = 0; l < 200; ++l)
-          inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
-        e->SignalLanes(inject, 5);
-        e->SignalSteps(20);
-        std::vector<std::vector<CellWord>> dumps;
-        for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
-        if (first.empty()) {
-          first = dumps;
-        } else {
-          EXPECT_EQ(dumps, first) << isa << " " << layout << " " << signaling;
-        }
-      }
+  for (const Isa isa : PackedIsas()) {
+    EngineOptions o;
+    o.lanes = 200;
+    o.isa = isa;
+    auto e = MakeEngine("packed", p, o);
+    e->LoadLanes(genomes);
+    while (e->Grow()) {
+    }
+    LaneInject inject(200);
+    for (int l = 0; l < 200; ++l) inject[static_cast<std::size_t>(l)] = {l % 120, (l * 7) % 120};
+    e->SignalLanes(inject, 5);
+    e->SignalSteps(20);
+    std::vector<std::vector<CellWord>> dumps;
+    for (int l = 0; l < 200; ++l) dumps.push_back(e->Dump(l));
+    if (first.empty()) {
+      first = dumps;
+    } else {
+      EXPECT_EQ(dumps, first) << IsaName(isa);
     }
   }
 }
@@ -398,30 +287,6 @@ TEST(PackedEngine, EveryKernelAndLayoutGivesTheSameBits) {
 TEST(PackedEngine, RejectsBadOptionsAndIndices) {
   MachineParams p;
   EngineOptions o;
-  o.isa = "sse9";
-  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.isa = "auto";
-  o.layout = "rows";
-  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.layout = "cells";
-  o.signaling = "fast";
-  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.signaling = "mux";
-  o.growth = "fast";
-  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.growth = "auto";
-  o.records = "bits";
-  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.records = "lanes";
-  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, o)), "lanes");
-  o.layout = "planes";  // the lanes form is the cells layout's
-  EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
-  o.records = "auto";
-  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, o)), "");
-  o.layout = "cells";
-  EXPECT_EQ(PackedRecordsOf(*MakeEngine("packed", p, o)), "cells");  // 5x5x5: 18 KB
-  EXPECT_EQ(PackedRecordsOf(*MakeEngine("reference", p)), "");
-  o.isa = "auto";
   o.lanes = 0;
   EXPECT_THROW(MakeEngine("packed", p, o), std::invalid_argument);
   o.lanes = 10;
@@ -445,12 +310,11 @@ TEST(PackedEngine, RejectsBadOptionsAndIndices) {
 namespace codi {
 namespace {
 
-// One thread against two on the same batch: two threads split one block's rows or vectors
-// (20x20x20 x 256 lanes in the planes layout, x 64 in the cells layout: each step is long
-// enough) or take a block each (5x5x5 x 512 lanes, 8x8x8 x 130 lanes), for growth and for
-// signaling jobs long enough to be spread; odd and even step counts, with injects.
-void OneAndTwoThreadsAgree(const std::string& layout, const Size& size, int lanes, int steps,
-                           const std::string& growth = "auto") {
+// One thread against two on the same batch: two threads take a block each (5x5x5 x 512 lanes,
+// 8x8x8 x 130 lanes, 20x20x20 x 130 lanes) or one thread takes the only block (20x20x20 x 64),
+// for growth and for signaling jobs long enough to be spread; odd and even step counts, with
+// injects.
+void OneAndTwoThreadsAgree(const Size& size, int lanes, int steps) {
   MachineParams p;
   p.size = size;
   p.threshold = 1;
@@ -463,11 +327,8 @@ void OneAndTwoThreadsAgree(const std::string& layout, const Size& size, int lane
   one.lanes = two.lanes = lanes;
   one.threads = 1;
   two.threads = 2;
-  one.layout = two.layout = layout;
-  one.growth = two.growth = growth;
   auto a = MakeEngine("packed", p, one);
   auto b = MakeEngine("packed", p, two);
-  ASSERT_EQ(PackedGrowthOf(*b), GrowthFormOf(layout, growth));
   a->LoadLanes(genomes);
   b->LoadLanes(genomes);
   ASSERT_TRUE(GrowInLockstep(*a, *b));
@@ -489,16 +350,16 @@ void OneAndTwoThreadsAgree(const std::string& layout, const Size& size, int lane
   EXPECT_GT(active, 0);  // signals are moving: the comparison means something
 }
 
-TEST(PackedEngine, TwoThreadsSharingOneBlockEqualOne) {
-  OneAndTwoThreadsAgree("planes", {20, 20, 20}, 256, 4);
-  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5);
-  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 130, 5);  // three blocks, each shared
-  OneAndTwoThreadsAgree("cells", {20, 20, 20}, 64, 5, "sent");
+TEST(PackedEngine, TwoThreadsEqualOne) {
+  OneAndTwoThreadsAgree({20, 20, 20}, 64, 5);
+  OneAndTwoThreadsAgree({20, 20, 20}, 130, 5);
+  OneAndTwoThreadsAgree({5, 5, 5}, 512, 64);
+  OneAndTwoThreadsAgree({8, 8, 8}, 130, 40);
 }
 
 // A block whose growth steps the two threads share (more than 32,768 words a plane: each
 // step's passes split between them, every part done before the next pass), on a grid whose
-// cells are not whole vectors, against the reference in every lane, both growth forms.
+// cells are not whole vectors, against the reference in every lane.
 TEST(PackedEngine, TwoThreadsSharingALargeBlockGrowAsTheReference) {
   MachineParams p;
   p.size = {33, 31, 33};
@@ -507,40 +368,28 @@ TEST(PackedEngine, TwoThreadsSharingALargeBlockGrowAsTheReference) {
   for (int l = 0; l < 64; ++l) {
     genomes.push_back(RandomGenome(p.size, 4100 + static_cast<std::uint64_t>(l), 0.02 + l * 0.004));
   }
-  for (const std::string growth : {"sources", "sent"}) {
-    EngineOptions o;
-    o.lanes = 64;
-    o.threads = 2;
-    o.growth = growth;
-    auto packed = MakeEngine("packed", p, o);
-    EngineOptions ro;
-    ro.lanes = 64;
-    auto ref = MakeEngine("reference", p, ro);
-    packed->LoadLanes(genomes);
-    ref->LoadLanes(genomes);
-    EXPECT_TRUE(GrowInLockstep(*ref, *packed)) << growth;
-  }
+  EngineOptions o;
+  o.lanes = 64;
+  o.threads = 2;
+  auto packed = MakeEngine("packed", p, o);
+  EngineOptions ro;
+  ro.lanes = 64;
+  auto ref = MakeEngine("reference", p, ro);
+  packed->LoadLanes(genomes);
+  ref->LoadLanes(genomes);
+  EXPECT_TRUE(GrowInLockstep(*ref, *packed));
 }
 
-TEST(PackedEngine, TwoThreadsOnTwoBlocksEqualOne) {
-  for (const std::string layout : {"cells", "planes"}) {
-    OneAndTwoThreadsAgree(layout, {5, 5, 5}, 512, 64);
-    OneAndTwoThreadsAgree(layout, {8, 8, 8}, 130, 40);
-  }
-}
-
-// The cells layout keeps each cell's sent growth signals from one growth step to the next and
-// derives them again only where a cell grew; loading new genomes must start them afresh. An
+// The engine keeps each cell's growth data from one growth step to the next and derives it
+// again only where a cell grew; loading new genomes must start it afresh. An
 // engine that loads a second batch after growing the first (for no, a few or all of its steps)
 // grows it as a new engine does, on one thread and with two threads sharing one block.
-void ReloadGrowsAsNew(const Size& size, int lanes, int threads,
-                      const std::string& growth = "auto") {
+void ReloadGrowsAsNew(const Size& size, int lanes, int threads) {
   MachineParams p;
   p.size = size;
   EngineOptions o;
   o.lanes = lanes;
   o.threads = threads;
-  o.growth = growth;
   auto batch = [&](std::uint64_t seed) { return RandomBatch(size, lanes, seed, 0.1); };
   for (int first_steps : {0, 2, 1000}) {
     for (const bool phase : {false, true}) {
@@ -567,15 +416,13 @@ void ReloadGrowsAsNew(const Size& size, int lanes, int threads,
 // signals and come back to the blocks for growth: signaling between growth steps, growth
 // after signaling, a whole phase and a new batch loaded after signaling leave every lane as
 // the reference's, on one block and three (two threads: whole blocks, then lanes split).
-void LanesKeepTheirStateThroughGrowth(const Size& size, int lanes, int threads,
-                                      const std::string& records) {
-  SCOPED_TRACE(size.str() + " " + std::to_string(lanes) + " lanes, " + records);
+void LanesKeepTheirStateThroughGrowth(const Size& size, int lanes, int threads) {
+  SCOPED_TRACE(size.str() + " " + std::to_string(lanes) + " lanes");
   MachineParams p;
   p.size = size;
   EngineOptions o;
   o.lanes = lanes;
   o.threads = threads;
-  o.records = records;
   auto packed = MakeEngine("packed", p, o);
   auto ref = MakeEngine("reference", p, EngineOptions{lanes, 1});
   ASSERT_EQ(PackedRecordsOf(*packed), "lanes");
@@ -607,33 +454,28 @@ void LanesKeepTheirStateThroughGrowth(const Size& size, int lanes, int threads,
 }
 
 TEST(PackedEngine, TheLanesFormKeepsItsStateThroughGrowthAndLoading) {
-  LanesKeepTheirStateThroughGrowth({7, 3, 5}, 70, 1, "lanes");
-  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 150, 2, "auto");
-  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 128, 2, "auto");
+  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 70, 1);
+  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 150, 2);
+  LanesKeepTheirStateThroughGrowth({13, 13, 13}, 128, 2);
 }
 
 TEST(PackedEngine, LoadingAfterGrowthGrowsTheNewBatchAsANewEngine) {
   ReloadGrowsAsNew({7, 3, 5}, 70, 1);
-  ReloadGrowsAsNew({20, 20, 20}, 64, 2);  // the threads share the block: passes in parts
+  ReloadGrowsAsNew({20, 20, 20}, 64, 2);
   ReloadGrowsAsNew({5, 5, 5}, 130, 2);
-  ReloadGrowsAsNew({7, 3, 5}, 70, 1, "sent");
-  ReloadGrowsAsNew({20, 20, 20}, 64, 2, "sent");
+  ReloadGrowsAsNew({33, 31, 33}, 64, 2);  // the threads share the block: passes in parts
 }
 
-// GrowUntilStable runs a whole growth phase at once (the cells layout: each block through its
-// own steps, on both threads); it must leave every lane as the reference's Grow() leaves it,
+// GrowUntilStable runs a whole growth phase at once (each block through its own steps, on both
+// threads); it must leave every lane as the reference's Grow() leaves it,
 // called until it returns false or max_steps times, and answer the same. Growth stopped short
 // by max_steps then goes on step by step as the reference's does.
-void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, int lanes,
-                                  int threads, const std::string& growth = "auto",
-                                  const std::string& isa = "auto") {
+void GrowsUntilStableAsStepByStep(const Size& size, int lanes, int threads, Isa isa = Isa::kAuto) {
   MachineParams p;
   p.size = size;
   EngineOptions o;
   o.lanes = lanes;
   o.threads = threads;
-  o.layout = layout;
-  o.growth = growth;
   o.isa = isa;
   const std::vector<Genome> genomes = RandomBatch(size, lanes, 900, 0.1);
   auto stepped = MakeEngine("reference", p, EngineOptions{lanes, 1});
@@ -643,7 +485,7 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
   ++full;
   ASSERT_GT(full, 3);
   for (int max_steps : {0, 1, 3, full - 1, full, 1000}) {
-    SCOPED_TRACE(layout + " " + growth + " " + isa + ", at most " + std::to_string(max_steps) +
+    SCOPED_TRACE(std::string(IsaName(isa)) + ", at most " + std::to_string(max_steps) +
                  " steps of " + std::to_string(full));
     auto packed = MakeEngine("packed", p, o);
     auto ref = MakeEngine("reference", p, EngineOptions{lanes, 1});
@@ -660,7 +502,7 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
   // where the reference's whole growth (stepped, above) ends.
   for (int first : {1, 3, full - 1}) {
     for (const bool by_steps : {false, true}) {
-      SCOPED_TRACE(layout + " " + growth + " " + isa + ", " + std::to_string(first) +
+      SCOPED_TRACE(std::string(IsaName(isa)) + ", " + std::to_string(first) +
                    (by_steps ? " steps" : " steps in a phase") + ", then a phase");
       auto packed = MakeEngine("packed", p, o);
       packed->LoadLanes(genomes);
@@ -676,23 +518,19 @@ void GrowsUntilStableAsStepByStep(const std::string& layout, const Size& size, i
 }
 
 TEST(PackedEngine, GrowingUntilStableEqualsGrowingStepByStep) {
-  for (const std::string& isa : PackedIsas()) {
-    GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2, "auto", isa);  // four blocks
-    GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1, "auto", isa);
-    GrowsUntilStableAsStepByStep("cells", {24, 16, 6}, 128, 2, "auto", isa);  // 48 vectors a slice
+  for (const Isa isa : PackedIsas()) {
+    GrowsUntilStableAsStepByStep({5, 5, 5}, 200, 2, isa);  // four blocks
+    GrowsUntilStableAsStepByStep({7, 3, 5}, 70, 1, isa);
+    GrowsUntilStableAsStepByStep({24, 16, 6}, 128, 2, isa);  // 48 vectors a slice
   }
-  GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2);  // one block, shared: by steps
-  GrowsUntilStableAsStepByStep("planes", {5, 5, 5}, 200, 2);
-  GrowsUntilStableAsStepByStep("cells", {5, 5, 5}, 200, 2, "sent");
-  GrowsUntilStableAsStepByStep("cells", {7, 3, 5}, 70, 1, "sent");
-  GrowsUntilStableAsStepByStep("cells", {20, 20, 20}, 64, 2, "sent");
+  GrowsUntilStableAsStepByStep({20, 20, 20}, 64, 2);
 }
 
 // A grid of neurons only has no cell that can grow, so its first growth step changes nothing.
 // The cells layout's vectors hold eight cells: on these grids the last holds cells past the
 // grid's end, whose neighbour across a slice (the -z one) is a neuron of the grid, as are those
-// across a row and a slice that the kernels read at the grid's edges. Every kernel, both growth
-// forms, through Grow and GrowUntilStable.
+// across a row and a slice that the kernels read at the grid's edges. Every kernel, through Grow
+// and GrowUntilStable.
 TEST(PackedEngine, AGridOfNeuronsGrowsNothing) {
   for (const Size size :
        {Size{1, 1, 1}, Size{3, 1, 1}, Size{1, 1, 3}, Size{5, 5, 5}, Size{3, 2, 2}}) {
@@ -704,25 +542,20 @@ TEST(PackedEngine, AGridOfNeuronsGrowsNothing) {
     }
     MachineParams p;
     p.size = size;
-    for (const std::string& isa : PackedIsas()) {
-      for (const std::string growth : {"sent", "sources"}) {
-        for (const bool phase : {false, true}) {
-          EngineOptions o;
-          o.lanes = 64;
-          o.isa = isa;
-          o.growth = growth;
-          auto e = MakeEngine("packed", p, o);
-          e->Load(genome);
-          const std::vector<CellWord> loaded = e->Dump(0);
-          if (phase) {
-            EXPECT_TRUE(e->GrowUntilStable(1))
-                << isa << " " << growth << " " << size.x << "x" << size.y << "x" << size.z;
-          } else {
-            EXPECT_FALSE(e->Grow())
-                << isa << " " << growth << " " << size.x << "x" << size.y << "x" << size.z;
-          }
-          for (int l = 0; l < 64; l += 21) EXPECT_EQ(e->Dump(l), loaded);
+    for (const Isa isa : PackedIsas()) {
+      for (const bool phase : {false, true}) {
+        EngineOptions o;
+        o.lanes = 64;
+        o.isa = isa;
+        auto e = MakeEngine("packed", p, o);
+        e->Load(genome);
+        const std::vector<CellWord> loaded = e->Dump(0);
+        if (phase) {
+          EXPECT_TRUE(e->GrowUntilStable(1)) << IsaName(isa) << " " << size.str();
+        } else {
+          EXPECT_FALSE(e->Grow()) << IsaName(isa) << " " << size.str();
         }
+        for (int l = 0; l < 64; l += 21) EXPECT_EQ(e->Dump(l), loaded);
       }
     }
   }
@@ -732,17 +565,14 @@ TEST(PackedEngine, AGridOfNeuronsGrowsNothing) {
 // SignalGroup, the groups at once on both threads, and every lane ends as it would in a batch
 // of its group's lanes alone on the reference engine, stepped the same number of times with
 // the same inject bits; the other groups' lanes do not move. Random step counts per group
-// (none, or runs long enough for the waves of a large block) and random inject masks.
-void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int rounds,
-                     const std::string& records = "auto") {
+// and random inject masks.
+void GroupsStepAlone(const Size& size, int lanes, int rounds) {
   MachineParams p;
   p.size = size;
   p.threshold = 2;
   EngineOptions o;
   o.lanes = lanes;
   o.threads = 2;
-  o.layout = layout;
-  o.records = records;
   auto packed = MakeEngine("packed", p, o);
   const int group_lanes = packed->GroupLanes();
   ASSERT_EQ(group_lanes % 64, 0);
@@ -794,7 +624,7 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
     for (int l = 0; l < lanes; ++l) {
       const Engine& ref = *refs[static_cast<std::size_t>(l / group_lanes)];
       ASSERT_EQ(packed->Dump(l), ref.Dump(l % group_lanes))
-          << layout << " " << size.str() << " lane " << l << " after round " << round;
+          << size.str() << " lane " << l << " after round " << round;
     }
     // One cell of one group's lanes read at once, the other lanes' words left as they were.
     const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
@@ -826,11 +656,9 @@ void GroupsStepAlone(const std::string& layout, const Size& size, int lanes, int
 }
 
 TEST(PackedEngine, EachLaneGroupStepsAloneAsItsLanesWouldAlone) {
-  GroupsStepAlone("cells", {5, 5, 5}, 130, 12);            // 64-lane blocks: 64, 64 and 2 lanes
-  GroupsStepAlone("cells", {13, 13, 13}, 72, 4, "cells");  // blocks stepped in waves
-  GroupsStepAlone("cells", {13, 13, 13}, 72, 4);           // the lanes form
-  GroupsStepAlone("cells", {5, 5, 5}, 130, 6, "lanes");
-  GroupsStepAlone("planes", {5, 5, 5}, 1100, 6);  // 512-lane blocks
+  GroupsStepAlone({5, 5, 5}, 130, 12);   // 64-lane blocks: 64, 64 and 2 lanes
+  GroupsStepAlone({13, 13, 13}, 72, 4);  // the lanes form
+  GroupsStepAlone({5, 5, 5}, 1100, 6);
 }
 
 // An engine of one group (the reference): SignalGroup(0) is SignalMasked and CellInGroup(0)

@@ -1,11 +1,10 @@
-// The packed kernels' three signaling logics (sim/packed_kernel.h) on every one-cell input a
-// grown machine can give them, against the rule written as plain arithmetic (spec 6 and 7): the
-// mux (one multiplexer per input, then one carry-save adder over them and the counter), the tree
-// (one carry-save adder over the counter and the masked inputs) and the adders (counts, then an
-// adder and a subtractor), for every threshold and both dendrite modes, on the records the
-// engine builds (with a neuron's constant inputs and bias, BalanceInputs). 64 inputs per word, one
-// per bit; the generic build of the kernel header, whose logic is the same bitwise formulas the
-// other instruction sets compute with wider registers.
+// The packed kernels' signaling step (sim/packed_signal.h: one multiplexer per input, then one
+// carry-save adder over them and the counter) on every one-cell input a grown machine can give
+// it, against the reference engine's rule for one cell (sim/reference_rule.h), for every
+// threshold and both dendrite modes, on the records the engine builds (with a neuron's constant
+// inputs and bias, BalanceInputs). 64 inputs per word, one per bit; the generic build of the
+// kernel headers, whose logic is the same bitwise formulas the other instruction sets compute
+// with wider registers.
 #define CODI_KERNEL_NS signal_logic_test
 #define CODI_KERNEL_ISA "test"
 #include <gtest/gtest.h>
@@ -14,11 +13,12 @@
 #include <vector>
 
 #include "sim/packed_kernel.h"
+#include "sim/reference_rule.h"
 
 namespace codi::packed::signal_logic_test {
 namespace {
 
-using W = VecOf<1>::type;
+using W = VectorOf<8>::type;
 
 // One cell's signaling input: neighbour signals, the record's links and its counter.
 struct Input {
@@ -26,17 +26,17 @@ struct Input {
   int pass = 0;     // bit d: taken from d (as excitatory in a neuron)
   int inhibit = 0;  // bit d: a neuron's inhibitory input from d
   bool neuron = false;
-  int acc = 0;  // -8..7
+  int acc = 0;   // -8..7
+  int axis = 0;  // a neuron's axon axis
 };
 
 // Every record a grown cell can have: a neuron takes its inputs from the four directions off
 // its axon axis, each excitatory, inhibitory or not linked; any other cell takes plain inputs
-// from any directions (an AXON one, a DENDRITE up to five; all six masks cover both) and keeps
-// its counter at zero.
+// from any directions but one (an AXON one, a DENDRITE up to five) and keeps its counter at zero.
 std::vector<Input> AllInputs() {
   std::vector<Input> out;
   for (int sig = 0; sig < 64; ++sig) {
-    for (int pass = 0; pass < 64; ++pass) out.push_back({sig, pass, 0, false, 0});
+    for (int pass = 0; pass < 63; ++pass) out.push_back({sig, pass, 0, false, 0, 0});
     for (int axis = 0; axis < 3; ++axis) {
       int off[4], n = 0;
       for (int d = 0; d < 6; ++d) {
@@ -48,33 +48,46 @@ std::vector<Input> AllInputs() {
           if (l % 3 == 1) pass |= 1 << off[k];
           if (l % 3 == 2) inhibit |= 1 << off[k];
         }
-        for (int acc = -8; acc < 8; ++acc) out.push_back({sig, pass, inhibit, true, acc});
+        for (int acc = -8; acc < 8; ++acc) out.push_back({sig, pass, inhibit, true, acc, axis});
       }
     }
   }
   return out;
 }
 
-// The rule as arithmetic: the next signal and counter.
+// The reference rule's next signal and counter for the cell an input stands for: a neuron
+// excited from its pass directions and inhibited from the others it is linked to (what an
+// unlinked neighbour sends never arrives); any other cell a DENDRITE whose parent is the first
+// direction it takes nothing from (with one input it is also the AXON of that input).
 void Rule(const Input& in, int threshold, bool dendrite_or, int* sig, int* acc) {
-  const int e = __builtin_popcount(static_cast<unsigned>(in.sig & in.pass));
-  const int i = __builtin_popcount(static_cast<unsigned>(in.sig & in.inhibit));
-  if (!in.neuron) {
-    *sig = dendrite_or ? (e > 0) : (e & 1);
-    *acc = 0;
+  int rx[kDirections];
+  for (int d = 0; d < kDirections; ++d) {
+    const bool linked = ((in.pass | in.inhibit) >> d) & 1;
+    rx[d] = linked || (in.neuron && d / 2 == in.axis) ? (in.sig >> d) & 1 : 0;
+  }
+  if (in.neuron) {
+    const rule::NeuronNext n =
+        rule::NeuronStep(2 * in.axis, in.pass, in.acc, rx, threshold, false, false);
+    *sig = n.sig;
+    *acc = n.acc;
     return;
   }
-  const int s = in.acc + e - i;
-  *sig = s > threshold;
-  *acc = s > threshold ? 0 : (s < -8 ? -8 : s);
+  int gate = 0;
+  while ((in.pass >> gate) & 1) ++gate;
+  *sig = rule::DendriteSignal(gate, rx, dendrite_or ? Dendrite::kOr : Dendrite::kXor);
+  if (__builtin_popcount(static_cast<unsigned>(in.pass)) == 1) {
+    const int from = __builtin_ctz(static_cast<unsigned>(in.pass));
+    EXPECT_EQ(*sig, rule::AxonSignal(from, rx));
+  }
+  *acc = 0;
 }
 
 // Inputs [base, base + 64) as one word per record vector (one input per bit), the links
-// balanced as the engine's records are (BalanceInputs) when `balanced`.
+// balanced as the engine's records are (BalanceInputs).
 struct Words {
   W s[6] = {}, rec[kRecord] = {}, acc[4] = {};
 };
-Words Pack(const std::vector<Input>& inputs, std::size_t base, bool balanced) {
+Words Pack(const std::vector<Input>& inputs, std::size_t base) {
   Words w;
   const std::size_t n = std::min<std::size_t>(64, inputs.size() - base);
   for (std::size_t j = 0; j < n; ++j) {
@@ -90,16 +103,16 @@ Words Pack(const std::vector<Input>& inputs, std::size_t base, bool balanced) {
       if ((in.acc >> k) & 1) w.acc[k][0] |= bit;
     }
   }
-  if (balanced) w.rec[kBias] = BalanceInputs(w.rec[kNeuron], w.rec + kPass, w.rec + kInhibit);
+  w.rec[kBias] = BalanceInputs(w.rec[kNeuron], w.rec + kPass, w.rec + kInhibit);
   return w;
 }
 
 template <class Logic>
 void Check(const Logic& logic, const std::vector<Input>& inputs, int threshold, bool dendrite_or,
-           const char* name, bool balanced = true) {
+           const char* name) {
   int wrong = 0;
   for (std::size_t base = 0; base < inputs.size(); base += 64) {
-    Words w = Pack(inputs, base, balanced);
+    Words w = Pack(inputs, base);
     W* s = w.s;
     W* rec = w.rec;
     W* acc = w.acc;
@@ -131,7 +144,7 @@ TEST(SignalLogic, BalancingAddsConstantInputsUntilTheInhibitoryCountIsFour) {
   const std::vector<Input> inputs = AllInputs();
   int wrong = 0;
   for (std::size_t base = 0; base < inputs.size() && wrong < 5; base += 64) {
-    const Words w = Pack(inputs, base, true);
+    const Words w = Pack(inputs, base);
     const std::size_t n = std::min<std::size_t>(64, inputs.size() - base);
     for (std::size_t j = 0; j < n; ++j) {
       const Input& in = inputs[base + j];
@@ -158,31 +171,22 @@ TEST(SignalLogic, BalancingAddsConstantInputsUntilTheInhibitoryCountIsFour) {
   }
 }
 
-TEST(SignalLogic, EveryLogicFollowsTheRuleOnEveryInput) {
+TEST(SignalLogic, TheStepWithTheThresholdAtRunTimeFollowsTheRuleOnEveryInput) {
   const std::vector<Input> inputs = AllInputs();
-  ASSERT_EQ(inputs.size(), 64u * (64 + 3 * 81 * 16));
+  ASSERT_EQ(inputs.size(), 64u * (63 + 3 * 81 * 16));
   for (int t = 0; t <= 6; ++t) {
-    Check(Adders<false, W>(t), inputs, t, false, "adders");
-    Check(Adders<true, W>(t), inputs, t, true, "adders");
-    Check(Adders<false, W>(t), inputs, t, false, "adders (unbalanced)", false);
-    Check(Tree<false, W, VecThreshold<W, 14>>(t), inputs, t, false, "tree (threshold at run time)");
-    Check(Tree<true, W, VecThreshold<W, 14>>(t), inputs, t, true, "tree (threshold at run time)");
-    Check(Tree<false, W, VecThreshold<W, 14>>(t), inputs, t, false, "tree (unbalanced)", false);
-    Check(MuxTree<false, W, VecThreshold<W, 12>>(t), inputs, t, false,
-          "mux (threshold at run time)");
-    Check(MuxTree<true, W, VecThreshold<W, 12>>(t), inputs, t, true, "mux (threshold at run time)");
+    Check(MuxLogic<false, W, VecThreshold<W, kMuxBase>>(t), inputs, t, false, "xor");
+    Check(MuxLogic<true, W, VecThreshold<W, kMuxBase>>(t), inputs, t, true, "or");
   }
 }
 
 template <int kT>
 void CheckCompiled(const std::vector<Input>& inputs) {
-  Check(Tree<false, W, ConstThreshold<kT, 14>>(kT), inputs, kT, false, "tree");
-  Check(Tree<true, W, ConstThreshold<kT, 14>>(kT), inputs, kT, true, "tree");
-  Check(MuxTree<false, W, ConstThreshold<kT, 12>>(kT), inputs, kT, false, "mux");
-  Check(MuxTree<true, W, ConstThreshold<kT, 12>>(kT), inputs, kT, true, "mux");
+  Check(MuxLogic<false, W, ConstThreshold<kT, kMuxBase>>(kT), inputs, kT, false, "xor, compiled");
+  Check(MuxLogic<true, W, ConstThreshold<kT, kMuxBase>>(kT), inputs, kT, true, "or, compiled");
 }
 
-TEST(SignalLogic, TheTreeAndMuxWithEachCompiledThresholdFollowTheRule) {
+TEST(SignalLogic, TheStepWithEachCompiledThresholdFollowsTheRule) {
   const std::vector<Input> inputs = AllInputs();
   CheckCompiled<0>(inputs);
   CheckCompiled<1>(inputs);

@@ -30,6 +30,13 @@ enum class Dendrite { kXor, kOr };
 inline constexpr int kMaxThreshold = 6;
 inline constexpr int kDefaultThreshold = 2;
 
+// A machine's parameters (spec section 6): its grid, threshold and dendrite mode.
+struct MachineParams {
+  Size size;
+  int threshold = kDefaultThreshold;  // T, 0..kMaxThreshold
+  Dendrite dendrite = Dendrite::kXor;
+};
+
 // Directions d: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z.
 inline constexpr int kDirections = 6;
 constexpr int Opp(int d) { return d ^ 1; }

@@ -1,34 +1,44 @@
-# codi_host: the controller loop of spec section 8 and the GA; codi_cli: the codi subcommands;
-# codi: the program.
-add_library(codi_host STATIC
-  checkpoint.cc
-  controller.cc
-  evolution.cc
-  evolve_options.cc
-  network_roles.cc
-  sweep.cc)
-target_link_libraries(codi_host PUBLIC codi_engine_factory codi_robot codi_analysis)
-target_compile_definitions(codi_host PRIVATE
+# The host, in four libraries by job, and the codi program:
+#   codi_io       io/: the controller's input and output of spec section 8 (also the platform's)
+#   codi_episode  episode/: episodes run in batches on an engine, one lane per robot
+#   codi_ga       ga/: the GA, its parameters, checkpoints and sweeps
+#   codi_cli      cli/: the codi subcommands
+add_library(codi_io STATIC io/controller_io.cc io/replay_trace.cc)
+target_link_libraries(codi_io PUBLIC codi_format codi_robot)
+codi_set_warnings(codi_io)
+
+add_library(codi_episode STATIC episode/episode.cc episode/episodes.cc)
+target_link_libraries(codi_episode PUBLIC codi_io codi_engine_factory)
+codi_set_warnings(codi_episode)
+
+add_library(codi_ga STATIC
+  ga/checkpoint.cc
+  ga/evolution.cc
+  ga/evolve_options.cc
+  ga/sweep.cc)
+target_link_libraries(codi_ga PUBLIC codi_episode)
+target_compile_definitions(codi_ga PRIVATE
   CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
-codi_set_warnings(codi_host)
+codi_set_warnings(codi_ga)
 
 add_library(codi_cli STATIC
-  analyze_command.cc
-  cli.cc
-  commands.cc
-  evolve_command.cc
-  replay_command.cc
-  evaluate_command.cc
-  replay_trace.cc
-  random_genome_command.cc
-  render_command.cc
-  robot_commands.cc
-  world_command.cc
-  sweep_command.cc
-  run_command.cc)
-target_link_libraries(codi_cli PUBLIC codi_host codi_analysis)
+  cli/analyze_command.cc
+  cli/cli.cc
+  cli/commands.cc
+  cli/evaluate_command.cc
+  cli/evolve_command.cc
+  cli/network_roles.cc
+  cli/options.cc
+  cli/random_genome_command.cc
+  cli/render_command.cc
+  cli/replay_command.cc
+  cli/robot_commands.cc
+  cli/run_command.cc
+  cli/sweep_command.cc
+  cli/world_command.cc)
+target_link_libraries(codi_cli PUBLIC codi_ga codi_analysis)
 codi_set_warnings(codi_cli)
 
-add_executable(codi main.cc)
+add_executable(codi cli/main.cc)
 target_link_libraries(codi PRIVATE codi_cli)
 codi_set_warnings(codi)

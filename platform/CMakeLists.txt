@@ -51,7 +51,7 @@ add_library(codi_platform STATIC
   robot_module.cc)
 target_include_directories(codi_platform PRIVATE ${gen_dir})
 target_compile_definitions(codi_platform PUBLIC SC_INCLUDE_DYNAMIC_PROCESSES)
-target_link_libraries(codi_platform PUBLIC codi_host codi_robot PRIVATE codi_sc_model)
+target_link_libraries(codi_platform PUBLIC codi_io codi_robot PRIVATE codi_sc_model)
 verilator_link_systemc(codi_platform)
 codi_set_warnings(codi_platform)
 

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "common/files.h"
-#include "host/cli.h"
-#include "host/controller.h"
-#include "host/evolution.h"
-#include "host/replay_trace.h"
+#include "host/cli/cli.h"
+#include "host/episode/episodes.h"
+#include "host/ga/evolution.h"
+#include "host/io/replay_trace.h"
 #include "platform/platform.h"
 #include "platform/register_map.h"
 #include "robot/world.h"

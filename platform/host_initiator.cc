@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "format/cell.h"
+#include "format/rtl_host_interface.h"
 #include "platform/register_map.h"
-#include "sim/rtl_host_interface.h"
 
 namespace codi::platform {
 

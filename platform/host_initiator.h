@@ -15,9 +15,8 @@
 
 #include "format/cell.h"
 #include "format/genome.h"
-#include "host/controller.h"
+#include "host/io/controller_io.h"
 #include "platform/robot_module.h"
-#include "sim/engine_types.h"
 
 namespace codi::platform {
 

@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "format/rtl_host_interface.h"
 #include "platform/register_map.h"
 #include "platform/sc_models.inc"  // generated: the SystemC model's header and its size
-#include "sim/rtl_host_interface.h"
 
 namespace codi::platform {
 namespace {

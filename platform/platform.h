@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <string>
 
+#include "format/cell.h"
 #include "format/genome.h"
-#include "host/controller.h"
+#include "host/io/controller_io.h"
 #include "robot/world.h"
-#include "sim/engine_types.h"
 
 namespace codi::platform {
 

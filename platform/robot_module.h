@@ -9,7 +9,7 @@
 #include <systemc>
 
 #include "common/random.h"
-#include "host/controller.h"
+#include "host/io/controller_io.h"
 #include "robot/khepera.h"
 #include "robot/world.h"
 

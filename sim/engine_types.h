@@ -1,5 +1,5 @@
-// engine_types.h: the values an engine is built from and given: its rule parameters, how it is
-// built, and the inject bits of a batch.
+// engine_types.h: the values an engine is built from and given besides its rule parameters
+// (MachineParams, format/cell.h): how it is built, and the inject bits of a batch.
 #ifndef CODI_SIM_ENGINE_TYPES_H_
 #define CODI_SIM_ENGINE_TYPES_H_
 
@@ -10,13 +10,6 @@
 #include "format/cell.h"
 
 namespace codi {
-
-// The machine's parameters (spec section 6).
-struct MachineParams {
-  Size size;
-  int threshold = kDefaultThreshold;  // T, 0..kMaxThreshold
-  Dendrite dendrite = Dendrite::kXor;
-};
 
 // The packed engine's kernel: the best this CPU runs, or one instruction set.
 enum class Isa { kAuto, kAvx512, kAvx2, kGeneric };

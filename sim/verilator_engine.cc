@@ -10,8 +10,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "format/rtl_host_interface.h"
 #include "sim/engine_checks.h"
-#include "sim/rtl_host_interface.h"
 #include "sim/single_machine_engine.h"
 #include "sim/verilator_models.inc"  // generated: #include of every model's header
 

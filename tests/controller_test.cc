@@ -1,7 +1,5 @@
 // The robot controller (spec 8) and the GA: the I/O mapping, a hand-built genome whose
 // behaviour is known, episodes that agree on every engine, GA determinism and resume.
-#include "host/controller.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,8 +12,9 @@
 
 #include "format/random_genome.h"
 #include "format/text_format.h"
-#include "host/evolution.h"
-#include "host/sweep.h"
+#include "host/episode/episodes.h"
+#include "host/ga/evolution.h"
+#include "host/ga/sweep.h"
 #include "robot/random_world.h"
 #include "sim/engine_factory.h"
 #include "sim/single_machine_engine.h"

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "format/random_genome.h"
-#include "host/controller.h"
-#include "host/evolution.h"
+#include "host/episode/episodes.h"
+#include "host/ga/evolution.h"
 #include "robot/world.h"
 #include "sim/engine_factory.h"
 

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "host/checkpoint.h"
-#include "host/evolution.h"
-#include "host/evolve_options.h"
+#include "host/ga/checkpoint.h"
+#include "host/ga/evolution.h"
+#include "host/ga/evolve_options.h"
 #include "sim/engine_factory.h"
 
 namespace codi {

@@ -8,8 +8,8 @@
 
 #include "common/tokenizer.h"
 #include "format/text_format.h"
-#include "host/controller.h"
-#include "host/evolution.h"
+#include "host/episode/episodes.h"
+#include "host/ga/evolution.h"
 #include "sim/engine_factory.h"
 
 namespace codi {

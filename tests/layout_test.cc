@@ -37,22 +37,25 @@ const std::vector<Library>& Libraries() {
        {"codi_common", "codi_format", "codi_engines", "codi_verilator"}},
       {"codi_robot", {"robot/"}, {"codi_common"}},
       {"codi_analysis", {"analysis/"}, {"codi_common", "codi_format", "codi_rule"}},
-      {"codi_host",
-       {"host/checkpoint", "host/controller", "host/evolution", "host/evolve_options",
-        "host/network_roles", "host/sweep.h", "host/sweep.cc"},
+      {"codi_io", {"host/io/"}, {"codi_common", "codi_format", "codi_robot"}},
+      {"codi_episode",
+       {"host/episode/"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
-        "codi_analysis"}},
+        "codi_io"}},
+      {"codi_ga",
+       {"host/ga/"},
+       {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
+        "codi_io", "codi_episode"}},
       {"codi_cli",
-       {"host/"},
+       {"host/cli/"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
-        "codi_analysis", "codi_host"}},
-      {"codi_platform",
-       {"platform/"},
-       {"codi_common", "codi_format", "codi_engines", "codi_robot", "codi_host"}},
+        "codi_analysis", "codi_io", "codi_episode", "codi_ga"}},
+      // The platform runs no engine of sim/: the I/O mapping and the robot only.
+      {"codi_platform", {"platform/"}, {"codi_common", "codi_format", "codi_robot", "codi_io"}},
       {"codi_sc",
        {"platform/codi_sc"},
        {"codi_common", "codi_format", "codi_engines", "codi_engine_factory", "codi_robot",
-        "codi_analysis", "codi_host", "codi_cli", "codi_platform"}},
+        "codi_analysis", "codi_io", "codi_episode", "codi_ga", "codi_cli", "codi_platform"}},
   };
   return kLibraries;
 }
@@ -210,8 +213,11 @@ TEST(Layout, TheLibraryTableSeesAViolation) {
   EXPECT_EQ(LibraryOf("sim/engine.h"), "codi_engines");
   EXPECT_EQ(LibraryOf("sim/reference_rule.h"), "codi_rule");
   EXPECT_EQ(LibraryOf("sim/verilator_engine.cc"), "codi_verilator");
-  EXPECT_EQ(LibraryOf("host/evolution.h"), "codi_host");
-  EXPECT_EQ(LibraryOf("host/run_command.cc"), "codi_cli");
+  EXPECT_EQ(LibraryOf("host/ga/evolution.h"), "codi_ga");
+  EXPECT_EQ(LibraryOf("host/io/controller_io.h"), "codi_io");
+  EXPECT_EQ(LibraryOf("host/episode/episode.h"), "codi_episode");
+  EXPECT_EQ(LibraryOf("host/cli/run_command.cc"), "codi_cli");
+  EXPECT_EQ(LibraryOf("platform/machine_target.cc"), "codi_platform");
   EXPECT_EQ(LibraryOf("tests/x.cc"), "");
   const Library& robot =
       *std::find_if(Libraries().begin(), Libraries().end(),

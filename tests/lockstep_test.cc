@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "format/random_genome.h"
+#include "format/rtl_host_interface.h"
 #include "sim/engine.h"
 #include "sim/engine_factory.h"
-#include "sim/rtl_host_interface.h"
 #include "sim/verilator_engine.h"
 #include "tests/engine_compare.h"
 

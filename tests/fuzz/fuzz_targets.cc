@@ -4,10 +4,10 @@
 #include <cstdlib>
 
 #include "format/text_format.h"
-#include "host/checkpoint.h"
-#include "host/cli.h"
-#include "host/commands.h"
-#include "host/evolve_options.h"
+#include "host/cli/cli.h"
+#include "host/cli/commands.h"
+#include "host/ga/checkpoint.h"
+#include "host/ga/evolve_options.h"
 #include "robot/khepera.h"
 #include "robot/svg.h"
 #include "robot/world.h"

@@ -1,0 +1,132 @@
+// codi evaluate: a controller's fitness on worlds it may never have seen, several start poses
+// each, one line per world.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/printf.h"
+#include "host/cli/cli.h"
+#include "host/cli/commands.h"
+#include "host/ga/evolution.h"
+#include "host/ga/evolve_options.h"
+
+namespace codi {
+
+namespace {
+
+const char kEvaluateUsage[] =
+    R"(usage: codi evaluate --genome G (--world W ... | --worlds DIR) [--params FILE]
+                     [--trials N] [--noise on|off] [--seed S] [--engine E]
+                     [--settle K] [--max-samples N] [--threshold T] [--dendrite M]
+
+Runs the episodes of controller G (a 5x5x5 genome) on every world given, N start
+poses each (trial 0 at the world's start, the others shifted and turned from the
+seed, as codi evolve draws them; with --noise on, each trial's own sensor and motor
+noise), and prints one line per world:
+  <world file> mean <m> min <n> laps <k>/<t>
+(the fitness's mean and minimum over the trials, and how many trials reached a full
+lap), then a summary line over every trial of every world:
+  all <w> worlds mean <m> min <n> laps <k>/<t>
+--params takes the options of an evolve run's params.txt (explicit options override
+them; its world is not used). --worlds DIR takes every *.world file in DIR, in name
+order. A world given twice is an error.
+
+)";
+
+std::string EvaluateHelp() {
+  return kEvaluateUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
+         HelpLine("--world W", "a world file (repeatable)") +
+         HelpLine("--worlds DIR", "every *.world file in DIR") +
+         HelpLine("--params FILE", "an evolve run's params.txt") +
+         HelpLine("--trials N", "start poses per world, 1..64 (default 5)") +
+         ParamHelp(true, "world");
+}
+
+struct EvaluateOptions {
+  bool help = false;
+  std::string genome, params_file;
+  std::vector<std::string> worlds;
+  int trials = 5;
+};
+
+// The command line alone, without reading any file but the --worlds folder's listing.
+EvaluateOptions ParseEvaluate(const std::vector<std::string>& words, Args* args_out,
+                              bool list_folder) {
+  std::vector<FlagSpec> flags;
+  for (const FlagSpec& f : ParamFlags(true)) {
+    if (f.name != "world") flags.push_back(f);
+  }
+  flags.push_back({"world", 1, true});
+  for (const char* f : {"worlds", "genome", "params", "trials"}) flags.push_back({f, 1});
+  Args args(words, flags);
+  EvaluateOptions o;
+  o.help = args.help();
+  if (o.help) return o;
+  args.require("genome");
+  if (args.has("world") == args.has("worlds")) {
+    throw UsageError("expected --world W (one or more) or --worlds DIR (see --help)");
+  }
+  EvolutionParams defaults;
+  ApplyParamFlags(args, true, &defaults);  // each value in its range
+  o.genome = args.get("genome", "");
+  o.params_file = args.get("params", "");
+  o.trials = static_cast<int>(args.integer("trials", args.get("trials", "5"), 1, 64));
+  o.worlds = WorldFlags(args, list_folder);
+  if (args_out) *args_out = args;
+  return o;
+}
+
+}  // namespace
+
+void CheckEvaluateCommandLine(const std::vector<std::string>& words) {
+  ParseEvaluate(words, nullptr, false);
+}
+
+int EvaluateCommand(const std::vector<std::string>& words) {
+  Args args({}, {});
+  const EvaluateOptions o = ParseEvaluate(words, &args, true);
+  if (o.help) {
+    std::cout << EvaluateHelp();
+    return 0;
+  }
+  EvolutionParams p = ReplayParams(o.params_file, args);
+  p.trials = o.trials;
+  const Genome genome = ReadModule(o.genome, true, false);
+  // Every world read before any runs, so a bad file stops the command before it prints.
+  std::vector<robot::World> worlds;
+  for (const std::string& w : o.worlds) worlds.push_back(ReadRunWorld(w));
+
+  auto engine = ControllerEngine(p);
+  const std::vector<Genome> genomes(static_cast<std::size_t>(p.trials), genome);
+
+  double all_sum = 0, all_min = 1e300;
+  int all_laps = 0, all_trials = 0;
+  std::string out;
+  for (std::size_t k = 0; k < worlds.size(); ++k) {
+    const std::vector<EpisodeResult> results = RunEpisodes(
+        *engine, genomes, worlds[k], TrialStarts(worlds[k], p.seed, p.trials), p.episode, nullptr);
+    double sum = 0, min = 1e300;
+    int laps = 0;
+    for (const EpisodeResult& r : results) {
+      sum += r.fitness;
+      min = std::min(min, r.fitness);
+      laps += r.end == EpisodeEnd::kLap ? 1 : 0;
+    }
+    out += Printf("%s mean %.4f min %.4f laps %d/%d\n", o.worlds[k].c_str(),
+                  sum / static_cast<double>(results.size()), min, laps,
+                  static_cast<int>(results.size()));
+    all_sum += sum;
+    all_min = std::min(all_min, min);
+    all_laps += laps;
+    all_trials += static_cast<int>(results.size());
+  }
+  out += Printf("all %d worlds mean %.4f min %.4f laps %d/%d\n", static_cast<int>(worlds.size()),
+                all_sum / static_cast<double>(all_trials), all_min, all_laps, all_trials);
+  std::cout << out;
+  return 0;
+}
+
+}  // namespace codi

@@ -113,6 +113,7 @@ add_library(codi_engines STATIC
   lane_loop_engine.cc
   packed_engine.cc
   packed_lanes.cc
+  packed_isa.cc
   packed_layout.cc
   ${packed_kernels}
   reference_engine.cc

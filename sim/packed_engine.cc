@@ -18,26 +18,6 @@ namespace {
 using packed::Block;
 using packed::CellGeometry;
 using packed::KernelTable;
-using packed::LaneGeometry;
-
-bool CpuHas(Isa isa) {
-  if (isa == Isa::kGeneric) return true;
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  if (isa == Isa::kAvx2) return __builtin_cpu_supports("avx2");
-  if (isa == Isa::kAvx512)
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
-#endif
-  return false;
-}
-
-const KernelTable& Kernels(Isa isa) {
-#if defined(__x86_64__)
-  if (isa == Isa::kAvx512) return packed::Avx512Kernels();
-  if (isa == Isa::kAvx2) return packed::Avx2Kernels();
-#endif
-  return packed::GenericKernels();
-}
 
 struct AlignedFree {
   void operator()(std::uint64_t* p) const { std::free(p); }
@@ -53,7 +33,6 @@ class PackedEngine : public Engine {
       : params_(params),
         lanes_(options.lanes),
         cgeo_(params.size.x, params.size.y, params.size.z),
-        lgeo_(params.size.x, params.size.y, params.size.z),
         kernels_(kernels),
         pool_(options.threads) {
     const int blocks = (lanes_ + 63) / 64;
@@ -86,22 +65,14 @@ class PackedEngine : public Engine {
     }
     config_.threshold = params.threshold;
     config_.dendrite_or = params.dendrite == Dendrite::kOr;
-    lanes_form_ = !packed::RecordsCached(cgeo_);
-    if (lanes_form_) {
-      const std::size_t lane_bytes =
-          static_cast<std::size_t>(lgeo_.Words()) * 8 * 64 * blocks_.size();
-      lane_store_.reset(static_cast<std::uint64_t*>(std::aligned_alloc(64, lane_bytes)));
-      if (!lane_store_) throw std::bad_alloc();
-      std::memset(lane_store_.get(), 0, lane_bytes);
-      lane_live_.assign(blocks_.size(), 0);
-      lane_plane_.assign(blocks_.size(), 0);
-    }
+    if (!packed::RecordsCached(cgeo_))
+      lane_form_ = std::make_unique<packed::LaneForm>(cgeo_, blocks);
   }
 
   const MachineParams& params() const override { return params_; }
   std::string name() const override { return "packed"; }
   // The form of the signaling records: "lanes" or "cells".
-  std::string records() const { return lanes_form_ ? "lanes" : "cells"; }
+  std::string records() const { return lane_form_ ? "lanes" : "cells"; }
   int lanes() const override { return lanes_; }
   std::string isa() const { return kernels_.isa; }
 
@@ -256,7 +227,7 @@ class PackedEngine : public Engine {
     for (int l0 = 0; l0 < lanes_; l0 += 64) {
       std::uint64_t words[10];
       Gather(index, l0 / 64, words);
-      WordsOfLanes(words, std::min(64, lanes_ - l0), out->data() + l0);
+      packed::WordsOfLanes(words, std::min(64, lanes_ - l0), out->data() + l0);
     }
   }
 
@@ -270,7 +241,7 @@ class PackedEngine : public Engine {
     std::uint64_t words[10];
     Gather(index, group, words);
     const int l0 = 64 * group;
-    WordsOfLanes(words, std::min(64, lanes_ - l0), out->data() + l0);
+    packed::WordsOfLanes(words, std::min(64, lanes_ - l0), out->data() + l0);
   }
 
   CellWord Cell(int index) const override { return LaneCell(0, index); }
@@ -280,7 +251,7 @@ class PackedEngine : public Engine {
     CheckCell(index, params_.size.cells());
     std::uint64_t words[10];
     Gather(index, lane / 64, words);
-    return WordOfLane(words, lane % 64);
+    return packed::WordOfLane(words, lane % 64);
   }
 
  private:
@@ -298,47 +269,15 @@ class PackedEngine : public Engine {
     const int planes[6] = {packed::kT0, packed::kT1, packed::kG0,
                            packed::kG1, packed::kG2, packed::kSig};
     for (int k = 0; k < 6; ++k) out[k] = b.plane[planes[k]][word];
-    if (lanes_form_ && lane_live_[static_cast<std::size_t>(bi)]) {
+    if (lane_form_ && lane_form_->live(static_cast<std::size_t>(bi))) {
       std::uint64_t x[5];
-      packed::LaneCellWords(lgeo_, LaneStore(static_cast<std::size_t>(bi)),
-                            lane_plane_[static_cast<std::size_t>(bi)], c, x);
+      lane_form_->CellWords(static_cast<std::size_t>(bi), c, x);
       out[5] = x[0];
       for (int k = 0; k < 4; ++k) out[6 + k] = x[1 + k];
       return;
     }
     const std::uint64_t* acc = Acc(b, c);
     for (int k = 0; k < 4; ++k) out[6 + k] = acc[8 * k];
-  }
-  // Lane j's canonical cell word from Gather's planes.
-  static CellWord WordOfLane(const std::uint64_t words[10], int j) {
-    int v = 0;
-    for (int k = 0; k < 10; ++k) v |= static_cast<int>((words[k] >> j) & 1) << k;
-    return static_cast<CellWord>(v);
-  }
-  // Lanes 0..n-1's canonical cell words from Gather's planes, eight lanes at a time: a byte
-  // of each plane (eight lanes' bits) spread to bit 0 of eight bytes, shifted to the plane's
-  // bit of the word, gives eight lanes' words at once (bits 0-7 in lo, 8-9 in hi).
-  static void WordsOfLanes(const std::uint64_t words[10], int n, CellWord* out) {
-    constexpr std::uint64_t kOnes = 0x0101010101010101, kDiagonal = 0x8040201008040201,
-                            kLow7 = 0x7F7F7F7F7F7F7F7F;
-    for (int j0 = 0; j0 < n; j0 += 8) {
-      std::uint64_t lo = 0, hi = 0;
-      for (int k = 0; k < 10; ++k) {
-        // Byte i of the product holds the byte; the mask keeps its bit i there; adding 0x7F
-        // carries a set bit to bit 7 of its byte (never beyond), which the shift takes to bit 0.
-        const std::uint64_t byte = (words[k] >> j0) & 0xFF;
-        const std::uint64_t spread = ((((byte * kOnes) & kDiagonal) + kLow7) >> 7) & kOnes;
-        if (k < 8) {
-          lo |= spread << k;
-        } else {
-          hi |= spread << (k - 8);
-        }
-      }
-      const int m = std::min(8, n - j0);
-      for (int i = 0; i < m; ++i) {
-        out[j0 + i] = static_cast<CellWord>(((lo >> (8 * i)) & 0xFF) | ((hi >> (8 * i)) & 3) << 8);
-      }
-    }
   }
   // Counter bit 0 of cell c in block b; bit k is 8 k words further.
   static std::uint64_t* Acc(const Block& b, int c) {
@@ -360,7 +299,7 @@ class PackedEngine : public Engine {
   template <class GenomeOf>
   void LoadBlocks(GenomeOf genome_of) {
     // The lanes' signaling state is replaced, not moved back.
-    if (lanes_form_) std::fill(lane_live_.begin(), lane_live_.end(), 0);
+    if (lane_form_) lane_form_->Drop();
     const int n = params_.size.cells();
     const int blocks = static_cast<int>(blocks_.size());
     const int shares = blocks < pool_.threads() ? pool_.threads() : 1;
@@ -570,55 +509,16 @@ class PackedEngine : public Engine {
   // come back to the blocks' planes then (growth reads and keeps them there).
   void Unbuilt() {
     std::fill(built_.begin(), built_.end(), 0);
-    if (!lanes_form_ || std::find(lane_live_.begin(), lane_live_.end(), 1) == lane_live_.end()) {
-      return;
-    }
+    if (!lane_form_ || !lane_form_->any_live()) return;
     RunBlocks(kLaneMoveSteps, [this](int i) {
       const std::size_t bi = static_cast<std::size_t>(i);
-      if (!lane_live_[bi]) return;
-      packed::BlockFromLanes(blocks_[bi], cgeo_, lgeo_, LaneStore(bi), lane_plane_[bi]);
-      lane_live_[bi] = 0;
+      lane_form_->From(bi, blocks_[bi]);
     });
   }
-  // The lanes form: block bi's records and signals moved to its lanes once it is built.
-  void ToLanes(std::size_t bi) {
-    if (!lanes_form_ || lane_live_[bi]) return;
-    packed::BlockToLanes(blocks_[bi], cgeo_, lgeo_, LaneStore(bi));
-    lane_plane_[bi] = 0;
-    lane_live_[bi] = 1;
-  }
-  std::uint64_t* LaneStore(std::size_t bi) const {
-    return lane_store_.get() + static_cast<std::ptrdiff_t>(bi) * 64 * lgeo_.Words();
-  }
-  // steps signaling steps of lanes [j0, j1) of block bi (whose lists are Sorted) in the lanes
-  // form: each lane's inject and clamp bits set from the block's planes, its steps, its bits
-  // cleared. The caller flips the block's plane when steps is odd.
+  // steps signaling steps of lanes [j0, j1) of block bi in the lanes form.
   void LaneSteps(std::size_t bi, int j0, int j1, int steps) {
-    Block& b = blocks_[bi];
     j1 = std::min(j1, lanes_ - static_cast<int>(bi) * 64);
-    const std::pair<int, long> kinds[2] = {{packed::kInj, lgeo_.Inject()},
-                                           {packed::kClamp, lgeo_.Clamp()}};
-    std::vector<int> fixed;
-    for (int j = j0; j < j1; ++j) {
-      std::uint64_t* lane = LaneStore(bi) + static_cast<std::ptrdiff_t>(j) * lgeo_.Words();
-      fixed.clear();
-      for (const auto& [k, at] : kinds) {
-        for (int p : k == packed::kInj ? b.injected : b.clamped) {
-          if (((b.plane[k][p] >> j) & 1) == 0) continue;
-          const int c = p - cgeo_.halo;
-          lane[at + lgeo_.Word(c)] |= std::uint64_t{1} << (c & 63);
-          fixed.push_back(c >> 9);
-        }
-      }
-      std::sort(fixed.begin(), fixed.end());
-      fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
-      kernels_.lane_signal(lane, lgeo_, config_, lane_plane_[bi], steps, fixed.data(),
-                           static_cast<int>(fixed.size()));
-      for (int v : fixed) {
-        std::fill_n(lane + lgeo_.Inject() + 8 * v, 8, 0);
-        std::fill_n(lane + lgeo_.Clamp() + 8 * v, 8, 0);
-      }
-    }
+    lane_form_->Steps(bi, blocks_[bi], j0, j1, steps, kernels_, config_);
   }
 
   void Step(int steps) {
@@ -629,7 +529,7 @@ class PackedEngine : public Engine {
       });
       std::fill(built_.begin(), built_.end(), 1);
     }
-    if (lanes_form_ && SplitLanes(steps)) {
+    if (lane_form_ && SplitLanes(steps)) {
       StepSplitLanes(steps);
       return;
     }
@@ -652,7 +552,7 @@ class PackedEngine : public Engine {
     const int threads = pool_.threads();
     const int n = static_cast<int>(blocks_.size());
     for (int bi = 0; bi < n; ++bi) {
-      ToLanes(static_cast<std::size_t>(bi));
+      lane_form_->To(static_cast<std::size_t>(bi), blocks_[static_cast<std::size_t>(bi)]);
       Sorted(blocks_[static_cast<std::size_t>(bi)]);
     }
     pool_.Run(threads, [this, steps, threads, n](int t) {
@@ -661,7 +561,7 @@ class PackedEngine : public Engine {
       }
     });
     for (int bi = 0; bi < n; ++bi) {
-      lane_plane_[static_cast<std::size_t>(bi)] ^= steps & 1;
+      lane_form_->Flip(static_cast<std::size_t>(bi), steps);
       Block& b = blocks_[static_cast<std::size_t>(bi)];
       ClearPlane(b, packed::kInj, &b.injected);
     }
@@ -672,10 +572,10 @@ class PackedEngine : public Engine {
   void SignalBlock(std::size_t bi, int steps) {
     Block& b = blocks_[bi];
     Sorted(b);
-    if (lanes_form_) {
-      ToLanes(bi);
+    if (lane_form_) {
+      lane_form_->To(bi, b);
       LaneSteps(bi, 0, 64, steps);
-      lane_plane_[bi] ^= steps & 1;
+      lane_form_->Flip(bi, steps);
     } else if (steps > 0) {
       kernels_.signal(b, cgeo_, config_, steps);
     }
@@ -685,7 +585,6 @@ class PackedEngine : public Engine {
   MachineParams params_;
   int lanes_;
   CellGeometry cgeo_;
-  LaneGeometry lgeo_;
   const KernelTable& kernels_;
   WorkerPool pool_;
   packed::SignalConfig config_;
@@ -698,57 +597,24 @@ class PackedEngine : public Engine {
   std::vector<char> derived_;
   std::vector<std::uint8_t*> grew_;  // in the block's storage
   std::uint8_t* Grew(std::size_t block) { return grew_[block]; }
-  // The lanes form of the signaling records: each block's 64 lanes' storage, whether it holds
-  // the block's signals and counters (else the block's planes do), and its current signal
-  // plane.
-  bool lanes_form_ = false;
-  std::unique_ptr<std::uint64_t, AlignedFree> lane_store_;
-  std::vector<char> lane_live_;
-  std::vector<int> lane_plane_;
+  // The lanes form of the signaling records, where a block's cell records exceed
+  // kCachedRecordBytes; null otherwise.
+  std::unique_ptr<packed::LaneForm> lane_form_;
   // Moving a block's signaling state to or from its lanes counts as this many steps.
   static constexpr int kLaneMoveSteps = 8;
 };
 
 }  // namespace
 
-const char* IsaName(Isa isa) {
-  switch (isa) {
-    case Isa::kAuto:
-      return "auto";
-    case Isa::kAvx512:
-      return "avx512";
-    case Isa::kAvx2:
-      return "avx2";
-    case Isa::kGeneric:
-      return "generic";
-  }
-  return "";
-}
-
-std::optional<Isa> IsaFromName(const std::string& name) {
-  for (Isa isa : {Isa::kAuto, Isa::kAvx512, Isa::kAvx2, Isa::kGeneric}) {
-    if (name == IsaName(isa)) return isa;
-  }
-  return std::nullopt;
-}
-
-std::vector<Isa> PackedIsas() {
-  std::vector<Isa> out;
-  for (Isa isa : {Isa::kAvx512, Isa::kAvx2, Isa::kGeneric}) {
-    if (CpuHas(isa)) out.push_back(isa);
-  }
-  return out;
-}
-
 std::unique_ptr<Engine> MakePackedEngine(const MachineParams& params,
                                          const EngineOptions& options) {
   CheckParams(params);
   CheckOptions(options);
   const Isa isa = options.isa == Isa::kAuto ? PackedIsas().front() : options.isa;
-  if (!CpuHas(isa)) {
+  if (!packed::CpuRuns(isa)) {
     throw std::invalid_argument(std::string("this CPU cannot run the ") + IsaName(isa) + " kernel");
   }
-  return std::make_unique<PackedEngine>(params, options, Kernels(isa));
+  return std::make_unique<PackedEngine>(params, options, packed::KernelsOf(isa));
 }
 
 std::string PackedIsaOf(const Engine& engine) {

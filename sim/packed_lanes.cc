@@ -1,6 +1,10 @@
 #include "sim/packed_lanes.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <utility>
 
 namespace codi::packed {
 
@@ -76,6 +80,66 @@ void LaneCellWords(const LaneGeometry& lg, const std::uint64_t* lanes, int plane
     for (int j = 0; j < 64; ++j) x |= ((lanes[j * words + w[k]] >> (c & 63)) & 1) << j;
     out[k] = x;
   }
+}
+
+void LaneForm::Free::operator()(std::uint64_t* p) const { std::free(p); }
+
+LaneForm::LaneForm(const CellGeometry& cg, int blocks)
+    : cg_(cg),
+      lg_(cg.x, cg.y, cg.z),
+      live_(static_cast<std::size_t>(blocks), 0),
+      plane_(static_cast<std::size_t>(blocks), 0) {
+  const std::size_t bytes = static_cast<std::size_t>(lg_.Words()) * 8 * 64 * live_.size();
+  store_.reset(static_cast<std::uint64_t*>(std::aligned_alloc(64, bytes)));
+  if (!store_) throw std::bad_alloc();
+  std::memset(store_.get(), 0, bytes);
+}
+
+bool LaneForm::any_live() const { return std::find(live_.begin(), live_.end(), 1) != live_.end(); }
+
+void LaneForm::To(std::size_t bi, const Block& b) {
+  if (live_[bi]) return;
+  BlockToLanes(b, cg_, lg_, Store(bi));
+  plane_[bi] = 0;
+  live_[bi] = 1;
+}
+
+void LaneForm::From(std::size_t bi, Block& b) {
+  if (!live_[bi]) return;
+  BlockFromLanes(b, cg_, lg_, Store(bi), plane_[bi]);
+  live_[bi] = 0;
+}
+
+void LaneForm::Drop() { std::fill(live_.begin(), live_.end(), 0); }
+
+void LaneForm::Steps(std::size_t bi, const Block& b, int j0, int j1, int steps,
+                     const KernelTable& kernels, const SignalConfig& config) {
+  const std::pair<int, long> kinds[2] = {{kInj, lg_.Inject()}, {kClamp, lg_.Clamp()}};
+  std::vector<int> fixed;
+  for (int j = j0; j < j1; ++j) {
+    std::uint64_t* lane = Store(bi) + static_cast<std::ptrdiff_t>(j) * lg_.Words();
+    fixed.clear();
+    for (const auto& [k, at] : kinds) {
+      for (int p : k == kInj ? b.injected : b.clamped) {
+        if (((b.plane[k][p] >> j) & 1) == 0) continue;
+        const int c = p - cg_.halo;
+        lane[at + lg_.Word(c)] |= std::uint64_t{1} << (c & 63);
+        fixed.push_back(c >> 9);
+      }
+    }
+    std::sort(fixed.begin(), fixed.end());
+    fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+    kernels.lane_signal(lane, lg_, config, plane_[bi], steps, fixed.data(),
+                        static_cast<int>(fixed.size()));
+    for (int v : fixed) {
+      std::fill_n(lane + lg_.Inject() + 8 * v, 8, 0);
+      std::fill_n(lane + lg_.Clamp() + 8 * v, 8, 0);
+    }
+  }
+}
+
+void LaneForm::CellWords(std::size_t bi, int c, std::uint64_t out[5]) const {
+  LaneCellWords(lg_, Store(bi), plane_[bi], c, out);
 }
 
 }  // namespace codi::packed

@@ -5,6 +5,8 @@
 #define CODI_SIM_PACKED_LANES_H_
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "sim/packed_layout.h"
 
@@ -26,6 +28,44 @@ void BlockFromLanes(Block& b, const CellGeometry& cg, const LaneGeometry& lg,
 // layout holds them: out[0] the signal, out[1 + k] counter bit k, bit j for lane j.
 void LaneCellWords(const LaneGeometry& lg, const std::uint64_t* lanes, int plane, int c,
                    std::uint64_t out[5]);
+
+// The lanes form of a batch's blocks: each block's 64 lanes' storage, whether it holds the
+// block's signals and counters (else the block's planes do), and its current signal plane.
+class LaneForm {
+ public:
+  LaneForm(const CellGeometry& cg, int blocks);
+
+  // Whether block bi's signaling state is in its lanes.
+  bool live(std::size_t bi) const { return live_[bi] != 0; }
+  bool any_live() const;
+  // The block's state moved to its lanes (once it is built), or back to its planes (growth
+  // reads and keeps it there); a new load drops every lane's state.
+  void To(std::size_t bi, const Block& b);
+  void From(std::size_t bi, Block& b);
+  void Drop();
+  // steps signaling steps of lanes [j0, j1) of block bi (whose inject and clamp lists are
+  // sorted): each lane's inject and clamp bits set from the block's planes, its steps, its
+  // bits cleared. Flip(bi) after all of the block's lanes have stepped an odd number of steps.
+  void Steps(std::size_t bi, const Block& b, int j0, int j1, int steps, const KernelTable& kernels,
+             const SignalConfig& config);
+  void Flip(std::size_t bi, int steps) { plane_[bi] ^= steps & 1; }
+  // Cell c's signal and counter bits in block bi's lanes (LaneCellWords).
+  void CellWords(std::size_t bi, int c, std::uint64_t out[5]) const;
+
+ private:
+  struct Free {
+    void operator()(std::uint64_t* p) const;
+  };
+  std::uint64_t* Store(std::size_t bi) const {
+    return store_.get() + static_cast<std::ptrdiff_t>(bi) * 64 * lg_.Words();
+  }
+
+  CellGeometry cg_;
+  LaneGeometry lg_;
+  std::unique_ptr<std::uint64_t, Free> store_;
+  std::vector<char> live_;
+  std::vector<int> plane_;
+};
 
 }  // namespace codi::packed
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "format/cell.h"
+#include "sim/engine_types.h"
 
 namespace codi::packed {
 
@@ -171,6 +172,14 @@ struct KernelTable {
 };
 
 const KernelTable& GenericKernels();
+// Whether this CPU runs the kernels of an instruction set (not kAuto), and those kernels.
+bool CpuRuns(Isa isa);
+const KernelTable& KernelsOf(Isa isa);
+
+// The canonical cell word of lane j, and of lanes 0..n-1 (out[0..n-1]), from a cell's ten
+// planes in the order of the word's bits: t0 t1 g0 g1 g2 sig a0 a1 a2 a3, bit j for lane j.
+CellWord WordOfLane(const std::uint64_t words[10], int j);
+void WordsOfLanes(const std::uint64_t words[10], int n, CellWord* out);
 #if defined(__x86_64__)
 const KernelTable& Avx2Kernels();
 const KernelTable& Avx512Kernels();

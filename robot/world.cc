@@ -224,99 +224,130 @@ void World::CastRays(const Vec2& p, int n, const double* ox, const double* oy, c
   for (int k = 0; k < n; ++k) Cast1(near, ox[k], oy[k], ux[k], uy[k], &t[k]);
 }
 
-World ParseWorld(const std::string& text, const std::string& name) {
-  const Tokenizer tz(text, name);
-  const std::vector<Line>& lines = tz.lines();
-  if (lines.empty() || lines[0].tokens.size() != 2 || lines[0].tokens[0].text != "codi-world" ||
-      lines[0].tokens[1].text != "1") {
-    tz.Fail(lines.empty() ? tz.last_line() : lines[0].number, "expected the header 'codi-world 1'");
+namespace {
+
+// The parse of a world file, a line at a time (ParseWorld).
+class WorldReader {
+ public:
+  WorldReader(const std::string& text, const std::string& name) : tz_(text, name) {}
+
+  World Read() {
+    const std::vector<Line>& lines = tz_.lines();
+    if (lines.empty() || lines[0].tokens.size() != 2 || lines[0].tokens[0].text != "codi-world" ||
+        lines[0].tokens[1].text != "1") {
+      tz_.Fail(lines.empty() ? tz_.last_line() : lines[0].number,
+               "expected the header 'codi-world 1'");
+    }
+    for (std::size_t k = 1; k < lines.size(); ++k) Entry(lines[k]);
+    if (!have_size_) tz_.Fail(tz_.last_line(), "missing 'size W H'");
+    if (!have_start_) tz_.Fail(tz_.last_line(), "missing 'start x y heading_deg'");
+    if (!have_centre_) centre_ = Vec2(width_ / 2, height_ / 2);
+    World world(width_, height_, std::move(walls_), std::move(boxes_), start_, centre_);
+    if (world.Clearance(start_.p) <= kBodyRadius) {
+      tz_.Fail(start_line_, "the start pose puts the robot inside or against a wall or box");
+    }
+    return world;
   }
-  bool have_size = false, have_start = false, have_centre = false;
-  double width = 0, height = 0;
-  std::vector<Segment> walls;
-  std::vector<Box> boxes;
-  Vec2 centre;
-  int start_line = 0;
-  Pose start;
-  for (std::size_t k = 1; k < lines.size(); ++k) {
-    const std::vector<Token>& tok = lines[k].tokens;
-    const int line = lines[k].number;
-    const std::string& key = tok[0].text;
-    auto expect = [&](std::size_t n, const char* form) {
-      if (tok.size() != n + 1) {
-        tz.Fail(line, "'" + key + "' takes " + std::to_string(n) + " numbers (" + form +
-                          "), found " + std::to_string(tok.size() - 1));
-      }
-    };
-    // A coordinate inside the world (lo..hi), or any number in lo..hi.
-    auto num = [&](std::size_t i, const char* what, double lo, double hi) {
-      return tz.Real(tok[i], lo, hi, std::string("a number for ") + what);
-    };
-    auto inside = [&](double x, double y) { return x >= 0 && y >= 0 && x <= width && y <= height; };
-    auto once = [&](bool* seen) {
-      if (*seen) tz.Fail(line, "'" + key + "' given twice");
-      *seen = true;
-    };
-    if (tok[0].quoted) tz.Fail(line, "expected a keyword, found a quoted token");
-    if (key == "size") {
-      expect(2, "size W H");
-      once(&have_size);
-      width = num(1, "W", -1e9, 1e9);
-      height = num(2, "H", -1e9, 1e9);
-      if (width < kMinSide || height < kMinSide || width > kMaxSide || height > kMaxSide) {
-        tz.Fail(line, "the world must be " + FormatReal(kMinSide) + ".." + FormatReal(kMaxSide) +
-                          " mm on each side");
-      }
-      continue;
-    }
-    if (!have_size) tz.Fail(line, "expected 'size W H' before '" + key + "'");
-    const double m = 2 * kMaxSide;  // any coordinate a message can still name
-    if (key == "wall" || key == "box") {
-      if (static_cast<int>(walls.size() + boxes.size()) == kMaxWalls) {
-        tz.Fail(line, "expected at most " + std::to_string(kMaxWalls) + " walls and boxes");
+
+ private:
+  // One line after the header: size, wall, box, start or centre.
+  void Entry(const Line& l) {
+    tok_ = &l.tokens;
+    line_ = l.number;
+    key_ = (*tok_)[0].text;
+    if ((*tok_)[0].quoted) tz_.Fail(line_, "expected a keyword, found a quoted token");
+    if (key_ == "size") return Size();
+    if (!have_size_) tz_.Fail(line_, "expected 'size W H' before '" + key_ + "'");
+    if (key_ == "wall" || key_ == "box") {
+      if (static_cast<int>(walls_.size() + boxes_.size()) == kMaxWalls) {
+        tz_.Fail(line_, "expected at most " + std::to_string(kMaxWalls) + " walls and boxes");
       }
     }
-    if (key == "wall") {
-      expect(4, "wall x1 y1 x2 y2");
-      const Vec2 a(num(1, "x1", -m, m), num(2, "y1", -m, m));
-      const Vec2 b(num(3, "x2", -m, m), num(4, "y2", -m, m));
-      if (!inside(a.x(), a.y()) || !inside(b.x(), b.y())) {
-        tz.Fail(line, "the wall leaves the world [0,W]x[0,H]");
-      }
-      if ((a - b).norm() == 0) tz.Fail(line, "the wall has zero length");
-      walls.push_back({a, b});
-    } else if (key == "box") {
-      expect(4, "box x y w h");
-      const Box b{num(1, "x", -m, m), num(2, "y", -m, m), num(3, "w", -m, m), num(4, "h", -m, m)};
-      if (b.w <= 0 || b.h <= 0) tz.Fail(line, "the box needs w > 0 and h > 0");
-      if (!inside(b.x, b.y) || !inside(b.x + b.w, b.y + b.h)) {
-        tz.Fail(line, "the box leaves the world [0,W]x[0,H]");
-      }
-      boxes.push_back(b);
-    } else if (key == "start") {
-      expect(3, "start x y heading_deg");
-      once(&have_start);
-      start.p = Vec2(num(1, "x", -m, m), num(2, "y", -m, m));
-      start.heading = num(3, "heading_deg", -360, 360) * M_PI / 180;
-      start_line = line;
-    } else if (key == "centre") {
-      expect(2, "centre x y");
-      once(&have_centre);
-      centre = Vec2(num(1, "x", -m, m), num(2, "y", -m, m));
-      if (!inside(centre.x(), centre.y())) tz.Fail(line, "the centre is outside the world");
-    } else {
-      tz.Fail(line, "unknown keyword '" + key.substr(0, 40) +
+    if (key_ == "wall") return Wall();
+    if (key_ == "box") return AddBox();
+    if (key_ == "start") return Start();
+    if (key_ == "centre") return Centre();
+    tz_.Fail(line_, "unknown keyword '" + key_.substr(0, 40) +
                         "' (expected size, wall, box, start or centre)");
+  }
+
+  void Size() {
+    Expect(2, "size W H");
+    Once(&have_size_);
+    width_ = Num(1, "W", -1e9, 1e9);
+    height_ = Num(2, "H", -1e9, 1e9);
+    if (width_ < kMinSide || height_ < kMinSide || width_ > kMaxSide || height_ > kMaxSide) {
+      tz_.Fail(line_, "the world must be " + FormatReal(kMinSide) + ".." + FormatReal(kMaxSide) +
+                          " mm on each side");
     }
   }
-  if (!have_size) tz.Fail(tz.last_line(), "missing 'size W H'");
-  if (!have_start) tz.Fail(tz.last_line(), "missing 'start x y heading_deg'");
-  if (!have_centre) centre = Vec2(width / 2, height / 2);
-  World world(width, height, std::move(walls), std::move(boxes), start, centre);
-  if (world.Clearance(start.p) <= kBodyRadius) {
-    tz.Fail(start_line, "the start pose puts the robot inside or against a wall or box");
+  void Wall() {
+    Expect(4, "wall x1 y1 x2 y2");
+    const Vec2 a(Num(1, "x1"), Num(2, "y1"));
+    const Vec2 b(Num(3, "x2"), Num(4, "y2"));
+    if (!Inside(a.x(), a.y()) || !Inside(b.x(), b.y())) {
+      tz_.Fail(line_, "the wall leaves the world [0,W]x[0,H]");
+    }
+    if ((a - b).norm() == 0) tz_.Fail(line_, "the wall has zero length");
+    walls_.push_back({a, b});
   }
-  return world;
+  void AddBox() {
+    Expect(4, "box x y w h");
+    const Box b{Num(1, "x"), Num(2, "y"), Num(3, "w"), Num(4, "h")};
+    if (b.w <= 0 || b.h <= 0) tz_.Fail(line_, "the box needs w > 0 and h > 0");
+    if (!Inside(b.x, b.y) || !Inside(b.x + b.w, b.y + b.h)) {
+      tz_.Fail(line_, "the box leaves the world [0,W]x[0,H]");
+    }
+    boxes_.push_back(b);
+  }
+  void Start() {
+    Expect(3, "start x y heading_deg");
+    Once(&have_start_);
+    start_.p = Vec2(Num(1, "x"), Num(2, "y"));
+    start_.heading = Num(3, "heading_deg", -360, 360) * M_PI / 180;
+    start_line_ = line_;
+  }
+  void Centre() {
+    Expect(2, "centre x y");
+    Once(&have_centre_);
+    centre_ = Vec2(Num(1, "x"), Num(2, "y"));
+    if (!Inside(centre_.x(), centre_.y())) tz_.Fail(line_, "the centre is outside the world");
+  }
+
+  void Expect(std::size_t n, const char* form) const {
+    if (tok_->size() != n + 1) {
+      tz_.Fail(line_, "'" + key_ + "' takes " + std::to_string(n) + " numbers (" + form +
+                          "), found " + std::to_string(tok_->size() - 1));
+    }
+  }
+  // Token i as a number in lo..hi (by default any coordinate a message can still name).
+  double Num(std::size_t i, const char* what, double lo = -2 * kMaxSide,
+             double hi = 2 * kMaxSide) const {
+    return tz_.Real((*tok_)[i], lo, hi, std::string("a number for ") + what);
+  }
+  bool Inside(double x, double y) const { return x >= 0 && y >= 0 && x <= width_ && y <= height_; }
+  void Once(bool* seen) const {
+    if (*seen) tz_.Fail(line_, "'" + key_ + "' given twice");
+    *seen = true;
+  }
+
+  const Tokenizer tz_;
+  const std::vector<Token>* tok_ = nullptr;
+  int line_ = 0;
+  std::string key_;
+  bool have_size_ = false, have_start_ = false, have_centre_ = false;
+  double width_ = 0, height_ = 0;
+  std::vector<Segment> walls_;
+  std::vector<Box> boxes_;
+  Vec2 centre_;
+  int start_line_ = 0;
+  Pose start_;
+};
+
+}  // namespace
+
+World ParseWorld(const std::string& text, const std::string& name) {
+  return WorldReader(text, name).Read();
 }
 
 World ReadWorldFile(const std::string& path) { return ParseWorld(ReadTextFile(path), path); }

@@ -278,6 +278,36 @@ std::vector<Lesion> Lesions(const Network& net, const Genome& genome, const Evol
   return out;
 }
 
+// The lesions (the intact network first) ranked by how much they change the fitness, printed
+// as a table; returns lesions.csv.
+std::string LesionTable(const std::vector<Lesion>& lesions, const std::vector<Role>& roles,
+                        const EvolutionParams& ep) {
+  const Lesion intact = lesions[0];
+  std::vector<Lesion> ranked(lesions.begin() + 1, lesions.end());
+  std::stable_sort(ranked.begin(), ranked.end(), [&](const Lesion& a, const Lesion& b) {
+    const double da = std::fabs(a.result.fitness - intact.result.fitness);
+    const double db = std::fabs(b.result.fitness - intact.result.fitness);
+    if (da != db) return da > db;
+    if (a.distance != b.distance) return a.distance > b.distance;
+    return a.wheels > b.wheels;
+  });
+  std::string csv = "neuron,role,fitness,end,samples,mean_distance_mm,wheels_differ\n";
+  std::printf("lesions (world %s): intact fitness %.4f, %s after %d samples\n",
+              ep.worlds.front().c_str(), intact.result.fitness, EpisodeEndName(intact.result.end),
+              intact.result.samples);
+  std::printf("%6s %-7s %8s %-12s %8s %9s %7s\n", "neuron", "role", "fitness", "end", "samples",
+              "dist_mm", "wheels");
+  for (const Lesion& l : ranked) {
+    const std::string& role = roles[static_cast<std::size_t>(l.neuron - 1)].name;
+    std::printf("%6d %-7s %8.4f %-12s %8d %9.1f %6.1f%%\n", l.neuron, role.c_str(),
+                l.result.fitness, EpisodeEndName(l.result.end), l.result.samples, l.distance,
+                100 * l.wheels);
+    csv += Printf("%d,%s,%.6f,%s,%d,%.3f,%.6f\n", l.neuron, role.c_str(), l.result.fitness,
+                  EpisodeEndName(l.result.end), l.result.samples, l.distance, l.wheels);
+  }
+  return csv;
+}
+
 }  // namespace
 
 void CheckAnalyzeCommandLine(const std::vector<std::string>& words) {
@@ -349,31 +379,7 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     return 0;
   }
 
-  std::vector<Lesion> lesions = Lesions(net, genome, ep);
-  const Lesion intact = lesions[0];
-  std::vector<Lesion> ranked(lesions.begin() + 1, lesions.end());
-  std::stable_sort(ranked.begin(), ranked.end(), [&](const Lesion& a, const Lesion& b) {
-    const double da = std::fabs(a.result.fitness - intact.result.fitness);
-    const double db = std::fabs(b.result.fitness - intact.result.fitness);
-    if (da != db) return da > db;
-    if (a.distance != b.distance) return a.distance > b.distance;
-    return a.wheels > b.wheels;
-  });
-  std::string csv = "neuron,role,fitness,end,samples,mean_distance_mm,wheels_differ\n";
-  std::printf("lesions (world %s): intact fitness %.4f, %s after %d samples\n",
-              ep.worlds.front().c_str(), intact.result.fitness, EpisodeEndName(intact.result.end),
-              intact.result.samples);
-  std::printf("%6s %-7s %8s %-12s %8s %9s %7s\n", "neuron", "role", "fitness", "end", "samples",
-              "dist_mm", "wheels");
-  for (const Lesion& l : ranked) {
-    const std::string& role = roles[static_cast<std::size_t>(l.neuron - 1)].name;
-    std::printf("%6d %-7s %8.4f %-12s %8d %9.1f %6.1f%%\n", l.neuron, role.c_str(),
-                l.result.fitness, EpisodeEndName(l.result.end), l.result.samples, l.distance,
-                100 * l.wheels);
-    csv += Printf("%d,%s,%.6f,%s,%d,%.3f,%.6f\n", l.neuron, role.c_str(), l.result.fitness,
-                  EpisodeEndName(l.result.end), l.result.samples, l.distance, l.wheels);
-  }
-  outs.Add(o.dir + "/lesions.csv", csv);
+  outs.Add(o.dir + "/lesions.csv", LesionTable(Lesions(net, genome, ep), roles, ep));
   outs.Commit();
   return 0;
 }

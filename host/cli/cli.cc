@@ -209,6 +209,27 @@ bool HoldsRun(const std::string& dir) {
   return false;
 }
 
+std::unique_ptr<DirLock> LockRunFolder(const std::string& dir, bool resume) {
+  if (resume) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+      throw UsageError("--resume: '" + ShownPath(dir) + "' is not a folder");
+    }
+    return std::make_unique<DirLock>(dir);
+  }
+  if (dir.empty()) return nullptr;
+  CheckOutputDir(dir);
+  std::error_code ec;
+  return std::filesystem::is_directory(dir, ec) ? std::make_unique<DirLock>(dir) : nullptr;
+}
+
+void CheckNoRunIn(const std::string& dir, bool resume) {
+  if (!resume && !dir.empty() && HoldsRun(dir)) {
+    throw UsageError(ShownPath(dir) + " already holds a run (use --resume " + ShownPath(dir) +
+                     " to continue it, or another --out)");
+  }
+}
+
 Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
   if (!args.has("dendrite")) return fallback;
   return args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or" ? Dendrite::kOr

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/files.h"
 #include "host/ga/evolve_options.h"
 #include "sim/engine.h"
 #include "sim/engine_types.h"
@@ -103,6 +104,12 @@ std::vector<std::string> WorldFlags(const Args& args, bool list_folder);
 // Whether folder dir holds a run of codi evolve or codi sweep (its params.txt, checkpoint or
 // sweep.txt), which a new run there would overwrite.
 bool HoldsRun(const std::string& dir);
+// A run's folder made ready before anything in it is read: with resume, dir must be a folder,
+// and is locked; otherwise it must take new outputs (CheckOutputDir) and is locked if it exists
+// (so that a run going on in it is named as such). Null when nothing was locked.
+std::unique_ptr<DirLock> LockRunFolder(const std::string& dir, bool resume);
+// For a new run (not resume): a UsageError naming --resume when dir already holds a run.
+void CheckNoRunIn(const std::string& dir, bool resume);
 
 // The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
 Dendrite DendriteFlag(const Args& args, Dendrite fallback);

@@ -193,6 +193,33 @@ EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out)
   return o;
 }
 
+// The line codi evolve starts with: the engine, the batch, the worlds; resumed_at >= 0: the
+// generation a resumed run goes on from; stale: unfinished files removed.
+std::string StartLine(const EvolutionParams& p, int resumed_at, int stale) {
+  std::string worlds = WorldCount(p) == 1
+                           ? "world " + p.worlds[0]
+                           : std::to_string(WorldCount(p)) + " worlds (" +
+                                 (p.aggregate == Aggregate::kMin ? "min" : "mean") + ")";
+  if (p.validation_worlds > 0) {
+    worlds += ", validation on " + std::to_string(ValidationWorldCount(p)) + " worlds";
+  }
+  return "codi evolve: " + p.engine + " engine, population " + std::to_string(p.population) +
+         " x " + std::to_string(p.trials) + " trial(s), settle " +
+         std::to_string(p.episode.settle) + ", " + worlds +
+         (resumed_at >= 0 ? ", resumed at generation " + std::to_string(resumed_at) : "") +
+         (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") + "\n";
+}
+
+// A generation's files: the logs, the best genome, the plot and the checkpoint, each atomically.
+void WriteGeneration(const Evolution& ev, const EvolutionParams& p, const std::string& dir) {
+  const bool validation = p.validation_worlds > 0;
+  WriteFileAtomic(dir + "/log.csv", Csv(ev.log(), ev.world_names(), validation));
+  WriteFileAtomic(dir + "/log.json", Json(ev.log(), ev.world_names(), validation));
+  WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));
+  WriteFileAtomic(dir + "/fitness.svg", FitnessSvg(ev.log()));
+  WriteFileAtomic(dir + "/checkpoint", ev.Checkpoint());
+}
+
 }  // namespace
 
 void CheckEvolveCommandLine(const std::vector<std::string>& words) { ParseEvolve(words, nullptr); }
@@ -208,34 +235,20 @@ int EvolveCommand(const std::vector<std::string>& words) {
   const std::string dir = o.dir;
   EvolutionParams p = o.params;
   // One process at a time in a run's folder: the lock is taken before anything in it is read.
-  std::unique_ptr<DirLock> lock;
+  std::unique_ptr<DirLock> lock = LockRunFolder(dir, resume);
   if (resume) {
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-      throw UsageError("--resume: '" + ShownPath(dir) + "' is not a folder");
-    }
-    lock = std::make_unique<DirLock>(dir);
     p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
     ApplyParamFlags(args, false, &p);  // --generations
   } else {
     for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
-    CheckOutputDir(dir);
-    // An existing folder is locked first, so that a run going on in it is named as such.
-    if (std::filesystem::is_directory(dir)) lock = std::make_unique<DirLock>(dir);
   }
-  const auto holds_run = [&] {
-    if (!resume && HoldsRun(dir)) {
-      throw UsageError(ShownPath(dir) + " already holds a run (use --resume " + ShownPath(dir) +
-                       " to continue it, or another --out)");
-    }
-  };
-  holds_run();
+  CheckNoRunIn(dir, resume);
   CheckCommandLineParams(p);
   Evolution ev(p);  // reads the worlds: a bad file fails here, before anything is written
   if (!resume) {
     MakeOutputDir(dir);
     if (!lock) lock = std::make_unique<DirLock>(dir);
-    holds_run();  // again, now that no other codi can start a run here
+    CheckNoRunIn(dir, resume);  // again, now that no other codi can start a run here
   }
   const std::string checkpoint = dir + "/checkpoint";
   const bool restored = resume && std::filesystem::exists(checkpoint);
@@ -264,16 +277,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
   // A checkpoint before the first generation, so that a run killed at any moment resumes.
   if (!restored) WriteFileAtomic(checkpoint, ev.Checkpoint());
   const bool tty = ::isatty(2) != 0;
-  std::cerr << "codi evolve: " << p.engine << " engine, population " << p.population << " x "
-            << p.trials << " trial(s), settle " << p.episode.settle << ", "
-            << (WorldCount(p) == 1 ? "world " + p.worlds[0]
-                                   : std::to_string(WorldCount(p)) + " worlds (" +
-                                         (p.aggregate == Aggregate::kMin ? "min" : "mean") + ")")
-            << (p.validation_worlds > 0
-                    ? ", validation on " + std::to_string(ValidationWorldCount(p)) + " worlds"
-                    : "")
-            << (resume ? ", resumed at generation " + std::to_string(ev.generation()) : "")
-            << (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") << "\n";
+  std::cerr << StartLine(p, resume ? ev.generation() : -1, stale);
   // A generation that takes long (a large batch) shows how many of its episodes have ended.
   std::unique_ptr<Progress> episodes;
   ev.SetEpisodeProgress([&](long ended) {
@@ -285,12 +289,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
                                    GenerationLaneCount(p), "episodes");
     ev.Step();
     episodes->Done();
-    const bool validation = p.validation_worlds > 0;
-    WriteFileAtomic(dir + "/log.csv", Csv(ev.log(), ev.world_names(), validation));
-    WriteFileAtomic(dir + "/log.json", Json(ev.log(), ev.world_names(), validation));
-    WriteFileAtomic(dir + "/best.genome", FormatGenome(ev.best()));
-    WriteFileAtomic(dir + "/fitness.svg", FitnessSvg(ev.log()));
-    WriteFileAtomic(checkpoint, ev.Checkpoint());
+    WriteGeneration(ev, p, dir);
     ShowGeneration(ev, tty);
   }
   if (tty) std::cerr << "\n";

@@ -178,6 +178,75 @@ std::string Report(const ReplayTrace& trace, const Network& net, const std::vect
   return s;
 }
 
+// The window and snapshots given must lie in the episode's samples 0..count-1.
+void CheckSamples(const ReplayOptions& o, long count) {
+  const bool window_given = o.last != kMaxSample;
+  if (o.first >= count || (window_given && o.last >= count)) {
+    throw UsageError("--window " + std::to_string(o.first) + ":" + std::to_string(o.last) +
+                     ": the episode has samples 0.." + std::to_string(count - 1));
+  }
+  for (long shot : o.snapshots) {
+    if (shot >= count) {
+      throw UsageError("--snapshots " + std::to_string(shot) + ": the episode has samples 0.." +
+                       std::to_string(count - 1));
+    }
+  }
+}
+
+struct Pictures {
+  std::string activations, wheels;
+};
+
+// The window's counters and wheels over the samples kept (the first at sample `first`), with
+// the spans where a sensor reads close and where the robot turns.
+Pictures Draw(const ReplayTrace& trace, const std::vector<Role>& roles, long first,
+              const std::string& window) {
+  const auto& kept = trace.samples().kept();
+  const long stride = trace.samples().stride();
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    xs.push_back(static_cast<double>(first + static_cast<long>(i) * stride));
+  }
+  robot::PlotSpans close{"a sensor reads close (s <= 10)", "#ff7f0e", {}};
+  robot::PlotSpans turning{"turning (wheels differ)", "#9467bd", {}};
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const double x0 = xs[i], x1 = x0 + static_cast<double>(stride);
+    bool near = false;
+    for (int v : kept[i].scaled) near = near || RegionLevel(v) == 1;
+    if (near) close.spans.push_back({x0, x1});
+    if (kept[i].speeds[0] != kept[i].speeds[1]) turning.spans.push_back({x0, x1});
+  }
+  std::vector<robot::PlotPanel> panels;
+  robot::PlotPanel inputs{"scaled inputs", {}, 0, 33, 120};
+  for (int j = 0; j < 4; ++j) {
+    robot::PlotSeries se{"sensor " + std::to_string(kInputSensors[static_cast<std::size_t>(j)]) +
+                             " (1 near, 32 far)",
+                         xs,
+                         {},
+                         true};
+    for (const SampleRecord& a : kept) se.y.push_back(a.scaled[static_cast<std::size_t>(j)]);
+    inputs.series.push_back(std::move(se));
+  }
+  panels.push_back(std::move(inputs));
+  for (std::size_t k = 0; k < trace.neurons().size(); ++k) {
+    robot::PlotSeries se{"", xs, {}, true};
+    for (const SampleRecord& a : kept) se.y.push_back(a.acc[k]);
+    panels.push_back({RoleLabel(static_cast<int>(k) + 1, roles[k]), {std::move(se)}, -8, 7, 44});
+  }
+  Pictures out;
+  out.activations = robot::PanelsSvg("neuron counters (acc, -8..7) after each sample, " + window,
+                                     "sample", panels, {close, turning});
+  std::vector<robot::PlotPanel> wheels;
+  for (int w = 0; w < 2; ++w) {
+    robot::PlotSeries se{w == 0 ? "left wheel" : "right wheel", xs, {}, true};
+    for (const SampleRecord& a : kept) se.y.push_back(a.speeds[static_cast<std::size_t>(w)]);
+    wheels.push_back({w == 0 ? "left wheel" : "right wheel", {std::move(se)}, -6, 6, 110});
+  }
+  out.wheels =
+      robot::PanelsSvg("wheel speeds (-5, 0, +5), " + window, "sample", wheels, {close, turning});
+  return out;
+}
+
 }  // namespace
 
 void CheckReplayCommandLine(const std::vector<std::string>& words) { ParseReplay(words, nullptr); }
@@ -218,17 +287,7 @@ int ReplayCommand(const std::vector<std::string>& words) {
   const std::vector<EpisodeResult> lanes =
       RunEpisodes(*engine, std::vector<Genome>(static_cast<std::size_t>(p.trials), genome), world,
                   starts, p.episode, &trace);
-  const bool window_given = o.last != kMaxSample;
-  if (o.first >= trace.count() || (window_given && o.last >= trace.count())) {
-    throw UsageError("--window " + std::to_string(o.first) + ":" + std::to_string(o.last) +
-                     ": the episode has samples 0.." + std::to_string(trace.count() - 1));
-  }
-  for (long shot : o.snapshots) {
-    if (shot >= trace.count()) {
-      throw UsageError("--snapshots " + std::to_string(shot) + ": the episode has samples 0.." +
-                       std::to_string(trace.count() - 1));
-    }
-  }
+  CheckSamples(o, trace.count());
   std::vector<EpisodeResult> results(lanes.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     results[static_cast<std::size_t>(order[k])] = lanes[k];
@@ -244,51 +303,10 @@ int ReplayCommand(const std::vector<std::string>& words) {
 
   outs.Add(dir + "/trajectory.svg",
            robot::TrajectorySvg(world, trace.Path(), r.end == EpisodeEnd::kCrash));
-  const auto& kept = trace.samples().kept();
-  const long stride = trace.samples().stride();
-  std::vector<double> xs;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    xs.push_back(static_cast<double>(o.first + static_cast<long>(i) * stride));
-  }
-  // Marks: a sensor reads close; the robot turns (its wheels differ).
-  robot::PlotSpans close{"a sensor reads close (s <= 10)", "#ff7f0e", {}};
-  robot::PlotSpans turning{"turning (wheels differ)", "#9467bd", {}};
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const double x0 = xs[i], x1 = x0 + static_cast<double>(stride);
-    bool near = false;
-    for (int v : kept[i].scaled) near = near || RegionLevel(v) == 1;
-    if (near) close.spans.push_back({x0, x1});
-    if (kept[i].speeds[0] != kept[i].speeds[1]) turning.spans.push_back({x0, x1});
-  }
   const std::string window = "samples " + std::to_string(o.first) + ".." + std::to_string(last);
-  std::vector<robot::PlotPanel> panels;
-  robot::PlotPanel inputs{"scaled inputs", {}, 0, 33, 120};
-  for (int j = 0; j < 4; ++j) {
-    robot::PlotSeries se{"sensor " + std::to_string(kInputSensors[static_cast<std::size_t>(j)]) +
-                             " (1 near, 32 far)",
-                         xs,
-                         {},
-                         true};
-    for (const SampleRecord& a : kept) se.y.push_back(a.scaled[static_cast<std::size_t>(j)]);
-    inputs.series.push_back(std::move(se));
-  }
-  panels.push_back(std::move(inputs));
-  for (std::size_t k = 0; k < trace.neurons().size(); ++k) {
-    robot::PlotSeries se{"", xs, {}, true};
-    for (const SampleRecord& a : kept) se.y.push_back(a.acc[k]);
-    panels.push_back({RoleLabel(static_cast<int>(k) + 1, roles[k]), {std::move(se)}, -8, 7, 44});
-  }
-  outs.Add(dir + "/activations.svg",
-           robot::PanelsSvg("neuron counters (acc, -8..7) after each sample, " + window, "sample",
-                            panels, {close, turning}));
-  std::vector<robot::PlotPanel> wheels;
-  for (int w = 0; w < 2; ++w) {
-    robot::PlotSeries se{w == 0 ? "left wheel" : "right wheel", xs, {}, true};
-    for (const SampleRecord& a : kept) se.y.push_back(a.speeds[static_cast<std::size_t>(w)]);
-    wheels.push_back({w == 0 ? "left wheel" : "right wheel", {std::move(se)}, -6, 6, 110});
-  }
-  outs.Add(dir + "/wheels.svg", robot::PanelsSvg("wheel speeds (-5, 0, +5), " + window, "sample",
-                                                 wheels, {close, turning}));
+  const Pictures pictures = Draw(trace, roles, o.first, window);
+  outs.Add(dir + "/activations.svg", pictures.activations);
+  outs.Add(dir + "/wheels.svg", pictures.wheels);
   for (const auto& [sample, pose] : trace.snapshots()) {
     int readings[robot::kSensorCount];
     const int all[robot::kSensorCount] = {0, 1, 2, 3, 4, 5, 6, 7};

@@ -151,6 +151,56 @@ std::string CheckpointPath(const std::string& dir, std::uint64_t seed) {
   return dir + "/checkpoint-" + std::to_string(seed);
 }
 
+// Every file a sweep in dir writes checked before its first generation; a new sweep's params.txt
+// written, save() called, then sweep.txt (a folder with it holds everything a resume needs).
+template <class Save>
+void PrepareFolder(const SweepOptions& o, const EvolutionParams& p, const std::string& dir,
+                   const Save& save) {
+  for (const std::string f : {"params.txt", "sweep.txt", "sweep.csv"}) {
+    CheckOutputFile(dir + "/" + f);
+  }
+  for (std::uint64_t seed : o.seeds) {
+    CheckOutputFile(CheckpointPath(dir, seed));
+    CheckOutputFile(dir + "/seed" + std::to_string(seed) + ".genome");
+  }
+  RemoveStaleTemps(dir);
+  if (!o.resume) {
+    EvolutionParams first = p;
+    first.seed = o.seeds.front();
+    WriteFileAtomic(dir + "/params.txt", FormatParams(first));
+  }
+  save();
+  if (!o.resume) WriteFileAtomic(dir + "/sweep.txt", FormatSweepFile(o.seeds));
+}
+
+// The table of the runs and its summary line on standard output; with a folder, each run's
+// best genome and sweep.csv there.
+void PrintAndSave(const std::vector<SweepRun>& runs, double seconds, const std::string& dir) {
+  std::string table = "seed,lap,generations,best_fitness\n";
+  std::printf("%8s  %-4s %11s  %s\n", "seed", "lap", "generations", "best");
+  int laps = 0;
+  std::string gens;
+  for (const SweepRun& r : runs) {
+    const bool lap = r.lap_generation > 0;
+    const int generations = lap ? r.lap_generation : static_cast<int>(r.log.size());
+    laps += lap ? 1 : 0;
+    std::printf("%8llu  %-4s %11d  %.4f\n", static_cast<unsigned long long>(r.seed),
+                lap ? "yes" : "no", generations, r.best_fitness);
+    table += Printf("%llu,%s,%d,%.6f\n", static_cast<unsigned long long>(r.seed),
+                    lap ? "yes" : "no", generations, r.best_fitness);
+    gens += (gens.empty() ? "" : ", ") + (lap ? std::to_string(r.lap_generation) : "-");
+  }
+  std::printf("%d of %zu seeds with a full lap; generations to the lap, per seed: %s; %.1f s\n",
+              laps, runs.size(), gens.c_str(), seconds);
+  if (dir.empty()) return;
+  OutputSet outs;
+  for (const SweepRun& r : runs) {
+    outs.Add(dir + "/seed" + std::to_string(r.seed) + ".genome", FormatGenome(r.best));
+  }
+  outs.Add(dir + "/sweep.csv", table);
+  outs.Commit();
+}
+
 }  // namespace
 
 void CheckSweepCommandLine(const std::vector<std::string>& words) { ParseSweep(words); }
@@ -164,32 +214,19 @@ int SweepCommand(const std::vector<std::string>& words) {
   EvolutionParams& p = o.params;
   const std::string& dir = o.dir;
   // One process at a time in the sweep's folder, checked before any run starts.
-  std::unique_ptr<DirLock> lock;
+  std::unique_ptr<DirLock> lock = LockRunFolder(dir, o.resume);
   if (o.resume) {
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-      throw UsageError("--resume: '" + ShownPath(dir) + "' is not a folder");
-    }
-    lock = std::make_unique<DirLock>(dir);
     o.seeds = ParseSweepFile(ReadTextFile(dir + "/sweep.txt"), dir + "/sweep.txt");
     p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
   } else {
     for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
-    if (!dir.empty()) CheckOutputDir(dir);
-    if (!dir.empty() && std::filesystem::is_directory(dir)) lock = std::make_unique<DirLock>(dir);
   }
-  const auto holds_sweep = [&] {
-    if (!o.resume && !dir.empty() && HoldsRun(dir)) {
-      throw UsageError(ShownPath(dir) + " already holds a run (use --resume " + ShownPath(dir) +
-                       " to continue it, or another --out)");
-    }
-  };
-  holds_sweep();
+  CheckNoRunIn(dir, o.resume);
   Sweep sweep(p, o.seeds);  // reads the worlds: a bad file fails here
   if (!o.resume && !dir.empty()) {
     MakeOutputDir(dir);
     if (!lock) lock = std::make_unique<DirLock>(dir);
-    holds_sweep();
+    CheckNoRunIn(dir, o.resume);
   }
   std::vector<int> saved(o.seeds.size(), -1);  // the generation of each run's checkpoint
   if (o.resume) {
@@ -208,24 +245,7 @@ int SweepCommand(const std::vector<std::string>& words) {
       saved[k] = sweep.run(k).generation();
     }
   };
-  if (!dir.empty()) {
-    // Every file the sweep writes, checked before its first generation.
-    for (const std::string f : {"params.txt", "sweep.txt", "sweep.csv"})
-      CheckOutputFile(dir + "/" + f);
-    for (std::uint64_t seed : o.seeds) {
-      CheckOutputFile(CheckpointPath(dir, seed));
-      CheckOutputFile(dir + "/seed" + std::to_string(seed) + ".genome");
-    }
-    RemoveStaleTemps(dir);
-    if (!o.resume) {
-      EvolutionParams first = p;
-      first.seed = o.seeds.front();
-      WriteFileAtomic(dir + "/params.txt", FormatParams(first));
-    }
-    save();
-    // sweep.txt last: a folder with it holds everything a resume needs.
-    if (!o.resume) WriteFileAtomic(dir + "/sweep.txt", FormatSweepFile(o.seeds));
-  }
+  if (!dir.empty()) PrepareFolder(o, p, dir, save);
   const bool tty = ::isatty(2) != 0;
   std::cerr << "codi sweep: " << o.seeds.size() << " runs (seeds " << o.seeds.front() << "-"
             << o.seeds.back() << "), " << p.engine << " engine, population " << p.population
@@ -246,34 +266,10 @@ int SweepCommand(const std::vector<std::string>& words) {
                 << std::flush;
     }
   }
-  const std::vector<SweepRun> runs = sweep.Results();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (tty) std::cerr << "\n";
-  std::string table = "seed,lap,generations,best_fitness\n";
-  std::printf("%8s  %-4s %11s  %s\n", "seed", "lap", "generations", "best");
-  int laps = 0;
-  std::string gens;
-  for (const SweepRun& r : runs) {
-    const bool lap = r.lap_generation > 0;
-    const int generations = lap ? r.lap_generation : static_cast<int>(r.log.size());
-    laps += lap ? 1 : 0;
-    std::printf("%8llu  %-4s %11d  %.4f\n", static_cast<unsigned long long>(r.seed),
-                lap ? "yes" : "no", generations, r.best_fitness);
-    table += Printf("%llu,%s,%d,%.6f\n", static_cast<unsigned long long>(r.seed),
-                    lap ? "yes" : "no", generations, r.best_fitness);
-    gens += (gens.empty() ? "" : ", ") + (lap ? std::to_string(r.lap_generation) : "-");
-  }
-  std::printf("%d of %zu seeds with a full lap; generations to the lap, per seed: %s; %.1f s\n",
-              laps, runs.size(), gens.c_str(), seconds);
-  if (!dir.empty()) {
-    OutputSet outs;
-    for (const SweepRun& r : runs) {
-      outs.Add(dir + "/seed" + std::to_string(r.seed) + ".genome", FormatGenome(r.best));
-    }
-    outs.Add(dir + "/sweep.csv", table);
-    outs.Commit();
-  }
+  PrintAndSave(sweep.Results(), seconds, dir);
   return 0;
 }
 

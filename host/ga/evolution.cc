@@ -279,6 +279,42 @@ std::vector<double> Fitness(const EpisodeResult* results, int genomes, std::size
 
 }  // namespace
 
+std::vector<Genome> Evolution::NextGeneration(const std::vector<double>& fit,
+                                              const std::vector<int>& order) const {
+  const int pop = params_.population, generation = state_.generation;
+  const std::vector<Genome>& population = state_.population;
+  std::vector<Genome> next;
+  for (int e = 0; e < params_.elite; ++e)
+    next.push_back(population[static_cast<std::size_t>(order[static_cast<std::size_t>(e)])]);
+  const std::size_t cells = static_cast<std::size_t>(kControllerSize.cells());
+  for (int c = params_.elite; c < pop; ++c) {
+    SplitMix64 rng(StreamSeed(params_.seed, kChild, static_cast<std::uint64_t>(generation),
+                              static_cast<std::uint64_t>(c)));
+    auto pick = [&]() {
+      int winner = static_cast<int>(rng.below(static_cast<std::uint32_t>(pop)));
+      for (int k = 1; k < params_.tournament; ++k) {
+        const int other = static_cast<int>(rng.below(static_cast<std::uint32_t>(pop)));
+        const double fo = fit[static_cast<std::size_t>(other)],
+                     fw = fit[static_cast<std::size_t>(winner)];
+        if (fo > fw || (fo == fw && other < winner)) winner = other;
+      }
+      return population[static_cast<std::size_t>(winner)];
+    };
+    Genome child = pick();
+    if (rng.uniform() < params_.crossover) {
+      const Genome other = pick();
+      std::size_t a = rng.below(static_cast<std::uint32_t>(cells + 1));
+      std::size_t b = rng.below(static_cast<std::uint32_t>(cells + 1));
+      if (a > b) std::swap(a, b);
+      std::copy(other.genes.begin() + static_cast<std::ptrdiff_t>(a),
+                other.genes.begin() + static_cast<std::ptrdiff_t>(b),
+                child.genes.begin() + static_cast<std::ptrdiff_t>(a));
+    }
+    next.push_back(Mutated(std::move(child), rng));
+  }
+  return next;
+}
+
 const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& results) {
   const double elapsed_before = state_.log.empty() ? 0 : state_.log.back().elapsed;
   const int pop = params_.population, trials = params_.trials;
@@ -324,37 +360,7 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
     if (entry.validation > before) state_.best = ForceIoNeurons(population[top]);
   }
 
-  // The next generation: the elite unchanged, then children of tournament winners.
-  std::vector<Genome> next;
-  for (int e = 0; e < params_.elite; ++e)
-    next.push_back(population[static_cast<std::size_t>(order[static_cast<std::size_t>(e)])]);
-  const std::size_t cells = static_cast<std::size_t>(kControllerSize.cells());
-  for (int c = params_.elite; c < pop; ++c) {
-    SplitMix64 rng(StreamSeed(params_.seed, kChild, static_cast<std::uint64_t>(generation),
-                              static_cast<std::uint64_t>(c)));
-    auto pick = [&]() {
-      int winner = static_cast<int>(rng.below(static_cast<std::uint32_t>(pop)));
-      for (int k = 1; k < params_.tournament; ++k) {
-        const int other = static_cast<int>(rng.below(static_cast<std::uint32_t>(pop)));
-        const double fo = fit[static_cast<std::size_t>(other)],
-                     fw = fit[static_cast<std::size_t>(winner)];
-        if (fo > fw || (fo == fw && other < winner)) winner = other;
-      }
-      return population[static_cast<std::size_t>(winner)];
-    };
-    Genome child = pick();
-    if (rng.uniform() < params_.crossover) {
-      const Genome other = pick();
-      std::size_t a = rng.below(static_cast<std::uint32_t>(cells + 1));
-      std::size_t b = rng.below(static_cast<std::uint32_t>(cells + 1));
-      if (a > b) std::swap(a, b);
-      std::copy(other.genes.begin() + static_cast<std::ptrdiff_t>(a),
-                other.genes.begin() + static_cast<std::ptrdiff_t>(b),
-                child.genes.begin() + static_cast<std::ptrdiff_t>(a));
-    }
-    next.push_back(Mutated(std::move(child), rng));
-  }
-  state_.population = std::move(next);
+  state_.population = NextGeneration(fit, order);
   ++state_.generation;
   const double dt =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "format/random_genome.h"
 #include "sim/engine.h"
 #include "sim/packed_engine.h"
 
@@ -84,6 +85,16 @@ inline ::testing::AssertionResult GrowInLockstep(Engine& a, Engine& b) {
     if (!changed) return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure() << "growth did not complete in " << limit << " steps";
+}
+
+// A batch of random genomes, lane l's from seed + l.
+inline std::vector<Genome> RandomBatch(const Size& size, int lanes, std::uint64_t seed,
+                                       double density) {
+  std::vector<Genome> genomes;
+  for (int l = 0; l < lanes; ++l) {
+    genomes.push_back(RandomGenome(size, seed + static_cast<std::uint64_t>(l), density));
+  }
+  return genomes;
 }
 
 }  // namespace codi

@@ -7,8 +7,8 @@
 #               not built; loops over hundreds of random arenas take fewer, CODI_SANITIZED),
 #               then each fuzz harness for CODI_FUZZ_SECONDS (default 5) seconds.
 #   build-tsan: ThreadSanitizer; runs the packed engine's tests and the episode batches on its
-#               threads: its worker pool, row-sharing barrier and RunTasks are the project's
-#               only threads.
+#               threads: its worker pool, the growth passes two threads share and RunTasks
+#               are the project's only threads.
 # Both build one Verilator model, 5x5x5 (two words; the plain build has the others), and
 # build-asan also its random power-up model.
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (after scripts/setup.sh)
@@ -37,6 +37,6 @@ fi
 if [ "$which" = all ] || [ "$which" = tsan ]; then
   cmake -S . -B build-tsan "${common[@]}" -DCODI_SANITIZE=thread -DCODI_VERILATOR_XINIT_SIZES= \
     >/dev/null
-  cmake --build build-tsan -j "$jobs" --target packed_test episode_threads_test worker_pool_test
+  cmake --build build-tsan -j "$jobs" --target packed_test packed_threads_test episode_threads_test worker_pool_test
   (cd build-tsan && ctest -j "$jobs" --output-on-failure -R 'Packed|^EpisodeThreads\.|^WorkerPool\.')
 fi

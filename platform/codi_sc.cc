@@ -10,6 +10,7 @@
 
 #include "common/files.h"
 #include "host/cli/cli.h"
+#include "host/cli/options.h"
 #include "host/episode/episodes.h"
 #include "host/ga/evolution.h"
 #include "host/io/replay_trace.h"
@@ -34,28 +35,33 @@ and the platform's figures: clock cycles, bus transactions and simulated time.
 
 )";
 
-std::string Help() {
-  return kUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
-         HelpLine("--params FILE", "an evolve run's params.txt") +
-         HelpLine("--trial T", "the trial's start pose and noise stream, 0..trials-1 (default 0)") +
-         ParamHelp(true, "engine") +
-         HelpLine("--out DIR", "where steps.csv goes (default out/sc)") +
-         HelpLine("--no-steps",
-                  "no steps.csv: the host reads only the two output neurons per sample, as "
-                  "a board's controller would");
+// The platform is the engine: no --engine.
+const OptionTable& Options() {
+  static const OptionTable table(
+      std::vector<Option>{
+          Required(TextOption("genome", "G", "the controller's genome (codi-genome 1, 5x5x5)")),
+          TextOption("params", "FILE", "an evolve run's params.txt"),
+          TextOption("trial", "T",
+                     "the trial's start pose and noise stream, 0..trials-1 (default 0)"),
+      } +
+      ParamTableOptions(true, "engine") +
+      std::vector<Option>{
+          TextOption("out", "DIR", "where steps.csv goes (default out/sc)"),
+          SwitchOption("no-steps",
+                       "no steps.csv: the host reads only the two output neurons per sample, as "
+                       "a board's controller would"),
+      });
+  return table;
 }
 
+std::string Help() { return kUsage + Options().Help(); }
+
 int Main(const std::vector<std::string>& words) {
-  // The platform is the engine: no --engine.
-  std::vector<FlagSpec> flags = ParamFlags(true, "engine");
-  for (const char* f : {"genome", "params", "trial", "out"}) flags.push_back({f, 1});
-  flags.push_back({"no-steps", 0});
-  const Args args(words, flags);
+  const Args args = Options().Parse(words);
   if (args.help()) {
     std::cout << Help();
     return 0;
   }
-  args.require("genome");
   EvolutionParams defaults;
   ApplyParamFlags(args, true, &defaults);
   const EvolutionParams p = ReplayParams(args.get("params", ""), args);

@@ -24,6 +24,7 @@
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
 #include "host/cli/network_roles.h"
+#include "host/cli/options.h"
 #include "host/episode/episodes.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
@@ -58,16 +59,23 @@ Dummy neurons change nothing. Writes DIR/lesions.csv.
 
 )";
 
-std::string Help() {
-  return kUsage + HelpLine("--genome G", "the genome (codi-genome 1)") +
-         HelpLine("--robot", "roles of a 5x5x5 controller: input, output, hidden, dummy") +
-         HelpLine("--lesion", "with --robot: replay with each neuron clamped in turn") +
-         HelpLine("--draw",
-                  "draw network.svg however large the network (default: up to 200 "
-                  "neurons and 2000 links)") +
-         HelpLine("--params FILE", "an evolve run's params.txt (episode and machine options)") +
-         ParamHelp(true) + HelpLine("--out DIR", "where the files go (default out/analyze)");
+const OptionTable& AnalyzeOptionTable() {
+  static const OptionTable table(
+      std::vector<Option>{
+          Required(TextOption("genome", "G", "the genome (codi-genome 1)")),
+          SwitchOption("robot", "roles of a 5x5x5 controller: input, output, hidden, dummy"),
+          SwitchOption("lesion", "with --robot: replay with each neuron clamped in turn"),
+          SwitchOption("draw",
+                       "draw network.svg however large the network (default: up to 200 neurons "
+                       "and 2000 links)"),
+          TextOption("params", "FILE", "an evolve run's params.txt (episode and machine options)"),
+      } +
+      ParamTableOptions(true) +
+      std::vector<Option>{TextOption("out", "DIR", "where the files go (default out/analyze)")});
+  return table;
 }
+
+std::string Help() { return kUsage + AnalyzeOptionTable().Help(); }
 
 std::string Dot(const Network& net, const std::vector<Role>& roles, bool robot) {
   std::string s =
@@ -191,16 +199,10 @@ struct AnalyzeOptions {
 };
 
 AnalyzeOptions ParseAnalyze(const std::vector<std::string>& words, Args* args_out) {
-  std::vector<FlagSpec> flags = ParamFlags(true);
-  for (const char* f : {"genome", "params", "out"}) flags.push_back({f, 1});
-  flags.push_back({"robot", 0});
-  flags.push_back({"lesion", 0});
-  flags.push_back({"draw", 0});
-  Args args(words, flags);
+  const Args args = AnalyzeOptionTable().Parse(words);
   AnalyzeOptions o;
   o.help = args.help();
   if (o.help) return o;
-  args.require("genome");
   EvolutionParams defaults;
   ApplyParamFlags(args, true, &defaults);  // each value in its range
   o.robot = args.has("robot");

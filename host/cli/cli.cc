@@ -283,17 +283,6 @@ std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionPa
   return e;
 }
 
-std::vector<FlagSpec> ParamFlags(bool replay, const std::string& except) {
-  std::vector<FlagSpec> out;
-  for (const ParamOption& o : ParamOptions()) {
-    if (o.name == except) continue;
-    // A replay runs in one world: its world flag is not repeatable.
-    if (!replay || o.replay)
-      out.push_back({o.name, o.value.empty() ? 0 : 1, o.repeatable && !replay});
-  }
-  return out;
-}
-
 void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p) {
   for (const ParamOption& o : ParamOptions()) {
     if ((replay && !o.replay) || !args.has(o.name)) continue;
@@ -335,23 +324,6 @@ std::string HelpLine(const std::string& flag, const std::string& help) {
     first = false;
   }
   return out + "\n";
-}
-
-std::string ParamHelp(bool replay, const std::string& except) {
-  const EvolutionParams defaults;
-  std::string out;
-  for (const ParamOption& o : ParamOptions()) {
-    if ((replay && !o.replay) || o.name == except) continue;
-    std::string help = o.help;
-    if (o.repeatable && replay) {
-      help =
-          "world file (default: the first world of --params, else the bundled "
-          "worlds/default.world)";
-    }
-    if (!o.repeatable && !o.value.empty()) help += " (default " + o.format(defaults) + ")";
-    out += HelpLine("--" + o.name + (o.value.empty() ? "" : " " + o.value), help);
-  }
-  return out;
 }
 
 }  // namespace codi

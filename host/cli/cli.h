@@ -64,15 +64,10 @@ class Args {
   std::map<std::string, std::vector<std::string>> values_;
 };
 
-// The options of the evolve_options.h table that a command accepts (replay: those marked
-// .replay; never the option named except), as flags for Args.
-std::vector<FlagSpec> ParamFlags(bool replay, const std::string& except = "");
 // Sets every option of the table given on the command line; throws UsageError
 // "--NAME: expected ...".
 void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p);
-// The --help lines of those options: "  --NAME VALUE   help (default D)".
-std::string ParamHelp(bool replay, const std::string& except = "");
-// One --help line in that layout.
+// One --help line: "  --NAME VALUE   help", the help from column 21, wrapped before 89.
 std::string HelpLine(const std::string& flag, const std::string& help);
 
 // CheckParams for parameters a command line set or changed: its reason as a UsageError.

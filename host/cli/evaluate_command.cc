@@ -10,6 +10,7 @@
 #include "common/printf.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/options.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
 
@@ -36,14 +37,20 @@ order. A world given twice is an error.
 
 )";
 
-std::string EvaluateHelp() {
-  return kEvaluateUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
-         HelpLine("--world W", "a world file (repeatable)") +
-         HelpLine("--worlds DIR", "every *.world file in DIR") +
-         HelpLine("--params FILE", "an evolve run's params.txt") +
-         HelpLine("--trials N", "start poses per world, 1..64 (default 5)") +
-         ParamHelp(true, "world");
+const OptionTable& EvaluateOptionTable() {
+  static const OptionTable table(
+      std::vector<Option>{
+          Required(TextOption("genome", "G", "the controller's genome (codi-genome 1, 5x5x5)")),
+          Repeatable(TextOption("world", "W", "a world file (repeatable)")),
+          TextOption("worlds", "DIR", "every *.world file in DIR"),
+          TextOption("params", "FILE", "an evolve run's params.txt"),
+          IntegerOption("trials", "N", 1, 64, "5", "start poses per world"),
+      } +
+      ParamTableOptions(true, "world"));
+  return table;
 }
+
+std::string EvaluateHelp() { return kEvaluateUsage + EvaluateOptionTable().Help(); }
 
 struct EvaluateOptions {
   bool help = false;
@@ -55,17 +62,10 @@ struct EvaluateOptions {
 // The command line alone, without reading any file but the --worlds folder's listing.
 EvaluateOptions ParseEvaluate(const std::vector<std::string>& words, Args* args_out,
                               bool list_folder) {
-  std::vector<FlagSpec> flags;
-  for (const FlagSpec& f : ParamFlags(true)) {
-    if (f.name != "world") flags.push_back(f);
-  }
-  flags.push_back({"world", 1, true});
-  for (const char* f : {"worlds", "genome", "params", "trials"}) flags.push_back({f, 1});
-  Args args(words, flags);
+  const Args args = EvaluateOptionTable().Parse(words);
   EvaluateOptions o;
   o.help = args.help();
   if (o.help) return o;
-  args.require("genome");
   if (args.has("world") == args.has("worlds")) {
     throw UsageError("expected --world W (one or more) or --worlds DIR (see --help)");
   }
@@ -73,7 +73,7 @@ EvaluateOptions ParseEvaluate(const std::vector<std::string>& words, Args* args_
   ApplyParamFlags(args, true, &defaults);  // each value in its range
   o.genome = args.get("genome", "");
   o.params_file = args.get("params", "");
-  o.trials = static_cast<int>(args.integer("trials", args.get("trials", "5"), 1, 64));
+  o.trials = static_cast<int>(EvaluateOptionTable().Integer(args, "trials"));
   o.worlds = WorldFlags(args, list_folder);
   if (args_out) *args_out = args;
   return o;

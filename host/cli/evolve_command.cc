@@ -16,6 +16,7 @@
 #include "format/text_format.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/options.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
 #include "robot/plot.h"
@@ -53,14 +54,20 @@ differ is refused, naming what differs. One codi at a time works in DIR (DIR/cod
 
 )";
 
-std::string EvolveHelp() {
-  return kEvolveUsage + ParamHelp(false) +
-         HelpLine("--worlds DIR", "every *.world file in DIR (instead of --world)") +
-         HelpLine("--out DIR", "where the results go (default out/evolve)") +
-         HelpLine("--resume DIR",
-                  "continue the run in DIR; its options come from DIR/params.txt, "
-                  "and only --generations may change (raise) the total");
+const OptionTable& EvolveOptionTable() {
+  static const OptionTable table(
+      ParamTableOptions(false) +
+      std::vector<Option>{
+          TextOption("worlds", "DIR", "every *.world file in DIR (instead of --world)"),
+          TextOption("out", "DIR", "where the results go (default out/evolve)"),
+          TextOption("resume", "DIR",
+                     "continue the run in DIR; its options come from DIR/params.txt, and only "
+                     "--generations may change (raise) the total"),
+      });
+  return table;
 }
+
+std::string EvolveHelp() { return kEvolveUsage + EvolveOptionTable().Help(); }
 
 // A world's name as a column: letters, digits, '-' and '_' kept, anything else '_'.
 std::string Column(const std::string& name) {
@@ -166,18 +173,14 @@ struct EvolveOptions {
 
 // The command line alone, without reading any file.
 EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out) {
-  std::vector<FlagSpec> flags = ParamFlags(false);
-  flags.push_back({"worlds", 1});
-  flags.push_back({"out", 1});
-  flags.push_back({"resume", 1});
-  Args args(words, flags);
+  const Args args = EvolveOptionTable().Parse(words);
   EvolveOptions o;
   o.help = args.help();
   if (o.help) return o;
   o.resume = args.has("resume");
   o.dir = o.resume ? args.get("resume", "") : args.get("out", "out/evolve");
   if (o.resume) {
-    for (const FlagSpec& f : flags) {
+    for (const Option& f : EvolveOptionTable().options()) {
       if (f.name != "resume" && f.name != "generations" && args.has(f.name)) {
         throw UsageError("--" + f.name +
                          " cannot be combined with --resume (the run's options are in its "

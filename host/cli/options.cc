@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "common/printf.h"
+#include "host/ga/evolve_options.h"
 
 namespace codi {
 
@@ -75,11 +76,40 @@ Option Required(Option o) {
   return o;
 }
 
+Option Repeatable(Option o) {
+  o.repeatable = true;
+  return o;
+}
+
+std::vector<Option> ParamTableOptions(bool replay, const std::string& except) {
+  const EvolutionParams defaults;
+  std::vector<Option> out;
+  for (const ParamOption& p : ParamOptions()) {
+    if ((replay && !p.replay) || p.name == except) continue;
+    std::string help = p.help;
+    if (p.repeatable && replay) {
+      help =
+          "world file (default: the first world of --params, else the bundled "
+          "worlds/default.world)";
+    }
+    if (!p.repeatable && !p.value.empty()) help += " (default " + p.format(defaults) + ")";
+    Option o = p.value.empty() ? SwitchOption(p.name, help) : TextOption(p.name, p.value, help);
+    o.repeatable = p.repeatable && !replay;
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<Option> operator+(std::vector<Option> a, const std::vector<Option>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 OptionTable::OptionTable(std::vector<Option> options) : options_(std::move(options)) {}
 
 Args OptionTable::Parse(const std::vector<std::string>& words) const {
   std::vector<FlagSpec> flags;
-  for (const Option& o : options_) flags.push_back({o.name, o.count});
+  for (const Option& o : options_) flags.push_back({o.name, o.count, o.repeatable});
   Args args(words, flags);
   if (args.help()) return args;
   for (const Option& o : options_) {

@@ -23,6 +23,7 @@ struct Option {
   std::vector<std::string> choices;  // kChoice
   int count = 1;                     // values after the flag (a switch: 0)
   bool required = false;             // the command needs it (unless --help)
+  bool repeatable = false;           // may be given more than once (Args::all holds each value)
 };
 
 // The kinds of option, for the tables' declarations. count: values after the flag, each read
@@ -37,8 +38,15 @@ Option ChoiceOption(const std::string& name, const std::vector<std::string>& cho
                     const std::string& fallback, const std::string& help);
 Option SeedOption(const std::string& name, const std::string& fallback, const std::string& help);
 Option SwitchOption(const std::string& name, const std::string& help);
-// The option, needed.
+// The option, needed; the option, repeatable.
 Option Required(Option o);
+Option Repeatable(Option o);
+// The options of the run's parameter table (host/ga/evolve_options.h) a command takes, with
+// their help and defaults: replay, those marked .replay (a replay's world not repeatable);
+// never the option named except. ApplyParamFlags reads their values.
+std::vector<Option> ParamTableOptions(bool replay, const std::string& except = "");
+// a's options, then b's.
+std::vector<Option> operator+(std::vector<Option> a, const std::vector<Option>& b);
 
 class OptionTable {
  public:
@@ -50,6 +58,7 @@ class OptionTable {
   // The option lines of --help, in the table's order, each help followed by its range and
   // default.
   std::string Help() const;
+  const std::vector<Option>& options() const { return options_; }
 
   // Value k of an option, or its default when absent, read within its range (UsageError
   // "--NAME: ..." otherwise). Asking for an option the table lacks is a logic_error.

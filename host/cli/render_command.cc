@@ -9,6 +9,7 @@
 #include "format/text_format.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/options.h"
 #include "host/episode/episodes.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
@@ -32,14 +33,22 @@ without, N signaling steps with no input.
 
 )";
 
-std::string Help() {
-  return kUsage + HelpLine("--genome G", "the genome (codi-genome 1)") +
-         HelpLine("--robot", "a 5x5x5 controller: force its I/O neurons") +
-         HelpLine("--slab Z0:Z1", "the z layers drawn (default all)") +
-         HelpLine("--signal N", "run N samples (--robot) or signaling steps first, 0..1000000") +
-         HelpLine("--params FILE", "an evolve run's params.txt (episode options)") +
-         ParamHelp(true) + HelpLine("--out FILE", "the picture (default cube.svg)");
+const OptionTable& RenderOptionTable() {
+  static const OptionTable table(
+      std::vector<Option>{
+          Required(TextOption("genome", "G", "the genome (codi-genome 1)")),
+          SwitchOption("robot", "a 5x5x5 controller: force its I/O neurons"),
+          TextOption("slab", "Z0:Z1", "the z layers drawn (default all)"),
+          IntegerOption("signal", "N", 0, 1000000, "0",
+                        "run N samples (--robot) or signaling steps first"),
+          TextOption("params", "FILE", "an evolve run's params.txt (episode options)"),
+      } +
+      ParamTableOptions(true) +
+      std::vector<Option>{TextOption("out", "FILE", "the picture (default cube.svg)")});
+  return table;
 }
+
+std::string Help() { return kUsage + RenderOptionTable().Help(); }
 
 struct RenderArgs {
   bool help = false, robot = false, slab = false;
@@ -48,21 +57,17 @@ struct RenderArgs {
 };
 
 RenderArgs ParseRender(const std::vector<std::string>& words, Args* args_out) {
-  std::vector<FlagSpec> flags = ParamFlags(true);
-  for (const char* f : {"genome", "params", "out", "slab", "signal"}) flags.push_back({f, 1});
-  flags.push_back({"robot", 0});
-  Args args(words, flags);
+  const Args args = RenderOptionTable().Parse(words);
   RenderArgs o;
   o.help = args.help();
   if (o.help) return o;
-  args.require("genome");
   EvolutionParams defaults;
   ApplyParamFlags(args, true, &defaults);
   o.robot = args.has("robot");
   o.genome = args.get("genome", "");
   o.params_file = args.get("params", "");
   o.out = args.get("out", "cube.svg");
-  o.signal = args.integer("signal", args.get("signal", "0"), 0, 1000000);
+  o.signal = RenderOptionTable().Integer(args, "signal");
   o.slab = args.has("slab");
   if (o.slab) {
     const std::string text = args.get("slab", "");

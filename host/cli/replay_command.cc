@@ -13,6 +13,7 @@
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
 #include "host/cli/network_roles.h"
+#include "host/cli/options.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
 #include "host/io/replay_trace.h"
@@ -46,18 +47,25 @@ steps.csv is written as the episode runs; the pictures keep at most 4096 samples
 
 )";
 
-std::string ReplayHelp() {
-  return kReplayUsage + HelpLine("--genome G", "the controller's genome (codi-genome 1, 5x5x5)") +
-         HelpLine("--params FILE", "an evolve run's params.txt") +
-         HelpLine("--trial T", "the trial drawn, 0..trials-1 (default 0)") +
-         HelpLine("--window A:B",
-                  "the plots, correlations and approaches cover samples A..B "
-                  "(default: the whole episode)") +
-         HelpLine("--snapshots S,...",
-                  "a picture of the robot and its sensor rays at each "
-                  "sample S (snapshot-S.svg)") +
-         ParamHelp(true) + HelpLine("--out DIR", "where the pictures go (default out/replay)");
+const OptionTable& ReplayOptionTable() {
+  static const OptionTable table(
+      std::vector<Option>{
+          Required(TextOption("genome", "G", "the controller's genome (codi-genome 1, 5x5x5)")),
+          TextOption("params", "FILE", "an evolve run's params.txt"),
+          TextOption("trial", "T", "the trial drawn, 0..trials-1 (default 0)"),
+          TextOption("window", "A:B",
+                     "the plots, correlations and approaches cover samples A..B (default: the "
+                     "whole episode)"),
+          TextOption("snapshots", "S,...",
+                     "a picture of the robot and its sensor rays at each sample S "
+                     "(snapshot-S.svg)"),
+      } +
+      ParamTableOptions(true) +
+      std::vector<Option>{TextOption("out", "DIR", "where the pictures go (default out/replay)")});
+  return table;
 }
+
+std::string ReplayHelp() { return kReplayUsage + ReplayOptionTable().Help(); }
 
 constexpr long kMaxSample = 10000000;
 
@@ -101,15 +109,10 @@ void ParseSnapshots(const Args& args, ReplayOptions* o) {
 
 // The command line alone, without reading any file.
 ReplayOptions ParseReplay(const std::vector<std::string>& words, Args* args_out) {
-  std::vector<FlagSpec> flags = ParamFlags(true);
-  for (const char* f : {"genome", "params", "trial", "out", "window", "snapshots"}) {
-    flags.push_back({f, 1});
-  }
-  Args args(words, flags);
+  const Args args = ReplayOptionTable().Parse(words);
   ReplayOptions o;
   o.help = args.help();
   if (o.help) return o;
-  args.require("genome");
   EvolutionParams defaults;
   ApplyParamFlags(args, true, &defaults);  // each value in its range
   o.genome = args.get("genome", "");

@@ -19,6 +19,7 @@
 #include "format/text_format.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/options.h"
 #include "host/ga/evolve_options.h"
 #include "host/ga/sweep.h"
 
@@ -42,13 +43,20 @@ uninterrupted one gives. One codi at a time works in DIR (DIR/codi.lock).
 
 )";
 
-std::string SweepHelp() {
-  return kSweepUsage + HelpLine("--seeds A-B", "the runs' seeds, A <= B, at most 64 of them") +
-         ParamHelp(false, "seed") +
-         HelpLine("--worlds DIR", "every *.world file in DIR (instead of --world)") +
-         HelpLine("--out DIR", "where the sweep's files go (default: none)") +
-         HelpLine("--resume DIR", "continue the sweep in DIR (no other option)");
+const OptionTable& SweepOptionTable() {
+  static const OptionTable table(
+      std::vector<Option>{
+          TextOption("seeds", "A-B", "the runs' seeds, A <= B, at most 64 of them")} +
+      ParamTableOptions(false, "seed") +
+      std::vector<Option>{
+          TextOption("worlds", "DIR", "every *.world file in DIR (instead of --world)"),
+          TextOption("out", "DIR", "where the sweep's files go (default: none)"),
+          TextOption("resume", "DIR", "continue the sweep in DIR (no other option)"),
+      });
+  return table;
 }
+
+std::string SweepHelp() { return kSweepUsage + SweepOptionTable().Help(); }
 
 struct SweepOptions {
   bool help = false;
@@ -110,17 +118,12 @@ std::vector<std::uint64_t> ParseSweepFile(const std::string& text, const std::st
 namespace {
 
 SweepOptions ParseSweep(const std::vector<std::string>& words) {
-  std::vector<FlagSpec> flags = ParamFlags(false, "seed");
-  flags.push_back({"seeds", 1});
-  flags.push_back({"worlds", 1});
-  flags.push_back({"out", 1});
-  flags.push_back({"resume", 1});
-  const Args args(words, flags);
+  const Args args = SweepOptionTable().Parse(words);
   SweepOptions o;
   o.help = args.help();
   if (o.help) return o;
   if (args.has("resume")) {
-    for (const FlagSpec& f : flags) {
+    for (const Option& f : SweepOptionTable().options()) {
       if (f.name != "resume" && args.has(f.name)) {
         throw UsageError("--" + f.name +
                          " cannot be combined with --resume (the sweep's options are in its "

@@ -40,6 +40,11 @@ if(CODI_BUILD_TESTS)
   enable_testing()
 endif()
 
+# Numbers are formatted by fmt (Debian: libfmt-dev), JSON written and read by nlohmann-json
+# (nlohmann-json3-dev), for every folder below.
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
 add_subdirectory(rtl)
 add_subdirectory(common)
 add_subdirectory(format)

@@ -216,42 +216,44 @@ std::vector<bool> OnPaths(const Network& net, const std::vector<int>& from,
   return on;
 }
 
-std::string NetworkJson(const Network& net, const std::vector<std::string>& extra) {
-  auto list = [](const std::vector<int>& v) {
-    std::string s = "[";
-    for (std::size_t k = 0; k < v.size(); ++k) s += (k ? "," : "") + std::to_string(v[k]);
-    return s + "]";
-  };
+std::string NetworkJson(const Network& net, const std::vector<nlohmann::ordered_json>& extra) {
+  using Json = nlohmann::ordered_json;
   const Size& sz = net.size;
-  std::string s = "{\"size\":[" + std::to_string(sz.x) + "," + std::to_string(sz.y) + "," +
-                  std::to_string(sz.z) + "],\"dendrite\":\"" +
-                  (net.dendrite == Dendrite::kOr ? "or" : "xor") + "\",\n\"neurons\":[";
+  Json out;
+  out["size"] = {sz.x, sz.y, sz.z};
+  out["dendrite"] = net.dendrite == Dendrite::kOr ? "or" : "xor";
+  Json neurons = Json::array();
   for (std::size_t k = 0; k < net.neurons.size(); ++k) {
     const NeuronInfo& nr = net.neurons[k];
     const int c = nr.cell;
-    s += std::string(k ? ",\n" : "\n") + " {\"id\":" + std::to_string(nr.id) +
-         ",\"cell\":" + std::to_string(c) + ",\"pos\":[" + std::to_string(c % sz.x) + "," +
-         std::to_string(c / sz.x % sz.y) + "," + std::to_string(c / (sz.x * sz.y)) +
-         "],\"axis\":\"" + "xyz"[nr.axis] +
-         "\",\"axon_cells\":" + std::to_string(nr.axon_cells.size()) +
-         ",\"dendrite_cells\":" + std::to_string(nr.dendrite_cells.size()) +
-         ",\"axon\":" + list(nr.axon_cells) + ",\"dendrite\":" + list(nr.dendrite_cells);
-    if (k < extra.size() && !extra[k].empty()) s += "," + extra[k];
-    s += "}";
+    Json n;
+    n["id"] = nr.id;
+    n["cell"] = c;
+    n["pos"] = {c % sz.x, c / sz.x % sz.y, c / (sz.x * sz.y)};
+    n["axis"] = std::string(1, "xyz"[nr.axis]);
+    n["axon_cells"] = nr.axon_cells.size();
+    n["dendrite_cells"] = nr.dendrite_cells.size();
+    n["axon"] = nr.axon_cells;
+    n["dendrite"] = nr.dendrite_cells;
+    if (k < extra.size() && extra[k].is_object()) n.update(extra[k]);
+    neurons.push_back(std::move(n));
   }
-  s += "],\n\"links\":[";
-  for (std::size_t k = 0; k < net.links.size(); ++k) {
-    const Link& l = net.links[k];
-    std::string nets = "[";
-    for (std::size_t j = 0; j < l.net.size(); ++j) {
-      nets += (j ? ",[" : "[") + std::to_string(l.net[j].first) + "," +
-              std::to_string(l.net[j].second) + "]";
-    }
-    s += std::string(k ? ",\n" : "\n") + " {\"from\":" + std::to_string(l.from) +
-         ",\"to\":" + std::to_string(l.to) + ",\"face\":\"" + FaceName(l.face) + "\",\"sign\":\"" +
-         (l.sign > 0 ? "+" : "-") + "\",\"delays\":" + list(l.delays) + ",\"net\":" + nets + "]}";
+  out["neurons"] = std::move(neurons);
+  Json links = Json::array();
+  for (const Link& l : net.links) {
+    Json j;
+    j["from"] = l.from;
+    j["to"] = l.to;
+    j["face"] = FaceName(l.face);
+    j["sign"] = l.sign > 0 ? "+" : "-";
+    j["delays"] = l.delays;
+    Json nets = Json::array();
+    for (const auto& [delay, count] : l.net) nets.push_back({delay, count});
+    j["net"] = std::move(nets);
+    links.push_back(std::move(j));
   }
-  return s + "]}\n";
+  out["links"] = std::move(links);
+  return out.dump(1) + "\n";
 }
 
 }  // namespace codi

@@ -14,6 +14,7 @@
 #ifndef CODI_ANALYSIS_NETWORK_H_
 #define CODI_ANALYSIS_NETWORK_H_
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,9 +73,9 @@ std::vector<bool> OnPaths(const Network& net, const std::vector<int>& from,
                           const std::vector<int>& to);
 
 // network.json: {"size", "dendrite", "neurons": [{"id", "cell", "pos", "axis", "axon_cells",
-// "dendrite_cells", plus `extra[k]` (more "key": value pairs, already JSON)}], "links": [{"from",
-// "to", "face", "sign", "delays", "net"}]}.
-std::string NetworkJson(const Network& net, const std::vector<std::string>& extra);
+// "dendrite_cells", "axon", "dendrite", plus the fields of extra[k] (an object)}], "links":
+// [{"from", "to", "face", "sign", "delays", "net"}]}.
+std::string NetworkJson(const Network& net, const std::vector<nlohmann::ordered_json>& extra);
 
 // "+x", "-x", ... for a direction.
 const char* FaceName(int d);

@@ -5,15 +5,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/svg_text.h"
+
 namespace codi {
 
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
+std::string Num(double v) { return SvgNumber(v); }
 
 // The neuron's hue (degrees), spread by the golden angle so neighbours differ.
 double Hue(int id) { return std::fmod(id * 137.508, 360.0); }

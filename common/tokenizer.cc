@@ -1,5 +1,7 @@
 #include "common/tokenizer.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -213,18 +215,7 @@ double Tokenizer::Real(const Token& t, double lo, double hi, const std::string& 
   return Converted(*this, t, what, [&](const std::string& s) { return ToReal(s, lo, hi, what); });
 }
 
-std::string FormatReal(double v) {
-  char buf[64];
-  if (v == std::floor(v) && std::fabs(v) < 1e15) {
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return buf;
-  }
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
+std::string FormatReal(double v) { return fmt::format("{}", v); }
 
 std::string Quote(const std::string& text) {
   std::string out = "\"";

@@ -1,11 +1,13 @@
 #include "robot/plot.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "robot/svg_text.h"
+#include "common/svg_text.h"
 
 namespace codi::robot {
 
@@ -15,11 +17,7 @@ std::string Num(double v) { return SvgNumber(v); }
 std::string Escape(const std::string& s) { return SvgEscape(s); }
 
 // A tick label: the shortest form of v.
-std::string Label(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", std::fabs(v) < 1e-12 ? 0.0 : v);
-  return buf;
-}
+std::string Label(double v) { return fmt::format("{:g}", std::fabs(v) < 1e-12 ? 0.0 : v); }
 
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/svg_text.h"
 #include "robot/khepera.h"
-#include "robot/svg_text.h"
 
 namespace codi::robot {
 

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -50,7 +52,19 @@ TEST(Cli, EvolveWritesItsRunResumesAndReplays) {
   }
   EXPECT_EQ(Lines(Slurp(dir + "/log.csv")).size(), 3u);
   EXPECT_EQ(Slurp(dir + "/best.genome").rfind("codi-genome 1\nsize 5 5 5\n", 0), 0u);
-  EXPECT_NE(Slurp(dir + "/log.json").find("\"best_so_far\""), std::string::npos);
+  // log.json read back: a generation a row of log.csv, with the same numbers.
+  const nlohmann::json log = nlohmann::json::parse(Slurp(dir + "/log.json"));
+  const std::vector<std::string> csv = Lines(Slurp(dir + "/log.csv"));
+  ASSERT_EQ(log.size(), csv.size() - 1);
+  for (std::size_t g = 0; g < log.size(); ++g) {
+    std::vector<double> v;
+    std::istringstream in(csv[g + 1]);
+    for (std::string f; std::getline(in, f, ',');) v.push_back(std::stod(f));
+    EXPECT_EQ(log[g]["generation"], static_cast<int>(g));
+    EXPECT_DOUBLE_EQ(log[g]["best"].get<double>(), v[1]);
+    EXPECT_DOUBLE_EQ(log[g]["mean"].get<double>(), v[2]);
+    EXPECT_DOUBLE_EQ(log[g]["best_so_far"].get<double>(), v[4]);
+  }
   // The same --out again would overwrite the run: refused.
   Result again = RunCodi(common + " --generations 2 --out " + dir);
   EXPECT_EQ(again.status, 2);
@@ -301,11 +315,25 @@ TEST(Cli, AnalyzeDrawsTheNetworkAndLesionsOfDummiesChangeNothing) {
   EXPECT_NE(r.out.find("neurons, "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\ninput: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("lesions (world "), std::string::npos) << r.out;
-  const std::string json = Slurp(dir + "/network.json");
-  for (const char* key : {"\"size\":[5,5,5]", "\"neurons\":[", "\"links\":[",
-                          "\"role\":\"input\",\"sensor\":", "\"motor\":\"left\"",
-                          "\"motor\":\"right\"", "\"face\":\"", "\"delays\":["}) {
-    EXPECT_NE(json.find(key), std::string::npos) << key;
+  // network.json read back: the size, as many neurons and links as printed, the roles, every
+  // link's face, sign and delays.
+  const nlohmann::json net = nlohmann::json::parse(Slurp(dir + "/network.json"));
+  EXPECT_EQ(net["size"], nlohmann::json({5, 5, 5}));
+  const std::size_t neurons = std::stoul(r.out),
+                    links = std::stoul(r.out.substr(r.out.find(", ") + 2));
+  ASSERT_EQ(net["neurons"].size(), neurons);
+  ASSERT_EQ(net["links"].size(), links);
+  std::set<int> sensors;
+  int wheels = 0;
+  for (const auto& n : net["neurons"]) {
+    if (n["role"] == "input") sensors.insert(n["sensor"].get<int>());
+    wheels += n.contains("motor") && (n["motor"] == "left" || n["motor"] == "right");
+  }
+  EXPECT_EQ(sensors, (std::set<int>{0, 2, 3, 5}));
+  EXPECT_EQ(wheels, 2);
+  for (const auto& l : net["links"]) {
+    EXPECT_TRUE(l["face"].is_string() && (l["sign"] == "+" || l["sign"] == "-")) << l.dump();
+    EXPECT_FALSE(l["delays"].empty()) << l.dump();
   }
   EXPECT_EQ(Slurp(dir + "/network.svg").rfind("<?xml", 0), 0u);
   // lesions.csv: neuron,role,fitness,end,samples,mean_distance_mm,wheels_differ
@@ -338,7 +366,9 @@ TEST(Cli, AnalyzeDrawsTheNetworkAndLesionsOfDummiesChangeNothing) {
   EXPECT_NE(usage.err.find("--lesion needs --robot"), std::string::npos) << usage.err;
   Result plain = RunCodi("analyze --genome " + small + " --out " + dir + "/plain");
   ASSERT_EQ(plain.status, 0) << plain.err;
-  EXPECT_NE(Slurp(dir + "/plain/network.json").find("\"role\":\"neuron\""), std::string::npos);
+  const nlohmann::json plain_net = nlohmann::json::parse(Slurp(dir + "/plain/network.json"));
+  ASSERT_FALSE(plain_net["neurons"].empty());
+  EXPECT_EQ(plain_net["neurons"][0]["role"], "neuron");
 }
 
 // codi evaluate: one line per world, then the summary; trial 0 without noise is the episode

@@ -329,12 +329,13 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
       ExtractNetwork(GrownEngine(ep.engine, ep, genome)->Dump(), genome, ep.dendrite);
   std::vector<Role> roles(net.neurons.size());
   if (o.robot) roles = ControllerRoles(net);
-  std::vector<std::string> extra;
+  std::vector<nlohmann::ordered_json> extra;
   for (const Role& r : roles) {
-    std::string e = "\"role\":\"" + r.name + "\"";
-    if (r.sensor >= 0) e += ",\"sensor\":" + std::to_string(r.sensor);
-    if (!r.motor.empty()) e += ",\"motor\":\"" + r.motor + "\"";
-    extra.push_back(e);
+    nlohmann::ordered_json e;
+    e["role"] = r.name;
+    if (r.sensor >= 0) e["sensor"] = r.sensor;
+    if (!r.motor.empty()) e["motor"] = r.motor;
+    extra.push_back(std::move(e));
   }
   // Every output checked before the work (and the lesion run's memory bounded); all of them
   // appear at the end, or none.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "common/files.h"
@@ -98,26 +99,30 @@ std::string Csv(const std::vector<GenerationLog>& log, const std::vector<std::st
   return s;
 }
 
+// log.json: one object per generation, its numbers rounded as log.csv's.
 std::string Json(const std::vector<GenerationLog>& log, const std::vector<std::string>& worlds,
                  bool validation) {
-  std::string s = "[\n";
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    const GenerationLog& e = log[i];
-    std::string per_world;
+  auto rounded = [](double v, double scale) { return std::round(v * scale) / scale; };
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const GenerationLog& e : log) {
+    nlohmann::ordered_json g;
+    g["generation"] = e.generation;
+    g["best"] = rounded(e.best, 1e6);
+    g["mean"] = rounded(e.mean, 1e6);
+    g["spread"] = rounded(e.spread, 1e6);
+    g["best_so_far"] = rounded(e.best_so_far, 1e6);
+    g["elapsed_s"] = rounded(e.elapsed, 1e3);
+    g["evaluations_per_s"] = rounded(e.evaluations_per_second, 1e1);
     for (std::size_t w = 0; w < e.worlds.size() && w < worlds.size(); ++w) {
-      per_world += Printf("%s\"%s\": %.6f", w ? ", " : "", Column(worlds[w]).c_str(), e.worlds[w]);
+      g[Column(worlds[w])] = rounded(e.worlds[w], 1e6);
     }
     if (validation) {
-      per_world += Printf("%s\"validation\": %.6f, \"best_validation\": %.6f",
-                          per_world.empty() ? "" : ", ", e.validation, e.best_validation);
+      g["validation"] = rounded(e.validation, 1e6);
+      g["best_validation"] = rounded(e.best_validation, 1e6);
     }
-    s += Printf(
-        "  {\"generation\": %d, \"best\": %.6f, \"mean\": %.6f, \"spread\": %.6f, "
-        "\"best_so_far\": %.6f, \"elapsed_s\": %.3f, \"evaluations_per_s\": %.1f%s%s}%s\n",
-        e.generation, e.best, e.mean, e.spread, e.best_so_far, e.elapsed, e.evaluations_per_second,
-        per_world.empty() ? "" : ", ", per_world.c_str(), i + 1 < log.size() ? "," : "");
+    out.push_back(std::move(g));
   }
-  return s + "]\n";
+  return out.dump(1) + "\n";
 }
 
 // Best, mean and mean +- spread of the fitness per generation.

@@ -1,17 +1,14 @@
 // svg_text.h: text for SVG files: numbers with one decimal, and escaped strings.
-#ifndef CODI_ROBOT_SVG_TEXT_H_
-#define CODI_ROBOT_SVG_TEXT_H_
+#ifndef CODI_COMMON_SVG_TEXT_H_
+#define CODI_COMMON_SVG_TEXT_H_
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <string>
 
-namespace codi::robot {
+namespace codi {
 
-inline std::string SvgNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
+inline std::string SvgNumber(double v) { return fmt::format("{:.1f}", v); }
 
 inline std::string SvgEscape(const std::string& s) {
   std::string out;
@@ -29,6 +26,6 @@ inline std::string SvgEscape(const std::string& s) {
   return out;
 }
 
-}  // namespace codi::robot
+}  // namespace codi
 
-#endif  // CODI_ROBOT_SVG_TEXT_H_
+#endif  // CODI_COMMON_SVG_TEXT_H_

@@ -20,11 +20,6 @@ target_link_libraries(growth-ab PRIVATE codi_engines codi_format benchmark::benc
 target_compile_definitions(growth-ab PRIVATE CODI_HAVE_GROW_UNTIL_STABLE)
 codi_set_warnings(growth-ab)
 
-# How fast the second-level cache feeds the first in the orders the schedules read records.
-add_executable(stream-bench stream_bench.cc)
-target_link_libraries(stream-bench PRIVATE benchmark::benchmark)
-codi_set_warnings(stream-bench)
-
 # A fixed number of steps inside callgrind's instrumentation (scripts/counts.sh).
 add_executable(step-counts step_counts.cc)
 target_link_libraries(step-counts PRIVATE codi_bench_machines)

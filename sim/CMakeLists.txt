@@ -102,9 +102,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mprefer-vector-width=512")
 endif()
 
-add_library(codi_rule STATIC reference_rule.cc)
-target_link_libraries(codi_rule PUBLIC codi_format)
-codi_set_warnings(codi_rule)
+add_library(codi_rule INTERFACE)
+target_link_libraries(codi_rule INTERFACE codi_format)
 
 find_package(Threads REQUIRED)
 add_library(codi_engines STATIC

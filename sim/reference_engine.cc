@@ -66,11 +66,11 @@ bool ReferenceEngine::Grow() {
       if (n < 0) continue;
       const CellState& nc = cells_[static_cast<std::size_t>(n)];
       const int e = Opp(d);  // where this cell lies, seen from n
-      if (rule::SendsAxonGrowth(nc.type, nc.gate, nc.mask, e)) {
+      if (rule::SendsAxonGrowth(nc, e)) {
         ++axon_count;
         axon_dir = d;
       }
-      if (rule::SendsDendriteGrowth(nc.type, nc.gate, nc.mask, e)) {
+      if (rule::SendsDendriteGrowth(nc, e)) {
         ++dend_count;
         dend_dir = d;
       }
@@ -94,7 +94,7 @@ int ReferenceEngine::Receive(int i, int d) const {
   const int n = Neighbour(i, d);
   if (n < 0) return 0;
   const CellState& nc = cells_[static_cast<std::size_t>(n)];
-  return rule::PassesSignal(nc.type, nc.gate, Opp(d)) ? nc.sig : 0;
+  return nc.sig != 0 && rule::PassesSignal(nc.type, nc.gate, Opp(d)) ? 1 : 0;
 }
 
 // Sections 6 and 7.

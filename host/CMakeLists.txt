@@ -3,7 +3,7 @@
 #   codi_episode  episode/: episodes run in batches on an engine, one lane per robot
 #   codi_ga       ga/: the GA, its parameters, checkpoints and sweeps
 #   codi_cli      cli/: the codi subcommands
-add_library(codi_io STATIC io/controller_io.cc io/replay_trace.cc)
+add_library(codi_io STATIC io/controller_io.cc io/episode_robot.cc io/replay_trace.cc)
 target_link_libraries(codi_io PUBLIC codi_format codi_robot)
 codi_set_warnings(codi_io)
 

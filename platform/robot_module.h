@@ -8,8 +8,8 @@
 #include <array>
 #include <systemc>
 
-#include "common/random.h"
 #include "host/io/controller_io.h"
+#include "host/io/episode_robot.h"
 #include "robot/khepera.h"
 #include "robot/world.h"
 
@@ -29,20 +29,15 @@ class RobotModule : public sc_core::sc_module, public RobotIf {
   RobotModule(sc_core::sc_module_name name, const robot::World& world, const LaneStart& start,
               const EpisodeParams& params);
 
-  std::array<int, 4> Sense() override;
-  bool Drive(int left, int right) override;
-  robot::Pose pose() const override { return pose_; }
+  std::array<int, 4> Sense() override { return robot_.Sense(); }
+  bool Drive(int left, int right) override { return robot_.Drive(left, right); }
+  robot::Pose pose() const override { return robot_.pose(); }
 
-  const EpisodeResult& result() const { return result_; }
+  const EpisodeResult& result() const { return robot_.result(); }
 
  private:
-  const robot::World& world_;
   const EpisodeParams params_;
-  robot::Pose pose_;
-  robot::LapFitness fitness_;
-  SplitMix64 noise_;
-  EpisodeResult result_;
-  StallWatch stall_;  // the stall end (EpisodeParams::stall_samples)
+  EpisodeRobot robot_;
 };
 
 }  // namespace codi::platform

@@ -481,7 +481,8 @@ inline __attribute__((always_inline)) void LaneStepT(const LaneGeometry& g, cons
     constexpr int kLoaded = kSlice > 0 ? 4 : 6;  // the neighbours read across lines
 #pragma GCC unroll 4
     for (int d = 2; d < kLoaded; ++d) s[d] = LaneNeighbour<kBytes>(sp, g.offset[d]);
-    // The record's step as in CellSignalT.
+    // The record's step as in CellSignalT, written out again: a helper shared by both measured
+    // slower.
     std::uint64_t* r = record + static_cast<std::ptrdiff_t>(v) * kRecord * 8;
     auto rec = [r](int k) {
       V8 x = At(r + 8 * k);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "host/io/controller_io.h"
+#include "host/io/episode_robot.h"
 #include "robot/khepera.h"
 #include "sim/engine.h"
 
@@ -29,8 +30,8 @@ class Episode {
   bool Move(CellWord left, CellWord right, const Engine& engine, std::vector<TrackPoint>* track,
             bool* early);
 
-  const EpisodeResult& result() const { return result_; }
-  const robot::Pose& pose() const { return pose_; }
+  const EpisodeResult& result() const { return robot_.result(); }
+  const robot::Pose& pose() const { return robot_.pose(); }
 
  private:
   // The exact early end's check after a sample in which the robot stands (or not): true when
@@ -38,17 +39,9 @@ class Episode {
   bool Repeats(bool stands, const Engine& engine);
 
   const EpisodeParams* params_;
-  const robot::World* world_;
+  EpisodeRobot robot_;
   int lane_;
   bool early_end_;
-  robot::Pose pose_;
-  // The heading's cosine and sine, kept from the sensors to the move and on while it drives
-  // straight.
-  robot::HeadingTrig trig_;
-  robot::LapFitness fitness_;
-  SplitMix64 noise_;
-  EpisodeResult result_;
-  StallWatch stall_;
   // The early end: samples the robot has stood still, the sample of the next check, the state
   // kept for it and the samples left to compare with it.
   int still_ = 0, check_at_ = 2, compare_left_ = 0;

@@ -45,11 +45,11 @@ awk '
     else if (sec == "signal") part = (label == "OP_SIGNAL") ? "signaling" : "host"
     print FILENAME ":" FNR, part
     if ($0 ~ /^ *endfunction/) fn = ""
-  }' rtl/codi_tile.v rtl/codi_machine.v >"$dir/parts.txt"
+  }' rtl/codi_tile.v rtl/codi_rule.vh rtl/codi_machine.v >"$dir/parts.txt"
 
 # One line per gate: the RTL file and line it came from (none when Yosys kept none): the
 # tile's line, where a flattened gate names both its tile's instance and the line in the tile.
-awk '/^ *\(\* .*src = / { src = "none"; if (match($0, /codi_tile\.v:[0-9]+/) || match($0, /codi_machine\.v:[0-9]+/)) src = "rtl/" substr($0, RSTART, RLENGTH); next }
+awk '/^ *\(\* .*src = / { src = "none"; if (match($0, /codi_tile\.v:[0-9]+/) || match($0, /codi_rule\.vh:[0-9]+/) || match($0, /codi_machine\.v:[0-9]+/)) src = "rtl/" substr($0, RSTART, RLENGTH); next }
      /^ *\\\$_(AND|OR|XOR|NOT|MUX|ANDNOT|ORNOT|NAND|NOR|XNOR)_ / { print src }
      /;$/ { src = "none" }' "$netlist" >"$dir/gate_lines.txt"
 awk -v size="$size" '

@@ -9,7 +9,7 @@ find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
 # change that list. So any change to the RTL configures again, and a hash of the RTL in
 # Verilator's command line makes verilate() run Verilator then (it does so only when its command
 # line changed), so that the list it reads is the new one.
-set(rtl_files ${CODI_RTL_DIR}/codi_machine.v ${CODI_RTL_DIR}/codi_tile.v ${CODI_RTL_DIR}/codi_defs.vh ${CODI_RTL_DIR}/codi.vc
+set(rtl_files ${CODI_RTL_DIR}/codi_machine.v ${CODI_RTL_DIR}/codi_tile.v ${CODI_RTL_DIR}/codi_defs.vh ${CODI_RTL_DIR}/codi_rule.vh ${CODI_RTL_DIR}/codi.vc
   ${CODI_RTL_DIR}/lint/codi.vlt)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${rtl_files})
 set(rtl_hashes "")

@@ -1,34 +1,42 @@
-# The host, in four libraries by job, and the codi program:
-#   codi_io       io/: the controller's input and output of spec section 8 (also the platform's)
+# The host, in six libraries by job, and the codi program:
+#   codi_io       io/: the controller's input and output of spec section 8 and an episode's robot
+#   codi_params   ga/evolve_options, ga/run_setup: a run's parameters and what they decide
+#                 without an engine (seeds, trials, worlds)
 #   codi_episode  episode/: episodes run in batches on an engine, one lane per robot
-#   codi_ga       ga/: the GA, its parameters, checkpoints and sweeps
+#   codi_ga       ga/: the GA, its checkpoints and sweeps
+#   codi_args     cli/cli, cli/options: command lines, option tables, the exit path
 #   codi_cli      cli/: the codi subcommands
+# The SystemC program (platform/) uses codi_io, codi_params and codi_args, none of which links an
+# engine.
 add_library(codi_io STATIC io/controller_io.cc io/episode_robot.cc io/replay_trace.cc)
 target_link_libraries(codi_io PUBLIC codi_format codi_robot)
 codi_set_warnings(codi_io)
+
+add_library(codi_params STATIC ga/evolve_options.cc ga/run_setup.cc)
+target_link_libraries(codi_params PUBLIC codi_io)
+target_compile_definitions(codi_params PRIVATE
+  CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
+codi_set_warnings(codi_params)
 
 add_library(codi_episode STATIC episode/episode.cc episode/episodes.cc)
 target_link_libraries(codi_episode PUBLIC codi_io codi_engine_factory)
 codi_set_warnings(codi_episode)
 
-add_library(codi_ga STATIC
-  ga/checkpoint.cc
-  ga/evolution.cc
-  ga/evolve_options.cc
-  ga/sweep.cc)
-target_link_libraries(codi_ga PUBLIC codi_episode)
-target_compile_definitions(codi_ga PRIVATE
-  CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
+add_library(codi_ga STATIC ga/checkpoint.cc ga/evolution.cc ga/sweep.cc)
+target_link_libraries(codi_ga PUBLIC codi_params codi_episode)
 codi_set_warnings(codi_ga)
+
+add_library(codi_args STATIC cli/cli.cc cli/options.cc)
+target_link_libraries(codi_args PUBLIC codi_params)
+codi_set_warnings(codi_args)
 
 add_library(codi_cli STATIC
   cli/analyze_command.cc
-  cli/cli.cc
   cli/commands.cc
+  cli/engines.cc
   cli/evaluate_command.cc
   cli/evolve_command.cc
   cli/network_roles.cc
-  cli/options.cc
   cli/random_genome_command.cc
   cli/render_command.cc
   cli/replay_command.cc
@@ -36,7 +44,7 @@ add_library(codi_cli STATIC
   cli/run_command.cc
   cli/sweep_command.cc
   cli/world_command.cc)
-target_link_libraries(codi_cli PUBLIC codi_ga codi_analysis)
+target_link_libraries(codi_cli PUBLIC codi_args codi_ga codi_analysis)
 codi_set_warnings(codi_cli)
 
 add_executable(codi cli/main.cc)

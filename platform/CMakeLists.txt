@@ -56,5 +56,6 @@ verilator_link_systemc(codi_platform)
 codi_set_warnings(codi_platform)
 
 add_executable(codi-sc codi_sc.cc)
-target_link_libraries(codi-sc PRIVATE codi_platform codi_cli)
+# The platform is its engine: the program links none of sim/'s.
+target_link_libraries(codi-sc PRIVATE codi_platform codi_args)
 codi_set_warnings(codi-sc)

@@ -19,8 +19,6 @@ std::unique_ptr<Engine> MakeSingle(const std::string& name, const MachineParams&
 
 }  // namespace
 
-std::vector<std::string> EngineNames() { return {"reference", "verilator", "packed"}; }
-
 std::unique_ptr<Engine> MakeEngine(const std::string& name, const MachineParams& params,
                                    const EngineOptions& options) {
   CheckParams(params);

@@ -10,9 +10,6 @@
 
 namespace codi {
 
-// Engine names accepted by MakeEngine.
-std::vector<std::string> EngineNames();
-
 // Builds the named engine ("reference", "verilator" or "packed"). Reference and verilator
 // serve batches by looping over one machine per lane. Throws std::invalid_argument with a
 // one-line reason when the name is unknown or the engine cannot take these parameters.

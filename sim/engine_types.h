@@ -11,6 +11,9 @@
 
 namespace codi {
 
+// The engines' names, as MakeEngine (engine_factory.h) takes them.
+inline std::vector<std::string> EngineNames() { return {"reference", "verilator", "packed"}; }
+
 // The packed engine's kernel: the best this CPU runs, or one instruction set.
 enum class Isa { kAuto, kAvx512, kAvx2, kGeneric };
 

@@ -19,9 +19,8 @@
 #include "common/input_error.h"
 #include "common/tokenizer.h"
 #include "format/text_format.h"
-#include "host/episode/episodes.h"
-#include "host/ga/evolution.h"
-#include "sim/engine_factory.h"
+#include "host/ga/run_setup.h"
+#include "host/io/controller_io.h"
 
 namespace codi {
 
@@ -260,27 +259,6 @@ Genome ReadModule(const std::string& path, bool controller, bool force_io) {
                      g.size.str());
   }
   return force_io ? ForceIoNeurons(g) : g;
-}
-
-std::unique_ptr<Engine> ControllerEngine(const EvolutionParams& p) {
-  EngineOptions lanes_of_trials;
-  lanes_of_trials.lanes = p.trials;
-  return MakeEngine(p.engine, ControllerMachine(p), lanes_of_trials);
-}
-
-std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,
-                                    const Genome& genome) {
-  MachineParams m;
-  m.size = genome.size;
-  m.threshold = p.threshold;
-  m.dendrite = p.dendrite;
-  auto e = MakeEngine(engine, m);
-  e->Load(genome);
-  // Every step but the last turns some BLANK cell into another type.
-  if (!e->GrowUntilStable(genome.size.cells() + 1)) {
-    throw std::logic_error("growth did not complete");
-  }
-  return e;
 }
 
 void ApplyParamFlags(const Args& args, bool replay, EvolutionParams* p) {

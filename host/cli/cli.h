@@ -12,9 +12,8 @@
 #include <vector>
 
 #include "common/files.h"
+#include "format/genome.h"
 #include "host/ga/evolve_options.h"
-#include "sim/engine.h"
-#include "sim/engine_types.h"
 
 namespace codi {
 
@@ -81,15 +80,6 @@ EvolutionParams ReplayParams(const std::string& params_file, const Args& args);
 // The genome at path; with controller, it must be a kControllerSize controller (else an
 // InputError naming the file), and force_io forces its I/O neurons (ForceIoNeurons).
 Genome ReadModule(const std::string& path, bool controller, bool force_io = true);
-
-// An engine of p.engine for controllers (kControllerSize, p's threshold and dendrite mode) with
-// one lane per trial (p.trials).
-std::unique_ptr<Engine> ControllerEngine(const EvolutionParams& p);
-
-// The named engine (one lane) with the machine parameters of p and the genome's size, the
-// genome loaded and grown to completion.
-std::unique_ptr<Engine> GrownEngine(const std::string& engine, const EvolutionParams& p,
-                                    const Genome& genome);
 
 // The worlds of --world W (repeatable) or --worlds DIR (every *.world file in DIR, in name
 // order; the folder is listed only when list_folder), never both, none twice (after resolving

@@ -10,6 +10,7 @@
 #include "common/printf.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/engines.h"
 #include "host/cli/options.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"

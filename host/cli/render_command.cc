@@ -9,6 +9,7 @@
 #include "format/text_format.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/engines.h"
 #include "host/cli/options.h"
 #include "host/episode/episodes.h"
 #include "host/ga/evolution.h"

@@ -12,6 +12,7 @@
 #include "format/text_format.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/cli/engines.h"
 #include "host/cli/network_roles.h"
 #include "host/cli/options.h"
 #include "host/ga/evolution.h"

@@ -4,7 +4,7 @@
 #include <map>
 
 #include "common/tokenizer.h"
-#include "sim/engine_factory.h"
+#include "sim/engine_types.h"
 
 namespace codi {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "host/episode/episodes.h"
+#include "host/io/controller_io.h"
 #include "robot/random_world.h"
 #include "sim/engine_types.h"
 

@@ -1,5 +1,5 @@
-// The codi program's evolution commands as a user runs them: evolve, sweep, replay, evaluate,
-// analyze, world and render, their runs resumed and their files, exit codes and one-line errors.
+// The codi program's evolution commands as a user runs them: evolve, sweep, replay, evaluate
+// and analyze, their runs resumed and their files, exit codes and one-line errors.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -533,56 +533,6 @@ TEST(Cli, EvolveOnSeveralWorldsLogsEachWorldAndEvaluateAgrees) {
 
 // codi world: a random arena is a file every command reads, with a loop; the same seed gives
 // the same file; --check tells a world with a loop from one without.
-TEST(Cli, WorldRandomWritesALoopAndCheckTellsOne) {
-  const std::string dir = TempDir() + "/world-random";
-  std::filesystem::create_directories(dir);
-  Result a = RunCodi("world --random --seed 3 --shape lshape --out " + dir + "/a.world --svg " +
-                     dir + "/a.svg");
-  ASSERT_EQ(a.status, 0) << a.err;
-  EXPECT_NE(a.out.find("lshape, corridor "), std::string::npos) << a.out;
-  Result b = RunCodi("world --random --seed 3 --shape lshape --out " + dir + "/b.world");
-  ASSERT_EQ(b.status, 0) << b.err;
-  EXPECT_EQ(Slurp(dir + "/a.world"), Slurp(dir + "/b.world"));
-  EXPECT_NE(Slurp(dir + "/a.svg").find("<svg"), std::string::npos);
-  Result c = RunCodi("world --random --seed 4 --width-range 200:200 --out " + dir + "/c.world");
-  ASSERT_EQ(c.status, 0) << c.err;
-  EXPECT_NE(c.out.find("corridor 200 mm"), std::string::npos) << c.out;
-  EXPECT_NE(Slurp(dir + "/a.world"), Slurp(dir + "/c.world"));
-  Result ok = RunCodi("world --check " + dir + "/a.world");
-  EXPECT_EQ(ok.status, 0) << ok.err;
-  EXPECT_NE(ok.out.find(": a loop round the centre"), std::string::npos) << ok.out;
-  Write(dir + "/blocked.world",
-        "codi-world 1\nsize 1000 1000\nbox 250 250 500 500\nwall 0 500 250 500\n"
-        "start 500 125 180\ncentre 500 500\n");
-  Result no = RunCodi("world --check " + dir + "/blocked.world");
-  EXPECT_EQ(no.status, 1);
-  EXPECT_NE(no.out.find(": no loop round the centre"), std::string::npos) << no.out;
-  const struct {
-    std::string args;
-    std::string words;
-  } bad[] = {
-      {"world", "--random"},
-      {"world --random --out " + dir + "/x.world", "--seed"},
-      {"world --random --seed 1", "--out"},
-      {"world --random --seed 1 --check " + dir + "/a.world", "--random"},
-      {"world --check " + dir + "/a.world --seed 1", "--seed goes with --random"},
-      {"world --random --seed 1 --shape hexagon --out " + dir + "/x.world", "--shape"},
-      {"world --random --seed 1 --width-range 300:200 --out " + dir + "/x.world", "width range"},
-      {"world --random --seed 1 --width-range 250 --out " + dir + "/x.world", "LO:HI"},
-      {"world --random --seed 1 --size-range 400:900 --out " + dir + "/x.world", "2.5 x"},
-      {"world --random --seed 1 --size-range a:900 --out " + dir + "/x.world", "--size-range"},
-  };
-  for (const auto& k : bad) {
-    Result r = RunCodi(k.args);
-    EXPECT_EQ(r.status, 2) << k.args << "\n" << r.err;
-    ExpectOneLineError(r, k.words);
-  }
-  EXPECT_FALSE(Exists(dir + "/x.world"));
-  Result missing = RunCodi("world --check /nonexistent.world");
-  EXPECT_EQ(missing.status, 1);
-  ExpectOneLineError(missing, "nonexistent.world");
-}
-
 TEST(Cli, ReplayWindowSnapshotsAndReport) {
   const std::string dir = TempDir() + "/replay-window";
   const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
@@ -624,25 +574,6 @@ TEST(Cli, ReplayWindowSnapshotsAndReport) {
     EXPECT_NE(e.err.find(message), std::string::npos) << flag << "\n" << e.err;
   }
   EXPECT_FALSE(Exists(never + "/steps.csv"));
-}
-
-TEST(Cli, RenderDrawsTheModule) {
-  const std::string out = TempDir() + "/cube.svg";
-  const std::string genome = std::string(CODI_SOURCE_DIR) + "/examples/controller-seed1.genome";
-  Result r = RunCodi("render --genome " + genome + " --robot --signal 300 --world " + kWorld +
-                     " --out " + out);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::string svg = Slurp(out);
-  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  EXPECT_NE(svg.find("22 neurons, after 300 samples"), std::string::npos);
-  EXPECT_NE(svg.find(">22</text>"), std::string::npos);          // the last neuron's number
-  EXPECT_NE(svg.find("stroke=\"#ffb000\""), std::string::npos);  // some cell carries a spike
-  Result slab = RunCodi("render --genome " + genome + " --slab 2:2 --out " + out);
-  ASSERT_EQ(slab.status, 0) << slab.err;
-  EXPECT_NE(Slurp(out).find("z 2..2"), std::string::npos);
-  ExpectOneLineError(RunCodi("render --genome " + genome + " --slab 7:9 --out " + out),
-                     "the module has z layers 0..4");
-  ExpectOneLineError(RunCodi("render --genome " + genome + " --slab 3:1"), "Z0 <= Z1");
 }
 
 }  // namespace

@@ -373,12 +373,12 @@ class PackedEngine : public Engine {
   };
   // Each block's vectors split between the threads, block-major.
   std::vector<Part> Parts() const {
-    const int rows = cgeo_.vectors;
+    const int vectors = cgeo_.vectors;
     const int threads = pool_.threads();
     std::vector<Part> parts;
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       for (int t = 0; t < threads; ++t) {
-        parts.push_back({b, rows * t / threads, rows * (t + 1) / threads});
+        parts.push_back({b, vectors * t / threads, vectors * (t + 1) / threads});
       }
     }
     return parts;

@@ -33,6 +33,7 @@ void LaneCellWords(const LaneGeometry& lg, const std::uint64_t* lanes, int plane
 // block's signals and counters (else the block's planes do), and its current signal plane.
 class LaneForm {
  public:
+  // cg: the blocks' geometry, which must outlive the form.
   LaneForm(const CellGeometry& cg, int blocks);
 
   // Whether block bi's signaling state is in its lanes.
@@ -60,7 +61,7 @@ class LaneForm {
     return store_.get() + static_cast<std::ptrdiff_t>(bi) * 64 * lg_.Words();
   }
 
-  CellGeometry cg_;
+  const CellGeometry& cg_;
   LaneGeometry lg_;
   std::unique_ptr<std::uint64_t, Free> store_;
   std::vector<char> live_;

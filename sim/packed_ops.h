@@ -67,12 +67,6 @@ inline V Xor3(V a, V b, V c) {
   V r;
   return TernOp<0x96>(a, b, c, &r) ? r : a ^ b ^ c;
 }
-// ~(a ^ b ^ c)
-template <class V>
-inline V Xnor3(V a, V b, V c) {
-  V r;
-  return TernOp<0x69>(a, b, c, &r) ? r : ~(a ^ b ^ c);
-}
 // The majority of a, b, c: the carry of a full adder.
 template <class V>
 inline V Maj3(V a, V b, V c) {
@@ -110,19 +104,14 @@ inline V Or3(V a, V b, V c) {
   V r;
   return TernOp<0xFE>(a, b, c, &r) ? r : a | b | c;
 }
-// a | ~b, ~(a ^ b)
-template <class V>
-inline V OrNot(V a, V b) {
-  V r;
-  return TernOp<0xF3>(a, b, b, &r) ? r : a | ~b;
-}
+// ~(a ^ b)
 template <class V>
 inline V Xnor(V a, V b) {
   V r;
   return TernOp<0xC3>(a, b, b, &r) ? r : ~(a ^ b);
 }
 
-// a | (b & c), a & b & c, a & (b ^ c), a & (~b | c)
+// a | (b & c), a & b & c
 template <class V>
 inline V OrAnd(V a, V b, V c) {
   V r;
@@ -132,16 +121,6 @@ template <class V>
 inline V And3(V a, V b, V c) {
   V r;
   return TernOp<0x80>(a, b, c, &r) ? r : a & b & c;
-}
-template <class V>
-inline V AndXor(V a, V b, V c) {
-  V r;
-  return TernOp<0x60>(a, b, c, &r) ? r : a & (b ^ c);
-}
-template <class V>
-inline V AndOrNot(V a, V b, V c) {
-  V r;
-  return TernOp<0xB0>(a, b, c, &r) ? r : a & (~b | c);
 }
 
 // ~a & ~b & c, ~(a | b | c), (a ^ b) & ~c
@@ -161,12 +140,6 @@ inline V XorAndNot(V a, V b, V c) {
   return TernOp<0x14>(a, b, c, &r) ? r : (a ^ b) & ~c;
 }
 
-// The majority of a, ~b, ~c.
-template <class V>
-inline V MajNot2(V a, V b, V c) {
-  V r;
-  return TernOp<0x71>(a, b, c, &r) ? r : ~Maj3(~a, b, c);
-}
 // The sum and carry of a + b + c. The carry is the majority of a, b and the sum's complement
 // (when a and b differ it is c, which is then ~sum), computed after the sum so that c, then a,
 // can be overwritten.

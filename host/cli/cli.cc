@@ -229,12 +229,6 @@ void CheckNoRunIn(const std::string& dir, bool resume) {
   }
 }
 
-Dendrite DendriteFlag(const Args& args, Dendrite fallback) {
-  if (!args.has("dendrite")) return fallback;
-  return args.choice("dendrite", args.get("dendrite", ""), {"xor", "or"}) == "or" ? Dendrite::kOr
-                                                                                  : Dendrite::kXor;
-}
-
 void CheckCommandLineParams(const EvolutionParams& p) {
   try {
     CheckParams(p);

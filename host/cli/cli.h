@@ -96,9 +96,6 @@ std::unique_ptr<DirLock> LockRunFolder(const std::string& dir, bool resume);
 // For a new run (not resume): a UsageError naming --resume when dir already holds a run.
 void CheckNoRunIn(const std::string& dir, bool resume);
 
-// The dendrite mode --dendrite names (xor or or), or fallback when the flag is absent.
-Dendrite DendriteFlag(const Args& args, Dendrite fallback);
-
 }  // namespace codi
 
 #endif  // CODI_HOST_CLI_H_

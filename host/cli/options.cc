@@ -2,17 +2,10 @@
 
 #include <stdexcept>
 
-#include "common/printf.h"
+#include "common/tokenizer.h"
 #include "host/ga/evolve_options.h"
 
 namespace codi {
-
-namespace {
-
-// A number as the help shows it: 100000000, 0.05, 1e+06.
-std::string Number(double v) { return Printf("%.10g", v); }
-
-}  // namespace
 
 Option TextOption(const std::string& name, const std::string& values, const std::string& help,
                   int count) {
@@ -124,7 +117,7 @@ std::string OptionTable::Help() const {
     std::string help = o.help;
     std::string range;
     if (o.kind == Option::Kind::kInteger || o.kind == Option::Kind::kReal) {
-      range = Number(o.lo) + ".." + Number(o.hi);
+      range = FormatReal(o.lo) + ".." + FormatReal(o.hi);
     } else if (o.kind == Option::Kind::kSeed) {
       range = "0..2^64-1";
     }

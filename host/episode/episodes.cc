@@ -78,6 +78,7 @@ class LaneEpisodes {
   const EpisodeParams& params_;
   const EpisodeExtras& extras_;
   EpisodeObserver* const observer_;
+  const InputCells& inputs_ = Inputs();
   const std::size_t n_, words_;
   std::vector<Episode> episodes_;
   std::vector<int> neurons_;      // for the observer
@@ -131,7 +132,7 @@ LaneEpisodes::LaneEpisodes(Engine& engine, const std::vector<Genome>& genomes,
   group_words_ = grouped_ ? static_cast<std::size_t>(group_lanes / 64) : words_;
   groups_.resize((words_ + group_words_ - 1) / group_words_);
   for (Group& g : groups_) {
-    g.plan.cells = Inputs().cells;
+    g.plan.cells = inputs_.cells;
     g.plan.masks.assign(kInputCells * words_, 0);
     g.left.assign(n_, 0);
     g.right.assign(n_, 0);
@@ -175,7 +176,7 @@ void LaneEpisodes::Advance(std::size_t wi, Group& group) {
       Sense(l, &regions);
     }
     std::array<std::uint64_t, kInputCells> mask{};
-    const InputCells& in = Inputs();
+    const InputCells& in = inputs_;
     for (int slot = 0; slot < 4; ++slot) {
       for (int level = 1; level <= 3; ++level) {
         const std::uint64_t in_region =

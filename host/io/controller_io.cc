@@ -26,25 +26,23 @@ int FaceCell(int slot, int u, int v) {
 
 InputCells MakeInputCells() {
   InputCells in;
-  {
-    struct Face {
-      int cell, slot, dist;
-    };
-    std::vector<Face> faces;
-    for (int slot = 0; slot < 4; ++slot) {
-      for (int u = -1; u <= 1; ++u) {
-        for (int v = -1; v <= 1; ++v)
-          faces.push_back({FaceCell(slot, u, v), slot, (u != 0) + (v != 0)});
-      }
+  struct Face {
+    int cell, slot, dist;
+  };
+  std::vector<Face> faces;
+  for (int slot = 0; slot < 4; ++slot) {
+    for (int u = -1; u <= 1; ++u) {
+      for (int v = -1; v <= 1; ++v)
+        faces.push_back({FaceCell(slot, u, v), slot, (u != 0) + (v != 0)});
     }
-    std::sort(faces.begin(), faces.end(),
-              [](const Face& a, const Face& b) { return a.cell < b.cell; });
-    for (const Face& f : faces) {
-      const int k = static_cast<int>(in.cells.size());
-      in.cells.push_back(f.cell);
-      for (int level = 1; level <= 3; ++level) {
-        if (f.dist < level) in.region[f.slot][level].push_back(k);
-      }
+  }
+  std::sort(faces.begin(), faces.end(),
+            [](const Face& a, const Face& b) { return a.cell < b.cell; });
+  for (const Face& f : faces) {
+    const int k = static_cast<int>(in.cells.size());
+    in.cells.push_back(f.cell);
+    for (int level = 1; level <= 3; ++level) {
+      if (f.dist < level) in.region[f.slot][level].push_back(k);
     }
   }
   return in;

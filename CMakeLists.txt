@@ -44,6 +44,12 @@ endif()
 # (nlohmann-json3-dev), for every folder below.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# MPI (Debian: libopenmpi-dev) spreads codi's batches over ranks; without it codi runs on one.
+option(CODI_MPI "Use MPI when it is found" ON)
+if(CODI_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C interface only
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 add_subdirectory(rtl)
 add_subdirectory(common)

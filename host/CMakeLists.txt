@@ -1,4 +1,5 @@
-# The host, in six libraries by job, and the codi program:
+# The host, in seven libraries by job, and the codi program:
+#   codi_ranks    mpi/: the processes a command runs on (MPI ranks, or the one process)
 #   codi_io       io/: the controller's input and output of spec section 8 and an episode's robot
 #   codi_params   ga/evolve_options, ga/run_setup: a run's parameters and what they decide
 #                 without an engine (seeds, trials, worlds)
@@ -8,6 +9,14 @@
 #   codi_cli      cli/: the codi subcommands
 # The SystemC program (platform/) uses codi_io, codi_params and codi_args, none of which links an
 # engine.
+add_library(codi_ranks STATIC mpi/ranks.cc)
+target_link_libraries(codi_ranks PUBLIC codi_common)
+if(MPI_CXX_FOUND)
+  target_link_libraries(codi_ranks PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(codi_ranks PRIVATE CODI_WITH_MPI)
+endif()
+codi_set_warnings(codi_ranks)
+
 add_library(codi_io STATIC io/controller_io.cc io/episode_robot.cc io/replay_trace.cc)
 target_link_libraries(codi_io PUBLIC codi_format codi_robot)
 codi_set_warnings(codi_io)
@@ -18,8 +27,9 @@ target_compile_definitions(codi_params PRIVATE
   CODI_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.world")
 codi_set_warnings(codi_params)
 
-add_library(codi_episode STATIC episode/episode.cc episode/episodes.cc)
-target_link_libraries(codi_episode PUBLIC codi_io codi_engine_factory)
+add_library(codi_episode STATIC episode/episode.cc episode/episodes.cc
+  episode/rank_episodes.cc)
+target_link_libraries(codi_episode PUBLIC codi_io codi_engine_factory codi_ranks)
 codi_set_warnings(codi_episode)
 
 add_library(codi_ga STATIC ga/checkpoint.cc ga/evolution.cc ga/sweep.cc)
@@ -27,7 +37,7 @@ target_link_libraries(codi_ga PUBLIC codi_params codi_episode)
 codi_set_warnings(codi_ga)
 
 add_library(codi_args STATIC cli/cli.cc cli/options.cc)
-target_link_libraries(codi_args PUBLIC codi_params)
+target_link_libraries(codi_args PUBLIC codi_params codi_ranks)
 codi_set_warnings(codi_args)
 
 add_library(codi_cli STATIC

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(g++ cmake make verilator yosys libgtest-dev libbenchmark-dev libeigen3-dev clang-format
           clang libclang-rt-14-dev graphviz iverilog nextpnr-ice40 fpga-icestorm
-          libsystemc-dev libfmt-dev nlohmann-json3-dev)
+          libsystemc-dev libfmt-dev nlohmann-json3-dev openmpi-bin libopenmpi-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -123,3 +123,14 @@ gtest_discover_tests(platform_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 codi_add_test(platform_episode_test LIBS codi_format SOURCES platform_episode_test.cc)
 target_compile_definitions(platform_episode_test PRIVATE CODI_SC_BIN="$<TARGET_FILE:codi-sc>")
 add_dependencies(platform_episode_test codi codi-sc)
+
+# The ranks of a build without MPI: ranks.cc compiled again, alone.
+codi_add_test(ranks_test LIBS codi_common
+              SOURCES ranks_test.cc ${PROJECT_SOURCE_DIR}/host/mpi/ranks.cc)
+
+# codi over MPI ranks (mpirun -np 1, 2 and 3), with an MPI to run them.
+if(MPI_CXX_FOUND)
+  codi_add_test(mpi_test LIBS codi_common nlohmann_json::nlohmann_json SOURCES mpi_test.cc)
+  target_compile_definitions(mpi_test PRIVATE CODI_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_test codi)
+endif()

@@ -27,19 +27,6 @@ using namespace codi::test_support;  // NOLINT: the tests' own helpers
 
 namespace {
 
-// log.csv without the timing columns.
-std::string LogResults(const std::string& csv) {
-  std::string out;
-  for (const std::string& line : Lines(csv)) {
-    std::size_t cut = 0;
-    for (int commas = 0; commas < 5 && cut != std::string::npos; ++commas) {
-      cut = line.find(',', cut + 1);
-    }
-    out += line.substr(0, cut) + "\n";
-  }
-  return out;
-}
-
 TEST(Cli, EvolveWritesItsRunResumesAndReplays) {
   const std::string dir = TempDir() + "/ev", straight = TempDir() + "/ev-straight";
   const std::string common =

@@ -40,6 +40,19 @@ inline std::vector<std::string> Lines(const std::string& text) {
   return out;
 }
 
+// log.csv without the timing columns.
+inline std::string LogResults(const std::string& csv) {
+  std::string out;
+  for (const std::string& line : Lines(csv)) {
+    std::size_t cut = 0;
+    for (int commas = 0; commas < 5 && cut != std::string::npos; ++commas) {
+      cut = line.find(',', cut + 1);
+    }
+    out += line.substr(0, cut) + "\n";
+  }
+  return out;
+}
+
 }  // namespace codi::test_support
 
 #endif  // CODI_TESTS_CLI_SUPPORT_H_

@@ -29,6 +29,7 @@
 #include "host/episode/episodes.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
+#include "host/mpi/ranks.h"
 #include "sim/engine_factory.h"
 
 namespace codi {
@@ -237,48 +238,62 @@ void CheckLesionMemory(const Network& net, const EvolutionParams& p) {
              p.episode.max_samples, lanes, bytes / 1e9, most));
 }
 
+// Lesion lane l's record from its result and track, against the intact track.
+Lesion Measured(int l, const EpisodeResult& result, const std::vector<TrackPoint>& t,
+                const std::vector<TrackPoint>& intact) {
+  Lesion les;
+  les.neuron = l;
+  les.result = result;
+  double dist = 0;
+  int differ = 0;
+  for (std::size_t i = 0; i < intact.size(); ++i) {
+    // A lane that ended early stays where it stopped, wheels still.
+    const TrackPoint q = i < t.size() ? t[i] : TrackPoint{t.back().pose, {0, 0}};
+    dist += (q.pose.p - intact[i].pose.p).norm();
+    differ += q.speeds != intact[i].speeds;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(intact.size(), 1));
+  les.distance = dist / n;
+  les.wheels = differ / n;
+  return les;
+}
+
 // The episode intact (lane 0) and with each neuron clamped (lane k: neuron k), one batch.
-std::vector<Lesion> Lesions(const Network& net, const Genome& genome, const EvolutionParams& p) {
+// With several ranks each runs its share of the lesions and the intact episode (which every
+// share is measured against), and the records are gathered.
+std::vector<Lesion> Lesions(Ranks& ranks, const Network& net, const Genome& genome,
+                            const EvolutionParams& p) {
   const robot::World world = robot::ReadWorldFile(p.worlds.front());
-  const int lanes = 1 + static_cast<int>(net.neurons.size());
+  const std::size_t lanes = 1 + net.neurons.size();
+  const Ranks::Range mine = ranks.Share(lanes);
+  std::vector<int> run = {0};  // the lanes this rank runs: the intact one, then its share
+  for (std::size_t l = std::max<std::size_t>(mine.first, 1); l < mine.last; ++l) {
+    run.push_back(static_cast<int>(l));
+  }
   MachineParams m;
   m.size = kControllerSize;
   m.threshold = p.threshold;
   m.dendrite = p.dendrite;
   EngineOptions o;
-  o.lanes = lanes;
+  o.lanes = static_cast<int>(run.size());
   auto engine = MakeEngine(p.engine, m, o);
-  LaneInject clamp(static_cast<std::size_t>(lanes));
-  for (std::size_t k = 0; k < net.neurons.size(); ++k) clamp[k + 1] = {net.neurons[k].cell};
+  LaneInject clamp(run.size());
+  for (std::size_t k = 1; k < run.size(); ++k) {
+    clamp[k] = {net.neurons[static_cast<std::size_t>(run[k] - 1)].cell};
+  }
   std::vector<std::vector<TrackPoint>> tracks;
   EpisodeExtras extras;
   extras.clamp = &clamp;
   extras.tracks = &tracks;
   const LaneStart start = TrialStarts(world, p.seed, 1)[0];
-  const std::vector<EpisodeResult> results = RunEpisodes(
-      *engine, std::vector<Genome>(static_cast<std::size_t>(lanes), genome), world,
-      std::vector<LaneStart>(static_cast<std::size_t>(lanes), start), p.episode, extras);
-  const std::vector<TrackPoint>& intact = tracks[0];
-  std::vector<Lesion> out;
-  for (int l = 0; l < lanes; ++l) {
-    Lesion les;
-    les.neuron = l;
-    les.result = results[static_cast<std::size_t>(l)];
-    const std::vector<TrackPoint>& t = tracks[static_cast<std::size_t>(l)];
-    double dist = 0;
-    int differ = 0;
-    for (std::size_t i = 0; i < intact.size(); ++i) {
-      // A lane that ended early stays where it stopped, wheels still.
-      const TrackPoint q = i < t.size() ? t[i] : TrackPoint{t.back().pose, {0, 0}};
-      dist += (q.pose.p - intact[i].pose.p).norm();
-      differ += q.speeds != intact[i].speeds;
-    }
-    const double n = static_cast<double>(std::max<std::size_t>(intact.size(), 1));
-    les.distance = dist / n;
-    les.wheels = differ / n;
-    out.push_back(les);
+  const std::vector<EpisodeResult> results =
+      RunEpisodes(*engine, std::vector<Genome>(run.size(), genome), world,
+                  std::vector<LaneStart>(run.size(), start), p.episode, extras);
+  std::vector<Lesion> share;
+  for (std::size_t k = mine.first == 0 ? 0 : 1; k < run.size(); ++k) {
+    share.push_back(Measured(run[k], results[k], tracks[k], tracks[0]));
   }
-  return out;
+  return ranks.AllGather(share, lanes);
 }
 
 // The lesions (the intact network first) ranked by how much they change the fitness, printed
@@ -311,25 +326,10 @@ std::string LesionTable(const std::vector<Lesion>& lesions, const std::vector<Ro
   return csv;
 }
 
-}  // namespace
-
-void CheckAnalyzeCommandLine(const std::vector<std::string>& words) {
-  ParseAnalyze(words, nullptr);
-}
-
-int AnalyzeCommand(const std::vector<std::string>& words) {
-  Args args({}, {});
-  const AnalyzeOptions o = ParseAnalyze(words, &args);
-  if (o.help) {
-    std::cout << Help();
-    return 0;
-  }
-  const EvolutionParams ep = ReplayParams(o.params_file, args);
-  const Genome genome = ReadModule(o.genome, o.robot);
-  const Network net =
-      ExtractNetwork(GrownEngine(ep.engine, ep, genome)->Dump(), genome, ep.dendrite);
-  std::vector<Role> roles(net.neurons.size());
-  if (o.robot) roles = ControllerRoles(net);
+// The network's files (into outs) and its summary on standard output.
+void Describe(const AnalyzeOptions& o, const Network& net, const std::vector<Role>& roles,
+              OutputSet* outs_out) {
+  OutputSet& outs = *outs_out;
   std::vector<nlohmann::ordered_json> extra;
   for (const Role& r : roles) {
     nlohmann::ordered_json e;
@@ -338,13 +338,9 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     if (!r.motor.empty()) e["motor"] = r.motor;
     extra.push_back(std::move(e));
   }
-  // Every output checked before the work (and the lesion run's memory bounded); all of them
-  // appear at the end, or none.
   const bool draw =
       o.draw || (net.neurons.size() <= kMaxDrawnNeurons && net.links.size() <= kMaxDrawnLinks);
-  if (o.lesion) CheckLesionMemory(net, ep);
   MakeOutputDir(o.dir);
-  OutputSet outs;
   for (const char* f : {"network.json", "network.dot"}) outs.Reserve(o.dir + "/" + f);
   if (draw) outs.Reserve(o.dir + "/network.svg");
   if (o.lesion) outs.Reserve(o.dir + "/lesions.csv");
@@ -378,13 +374,48 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
         "or %zu links, which Graphviz takes minutes to lay out; --draw draws it)\n",
         o.dir.c_str(), kMaxDrawnNeurons, kMaxDrawnLinks);
   }
-  if (!o.lesion) {
-    outs.Commit();
+}
+
+}  // namespace
+
+void CheckAnalyzeCommandLine(const std::vector<std::string>& words) {
+  ParseAnalyze(words, nullptr);
+}
+
+int AnalyzeCommand(const std::vector<std::string>& words) {
+  Ranks& ranks = Ranks::Launched();
+  const bool root = ranks.root();  // the one rank that prints and writes
+  Args args({}, {});
+  AnalyzeOptions o;
+  EvolutionParams ep;
+  Genome genome;
+  Network net;
+  std::vector<Role> roles;
+  ranks.Agreed([&] {
+    o = ParseAnalyze(words, &args);
+    if (o.help) return;
+    ep = ReplayParams(o.params_file, args);
+    genome = ReadModule(o.genome, o.robot);
+    net = ExtractNetwork(GrownEngine(ep.engine, ep, genome)->Dump(), genome, ep.dendrite);
+    roles.assign(net.neurons.size(), Role());
+    if (o.robot) roles = ControllerRoles(net);
+    if (o.lesion) CheckLesionMemory(net, ep);
+  });
+  if (o.help) {
+    if (root) std::cout << Help();
     return 0;
   }
-
-  outs.Add(o.dir + "/lesions.csv", LesionTable(Lesions(net, genome, ep), roles, ep));
-  outs.Commit();
+  // Every output checked before the work (and the lesion run's memory bounded); all of them
+  // appear at the end, or none.
+  OutputSet outs;
+  ranks.Agreed([&] {
+    if (root) Describe(o, net, roles, &outs);
+  });
+  if (o.lesion) {
+    const std::vector<Lesion> lesions = Lesions(ranks, net, genome, ep);
+    if (root) outs.Add(o.dir + "/lesions.csv", LesionTable(lesions, roles, ep));
+  }
+  if (root) outs.Commit();
   return 0;
 }
 

@@ -21,6 +21,7 @@
 #include "format/text_format.h"
 #include "host/ga/run_setup.h"
 #include "host/io/controller_io.h"
+#include "host/mpi/ranks.h"
 
 namespace codi {
 
@@ -60,8 +61,13 @@ int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
   // then says why it failed.
   if (::isatty(1) == 0) std::setvbuf(stdout, nullptr, _IOFBF, 1 << 20);
   int status = 0;
+  bool failed = true;
   try {
     status = body();
+    failed = false;
+  } catch (const QuietExit& q) {
+    status = q.status;  // another rank failed and said why
+    failed = false;
   } catch (const UsageError& e) {
     std::cerr << prefix << ": error: " << OneLine(e.what()) << "\n";
     status = 2;
@@ -71,6 +77,14 @@ int GuardedMain(const std::string& prefix, const std::function<int()>& body) {
   } catch (const std::exception& e) {
     std::cerr << prefix << ": error: " << OneLine(e.what()) << "\n";
     status = 1;
+  }
+  // An error this rank met alone, after the ranks agreed to run, ends the whole job: the other
+  // ranks would wait for it for ever.
+  Ranks* ranks = Ranks::IfLaunched();
+  if (failed && ranks && ranks->size() > 1 && !ranks->agreed_failure()) {
+    std::cout.flush();
+    std::fflush(stdout);
+    ranks->Abort(status);
   }
   std::cout.flush();
   errno = 0;

@@ -12,16 +12,11 @@
 #include <vector>
 
 #include "common/files.h"
+#include "common/input_error.h"
 #include "format/genome.h"
 #include "host/ga/evolve_options.h"
 
 namespace codi {
-
-// A bad command line; main prints "codi CMD: error: WHAT" and exits with status 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Runs a program's body as every program of the project runs: standard input, output and error
 // held open (a closed one reads as an error, never as a file opened in its place); a

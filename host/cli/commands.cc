@@ -1,5 +1,7 @@
 #include "host/cli/commands.h"
 
+#include <string>
+
 namespace codi {
 
 const std::vector<Command>& Commands() {
@@ -34,6 +36,11 @@ const Command* FindCommand(const std::string& name) {
     if (name == c.name) return &c;
   }
   return nullptr;
+}
+
+bool SpreadsOverRanks(const Command& command) {
+  const std::string name = command.name;
+  return name == "evolve" || name == "sweep" || name == "evaluate" || name == "analyze";
 }
 
 std::string ProgramHelp() {

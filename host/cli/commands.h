@@ -23,6 +23,9 @@ struct Command {
 const std::vector<Command>& Commands();
 // The subcommand called name, or null.
 const Command* FindCommand(const std::string& name);
+// Whether the subcommand spreads its work over MPI ranks (evolve, sweep, evaluate, analyze);
+// the others run on one.
+bool SpreadsOverRanks(const Command& command);
 // codi --help.
 std::string ProgramHelp();
 

@@ -10,10 +10,10 @@
 #include "common/printf.h"
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
-#include "host/cli/engines.h"
 #include "host/cli/options.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
+#include "host/mpi/ranks.h"
 
 namespace codi {
 
@@ -87,28 +87,48 @@ void CheckEvaluateCommandLine(const std::vector<std::string>& words) {
 }
 
 int EvaluateCommand(const std::vector<std::string>& words) {
+  Ranks& ranks = Ranks::Launched();
   Args args({}, {});
-  const EvaluateOptions o = ParseEvaluate(words, &args, true);
+  EvaluateOptions o;
+  EvolutionParams p;
+  Genome genome;
+  std::vector<robot::World> worlds;
+  ranks.Agreed([&] {
+    o = ParseEvaluate(words, &args, true);
+    if (o.help) return;
+    p = ReplayParams(o.params_file, args);
+    p.trials = o.trials;
+    genome = ReadModule(o.genome, true, false);
+    // Every world read before any runs, so a bad file stops the command before it prints.
+    for (const std::string& w : o.worlds) worlds.push_back(ReadRunWorld(w));
+  });
   if (o.help) {
-    std::cout << EvaluateHelp();
+    if (ranks.root()) std::cout << EvaluateHelp();
     return 0;
   }
-  EvolutionParams p = ReplayParams(o.params_file, args);
-  p.trials = o.trials;
-  const Genome genome = ReadModule(o.genome, true, false);
-  // Every world read before any runs, so a bad file stops the command before it prints.
-  std::vector<robot::World> worlds;
-  for (const std::string& w : o.worlds) worlds.push_back(ReadRunWorld(w));
-
-  auto engine = ControllerEngine(p);
-  const std::vector<Genome> genomes(static_cast<std::size_t>(p.trials), genome);
+  // One batch: every world's trials, world-major.
+  std::vector<LaneStart> starts;
+  for (const robot::World& w : worlds) {
+    for (LaneStart s : TrialStarts(w, p.seed, p.trials)) {
+      s.world = &w;
+      starts.push_back(s);
+    }
+  }
+  EngineOptions options;
+  options.threads = p.threads;
+  auto engine = RankEpisodeEngine(ranks, starts.size(), p.engine, ControllerMachine(p), options);
+  const std::vector<EpisodeResult> all =
+      RunEpisodesOnRanks(ranks, *engine, std::vector<Genome>(starts.size(), genome), worlds.front(),
+                         starts, p.episode, EpisodeExtras());
+  if (!ranks.root()) return 0;
 
   double all_sum = 0, all_min = 1e300;
   int all_laps = 0, all_trials = 0;
   std::string out;
   for (std::size_t k = 0; k < worlds.size(); ++k) {
-    const std::vector<EpisodeResult> results = RunEpisodes(
-        *engine, genomes, worlds[k], TrialStarts(worlds[k], p.seed, p.trials), p.episode, nullptr);
+    const auto first =
+        all.begin() + static_cast<std::ptrdiff_t>(k * static_cast<std::size_t>(p.trials));
+    const std::vector<EpisodeResult> results(first, first + p.trials);
     double sum = 0, min = 1e300;
     int laps = 0;
     for (const EpisodeResult& r : results) {

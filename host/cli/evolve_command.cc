@@ -20,6 +20,7 @@
 #include "host/cli/options.h"
 #include "host/ga/evolution.h"
 #include "host/ga/evolve_options.h"
+#include "host/mpi/ranks.h"
 #include "robot/plot.h"
 
 namespace codi {
@@ -203,7 +204,7 @@ EvolveOptions ParseEvolve(const std::vector<std::string>& words, Args* args_out)
 
 // The line codi evolve starts with: the engine, the batch, the worlds; resumed_at >= 0: the
 // generation a resumed run goes on from; stale: unfinished files removed.
-std::string StartLine(const EvolutionParams& p, int resumed_at, int stale) {
+std::string StartLine(const EvolutionParams& p, int resumed_at, int stale, int ranks) {
   std::string worlds = WorldCount(p) == 1
                            ? "world " + p.worlds[0]
                            : std::to_string(WorldCount(p)) + " worlds (" +
@@ -211,8 +212,9 @@ std::string StartLine(const EvolutionParams& p, int resumed_at, int stale) {
   if (p.validation_worlds > 0) {
     worlds += ", validation on " + std::to_string(ValidationWorldCount(p)) + " worlds";
   }
-  return "codi evolve: " + p.engine + " engine, population " + std::to_string(p.population) +
-         " x " + std::to_string(p.trials) + " trial(s), settle " +
+  return "codi evolve: " + p.engine + " engine" +
+         (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "") + ", population " +
+         std::to_string(p.population) + " x " + std::to_string(p.trials) + " trial(s), settle " +
          std::to_string(p.episode.settle) + ", " + worlds +
          (resumed_at >= 0 ? ", resumed at generation " + std::to_string(resumed_at) : "") +
          (stale ? ", removed " + std::to_string(stale) + " unfinished file(s)" : "") + "\n";
@@ -228,79 +230,108 @@ void WriteGeneration(const Evolution& ev, const EvolutionParams& p, const std::s
   WriteFileAtomic(dir + "/checkpoint", ev.Checkpoint());
 }
 
+// Throws unless the run has done no more generations than p asks for.
+void CheckGenerations(const Evolution& ev, const EvolutionParams& p, const Args& args,
+                      const std::string& dir) {
+  if (ev.generation() <= p.generations) return;
+  const std::string done = std::to_string(ev.generation());
+  if (args.has("generations")) {
+    throw UsageError("--generations " + std::to_string(p.generations) + ": the run in " +
+                     ShownPath(dir) + " has done " + done + " generations; give " + done +
+                     " or more");
+  }
+  throw InputError(ShownPath(dir) + "/params.txt: generations " + std::to_string(p.generations) +
+                   " is fewer than the " + done + " the checkpoint has done");
+}
+
 }  // namespace
 
 void CheckEvolveCommandLine(const std::vector<std::string>& words) { ParseEvolve(words, nullptr); }
 
 int EvolveCommand(const std::vector<std::string>& words) {
+  Ranks& ranks = Ranks::Launched();
+  const bool root = ranks.root();  // the one rank that prints and writes
   Args args({}, {});
-  EvolveOptions o = ParseEvolve(words, &args);
+  EvolveOptions o;
+  std::unique_ptr<DirLock> lock;
+  // One process at a time in a run's folder: the lock is taken before anything in it is read.
+  ranks.Agreed([&] {
+    o = ParseEvolve(words, &args);
+    if (!o.help && root) lock = LockRunFolder(o.dir, o.resume);
+  });
   if (o.help) {
-    std::cout << EvolveHelp();
+    if (root) std::cout << EvolveHelp();
     return 0;
   }
   const bool resume = o.resume;
   const std::string dir = o.dir;
-  EvolutionParams p = o.params;
-  // One process at a time in a run's folder: the lock is taken before anything in it is read.
-  std::unique_ptr<DirLock> lock = LockRunFolder(dir, resume);
-  if (resume) {
-    p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
-    ApplyParamFlags(args, false, &p);  // --generations
-  } else {
-    for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
-  }
-  CheckNoRunIn(dir, resume);
-  CheckCommandLineParams(p);
-  Evolution ev(p);  // reads the worlds: a bad file fails here, before anything is written
-  if (!resume) {
-    MakeOutputDir(dir);
-    if (!lock) lock = std::make_unique<DirLock>(dir);
-    CheckNoRunIn(dir, resume);  // again, now that no other codi can start a run here
-  }
   const std::string checkpoint = dir + "/checkpoint";
-  const bool restored = resume && std::filesystem::exists(checkpoint);
-  if (restored) {
-    ev.Restore(ReadTextFile(checkpoint), checkpoint);
-  } else {
-    ev.Start();
-  }
-  if (ev.generation() > p.generations) {
-    const std::string done = std::to_string(ev.generation());
-    if (args.has("generations")) {
-      throw UsageError("--generations " + std::to_string(p.generations) + ": the run in " +
-                       ShownPath(dir) + " has done " + done + " generations; give " + done +
-                       " or more");
+  EvolutionParams p = o.params;
+  std::unique_ptr<Evolution> run;
+  bool restored = false;
+  ranks.Agreed([&] {
+    if (resume) {
+      p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
+      ApplyParamFlags(args, false, &p);  // --generations
+    } else {
+      for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
     }
-    throw InputError(ShownPath(dir) + "/params.txt: generations " + std::to_string(p.generations) +
-                     " is fewer than the " + done + " the checkpoint has done");
-  }
-  // Every file the run writes, checked before its first generation.
-  for (const char* f :
-       {"params.txt", "checkpoint", "log.csv", "log.json", "best.genome", "fitness.svg"}) {
-    CheckOutputFile(dir + "/" + f);
-  }
-  const int stale = RemoveStaleTemps(dir);
-  if (!resume || args.has("generations")) WriteFileAtomic(dir + "/params.txt", FormatParams(p));
-  // A checkpoint before the first generation, so that a run killed at any moment resumes.
-  if (!restored) WriteFileAtomic(checkpoint, ev.Checkpoint());
+    if (root) CheckNoRunIn(dir, resume);
+    CheckCommandLineParams(p);
+    // Reads the worlds: a bad file fails here, before anything is written.
+    run = std::make_unique<Evolution>(p, ranks);
+    if (!resume && root) {
+      MakeOutputDir(dir);
+      if (!lock) lock = std::make_unique<DirLock>(dir);
+      CheckNoRunIn(dir, resume);  // again, now that no other codi can start a run here
+    }
+    restored = resume && std::filesystem::exists(checkpoint);
+    if (restored) {
+      run->Restore(ReadTextFile(checkpoint), checkpoint);
+    } else {
+      run->Start();
+    }
+    CheckGenerations(*run, p, args, dir);
+    // Every file the run writes, checked before its first generation.
+    if (root) {
+      for (const char* f :
+           {"params.txt", "checkpoint", "log.csv", "log.json", "best.genome", "fitness.svg"}) {
+        CheckOutputFile(dir + "/" + f);
+      }
+    }
+  });
+  Evolution& ev = *run;
+  int stale = 0;
+  ranks.Agreed([&] {
+    if (!root) return;
+    stale = RemoveStaleTemps(dir);
+    if (!resume || args.has("generations")) WriteFileAtomic(dir + "/params.txt", FormatParams(p));
+    // A checkpoint before the first generation, so that a run killed at any moment resumes.
+    if (!restored) WriteFileAtomic(checkpoint, ev.Checkpoint());
+  });
   const bool tty = ::isatty(2) != 0;
-  std::cerr << StartLine(p, resume ? ev.generation() : -1, stale);
+  if (root) std::cerr << StartLine(p, resume ? ev.generation() : -1, stale, ranks.size());
   // A generation that takes long (a large batch) shows how many of its episodes have ended.
   std::unique_ptr<Progress> episodes;
   ev.SetEpisodeProgress([&](long ended) {
     if (episodes) episodes->Update(ended);
   });
   while (!ev.Done()) {
-    episodes =
-        std::make_unique<Progress>("codi evolve: generation " + std::to_string(ev.generation() + 1),
-                                   GenerationLaneCount(p), "episodes");
+    if (root) {
+      episodes = std::make_unique<Progress>(
+          "codi evolve: generation " + std::to_string(ev.generation() + 1), GenerationLaneCount(p),
+          "episodes");
+    }
     ev.Step();
+    if (!root) continue;
     episodes->Done();
     WriteGeneration(ev, p, dir);
     ShowGeneration(ev, tty);
   }
+  if (!root) return 0;
   if (tty) std::cerr << "\n";
+  if (ranks.size() > 1)
+    std::cerr << ranks.TrafficLine("codi evolve", static_cast<long>(ev.log().size()));
   if (ev.log().empty()) {
     std::printf("no generation left to run (%d of %d done); results in %s/\n", ev.generation(),
                 p.generations, dir.c_str());

@@ -5,6 +5,7 @@
 
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
+#include "host/mpi/ranks.h"
 
 int main(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
@@ -16,9 +17,20 @@ int main(int argc, char** argv) {
   }
   const std::string name = words[0];
   words.erase(words.begin());
-  return codi::GuardedMain("codi " + name, [&] {
-    const codi::Command* command = codi::FindCommand(name);
-    if (!command) throw codi::UsageError("unknown command '" + name + "' (see codi --help)");
+  const int status = codi::GuardedMain("codi " + name, [&] {
+    codi::Ranks& ranks = codi::Ranks::Launched();
+    const codi::Command* command = nullptr;
+    ranks.Agreed([&] {
+      command = codi::FindCommand(name);
+      if (!command) throw codi::UsageError("unknown command '" + name + "' (see codi --help)");
+      if (ranks.size() > 1 && !codi::SpreadsOverRanks(*command)) {
+        throw codi::UsageError("codi " + name +
+                               " runs on one rank; under mpirun only evolve, sweep, evaluate and "
+                               "analyze spread their work (mpirun -np 1, or no mpirun)");
+      }
+    });
     return command->run(words);
   });
+  codi::Ranks::Finish();
+  return status;
 }

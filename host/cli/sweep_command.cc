@@ -22,6 +22,7 @@
 #include "host/cli/options.h"
 #include "host/ga/evolve_options.h"
 #include "host/ga/sweep.h"
+#include "host/mpi/ranks.h"
 
 namespace codi {
 namespace {
@@ -209,69 +210,89 @@ void PrintAndSave(const std::vector<SweepRun>& runs, double seconds, const std::
 void CheckSweepCommandLine(const std::vector<std::string>& words) { ParseSweep(words); }
 
 int SweepCommand(const std::vector<std::string>& words) {
-  SweepOptions o = ParseSweep(words);
+  Ranks& ranks = Ranks::Launched();
+  const bool root = ranks.root();  // the one rank that prints and writes
+  SweepOptions o;
+  std::unique_ptr<DirLock> lock;
+  // One process at a time in the sweep's folder, checked before any run starts.
+  ranks.Agreed([&] {
+    o = ParseSweep(words);
+    if (!o.help && root) lock = LockRunFolder(o.dir, o.resume);
+  });
   if (o.help) {
-    std::cout << SweepHelp();
+    if (root) std::cout << SweepHelp();
     return 0;
   }
   EvolutionParams& p = o.params;
   const std::string& dir = o.dir;
-  // One process at a time in the sweep's folder, checked before any run starts.
-  std::unique_ptr<DirLock> lock = LockRunFolder(dir, o.resume);
-  if (o.resume) {
-    o.seeds = ParseSweepFile(ReadTextFile(dir + "/sweep.txt"), dir + "/sweep.txt");
-    p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
-  } else {
-    for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
-  }
-  CheckNoRunIn(dir, o.resume);
-  Sweep sweep(p, o.seeds);  // reads the worlds: a bad file fails here
-  if (!o.resume && !dir.empty()) {
-    MakeOutputDir(dir);
-    if (!lock) lock = std::make_unique<DirLock>(dir);
-    CheckNoRunIn(dir, o.resume);
-  }
-  std::vector<int> saved(o.seeds.size(), -1);  // the generation of each run's checkpoint
-  if (o.resume) {
-    for (std::size_t k = 0; k < o.seeds.size(); ++k) {
-      const std::string cp = CheckpointPath(dir, o.seeds[k]);
-      if (!std::filesystem::exists(cp)) continue;
-      sweep.run(k).Restore(ReadTextFile(cp), cp);
-      saved[k] = sweep.run(k).generation();
+  std::unique_ptr<Sweep> runs;
+  std::vector<int> saved;  // the generation of each run's checkpoint
+  ranks.Agreed([&] {
+    if (o.resume) {
+      o.seeds = ParseSweepFile(ReadTextFile(dir + "/sweep.txt"), dir + "/sweep.txt");
+      p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
+    } else {
+      for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
     }
-  }
+    if (root) CheckNoRunIn(dir, o.resume);
+    runs = std::make_unique<Sweep>(p, o.seeds, ranks);  // reads the worlds: a bad file fails here
+    if (!o.resume && !dir.empty() && root) {
+      MakeOutputDir(dir);
+      if (!lock) lock = std::make_unique<DirLock>(dir);
+      CheckNoRunIn(dir, o.resume);
+    }
+    saved.assign(o.seeds.size(), -1);
+    if (o.resume) {
+      for (std::size_t k = 0; k < o.seeds.size(); ++k) {
+        const std::string cp = CheckpointPath(dir, o.seeds[k]);
+        if (!std::filesystem::exists(cp)) continue;
+        runs->run(k).Restore(ReadTextFile(cp), cp);
+        saved[k] = runs->run(k).generation();
+      }
+    }
+  });
+  Sweep& sweep = *runs;
   auto save = [&] {
-    if (dir.empty()) return;
+    if (dir.empty() || !root) return;
     for (std::size_t k = 0; k < o.seeds.size(); ++k) {
       if (saved[k] == sweep.run(k).generation()) continue;
       WriteFileAtomic(CheckpointPath(dir, o.seeds[k]), sweep.run(k).Checkpoint());
       saved[k] = sweep.run(k).generation();
     }
   };
-  if (!dir.empty()) PrepareFolder(o, p, dir, save);
-  const bool tty = ::isatty(2) != 0;
-  std::cerr << "codi sweep: " << o.seeds.size() << " runs (seeds " << o.seeds.front() << "-"
-            << o.seeds.back() << "), " << p.engine << " engine, population " << p.population
-            << " x " << p.trials << " trial(s), "
-            << GenerationLaneCount(p) * static_cast<long>(o.seeds.size()) << " lanes"
-            << (o.resume ? ", resumed" : "") << "\n";
+  ranks.Agreed([&] {
+    if (!dir.empty() && root) PrepareFolder(o, p, dir, save);
+  });
+  const bool tty = ::isatty(2) != 0 && root;
+  if (root) {
+    std::cerr << "codi sweep: " << o.seeds.size() << " runs (seeds " << o.seeds.front() << "-"
+              << o.seeds.back() << "), " << p.engine << " engine"
+              << (ranks.size() > 1 ? " on " + std::to_string(ranks.size()) + " ranks" : "")
+              << ", population " << p.population << " x " << p.trials << " trial(s), "
+              << GenerationLaneCount(p) * static_cast<long>(o.seeds.size()) << " lanes"
+              << (o.resume ? ", resumed" : "") << "\n";
+  }
   const auto t0 = std::chrono::steady_clock::now();
   int generation = 0;
   for (std::size_t k = 0; k < sweep.size(); ++k) {
     generation = std::max(generation, sweep.run(k).generation());
   }
+  long batches = 0;
   while (!sweep.Done()) {
     const int running = sweep.Step();
     save();
     ++generation;
+    ++batches;
     if (tty) {
       std::cerr << "\rgeneration " << generation << ", " << running << " run(s) going   "
                 << std::flush;
     }
   }
+  if (!root) return 0;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (tty) std::cerr << "\n";
+  if (ranks.size() > 1) std::cerr << ranks.TrafficLine("codi sweep", batches);
   PrintAndSave(sweep.Results(), seconds, dir);
   return 0;
 }

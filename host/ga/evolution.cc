@@ -19,7 +19,8 @@
 
 namespace codi {
 
-Evolution::Evolution(const EvolutionParams& params) : params_(params) {
+Evolution::Evolution(const EvolutionParams& params, Ranks& ranks)
+    : params_(params), ranks_(&ranks) {
   CheckParams(params_);
   for (std::size_t i = 0; i < params_.worlds.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -51,9 +52,9 @@ Evolution::Evolution(const EvolutionParams& params) : params_(params) {
     }
   }
   EngineOptions o;
-  o.lanes = static_cast<int>(GenerationLaneCount(params_));
   o.threads = params_.threads;
-  engine_ = MakeEpisodeEngine(params_.engine, ControllerMachine(params_), o);
+  engine_ = RankEpisodeEngine(*ranks_, static_cast<std::size_t>(GenerationLaneCount(params_)),
+                              params_.engine, ControllerMachine(params_), o);
 }
 
 void Evolution::UseRandomWorlds(int generation) {
@@ -104,7 +105,8 @@ const GenerationLog& Evolution::Step() {
   GenerationLanes(&lanes, &starts);
   EpisodeExtras extras;
   extras.progress = episode_progress_;
-  return Consume(RunEpisodes(*engine_, lanes, worlds_[0], starts, params_.episode, extras));
+  return Consume(
+      RunEpisodesOnRanks(*ranks_, *engine_, lanes, worlds_[0], starts, params_.episode, extras));
 }
 
 void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStart>* starts) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "host/episode/episodes.h"
+#include "host/episode/rank_episodes.h"
 #include "host/ga/checkpoint.h"
 #include "host/ga/evolve_options.h"
 #include "host/ga/run_setup.h"
@@ -24,7 +25,9 @@ namespace codi {
 
 class Evolution {
  public:
-  explicit Evolution(const EvolutionParams& params);
+  // With several ranks, every rank runs the same GA and runs its share of each generation's
+  // lanes (RunEpisodesOnRanks), so every rank holds the whole run.
+  explicit Evolution(const EvolutionParams& params, Ranks& ranks = Ranks::One());
 
   // Generation 0: seeded random genomes.
   void Start();
@@ -84,6 +87,7 @@ class Evolution {
   std::vector<robot::World> validation_worlds_;
   std::vector<LaneStart> validation_starts_;  // every validation world's trials, in order
   int random_set_ = -1;                       // the set of random arenas in worlds_
+  Ranks* ranks_;
   std::unique_ptr<Engine> engine_;
   std::function<void(long)> episode_progress_;
   RunState state_;

@@ -4,13 +4,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "host/episode/episodes.h"
+#include "host/episode/rank_episodes.h"
 #include "sim/engine_factory.h"
 
 namespace codi {
 
-Sweep::Sweep(const EvolutionParams& params, const std::vector<std::uint64_t>& seeds)
-    : params_(params), seeds_(seeds) {
+Sweep::Sweep(const EvolutionParams& params, const std::vector<std::uint64_t>& seeds, Ranks& ranks)
+    : params_(params), seeds_(seeds), ranks_(&ranks) {
   if (seeds.empty()) throw std::invalid_argument("RunSweep: no seeds");
   const long per_run = GenerationLaneCount(params);
   if (per_run * static_cast<long>(seeds.size()) > kMaxLanes) {
@@ -21,7 +21,7 @@ Sweep::Sweep(const EvolutionParams& params, const std::vector<std::uint64_t>& se
   for (std::uint64_t seed : seeds) {
     EvolutionParams p = params;
     p.seed = seed;
-    runs_.push_back(std::make_unique<Evolution>(p));
+    runs_.push_back(std::make_unique<Evolution>(p, ranks));
     runs_.back()->Start();
   }
 }
@@ -48,13 +48,13 @@ int Sweep::Step() {
   }
   if (lanes.size() != batch_) {
     EngineOptions o;
-    o.lanes = static_cast<int>(lanes.size());
     o.threads = params_.threads;
-    engine_ = MakeEpisodeEngine(params_.engine, ControllerMachine(params_), o);
+    engine_ =
+        RankEpisodeEngine(*ranks_, lanes.size(), params_.engine, ControllerMachine(params_), o);
     batch_ = lanes.size();
   }
-  const std::vector<EpisodeResult> results =
-      RunEpisodes(*engine_, lanes, *starts.front().world, starts, params_.episode, nullptr);
+  const std::vector<EpisodeResult> results = RunEpisodesOnRanks(
+      *ranks_, *engine_, lanes, *starts.front().world, starts, params_.episode, EpisodeExtras());
   for (std::size_t k = 0; k < going.size(); ++k) {
     const std::size_t end = k + 1 < going.size() ? first[k + 1] : results.size();
     going[k]->Consume(

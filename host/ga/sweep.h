@@ -34,8 +34,10 @@ struct SweepRun {
 class Sweep {
  public:
   // params once per seed (params.seed is ignored); throws std::invalid_argument for no seeds or
-  // more lanes than an engine takes.
-  Sweep(const EvolutionParams& params, const std::vector<std::uint64_t>& seeds);
+  // more lanes than an engine takes. With several ranks, each batch is spread over them
+  // (RunEpisodesOnRanks) and every rank holds every run.
+  Sweep(const EvolutionParams& params, const std::vector<std::uint64_t>& seeds,
+        Ranks& ranks = Ranks::One());
 
   std::size_t size() const { return runs_.size(); }
   Evolution& run(std::size_t k) { return *runs_[k]; }
@@ -48,6 +50,7 @@ class Sweep {
  private:
   EvolutionParams params_;
   std::vector<std::uint64_t> seeds_;
+  Ranks* ranks_;
   std::vector<std::unique_ptr<Evolution>> runs_;
   std::unique_ptr<Engine> engine_;
   std::size_t batch_ = 0;  // the episodes the engine was made for

@@ -8,8 +8,10 @@
 # median wall time. Runs go to out/ablation/<coding>-settle<k>-seed<s>/; a run already there
 # is resumed (so a killed ablation continues where it stopped).
 # Usage: scripts/ablation.sh [SEEDS]   (after scripts/setup.sh)
+# RANKS=N or MPIRUN=... runs each evolution over MPI ranks (scripts/mpi-launch.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/mpi-launch.sh
 seeds="${1:-10}"
 codi=build/host/codi
 [ -x "$codi" ] || scripts/setup.sh codi >/dev/null
@@ -22,9 +24,9 @@ for coding in range binary; do
     for s in $(seq 1 "$seeds"); do
       dir="out/ablation/$coding-settle$settle-seed$s"
       if [ -f "$dir/params.txt" ]; then
-        "$codi" evolve --resume "$dir" >/dev/null 2>&1
+        "${launch[@]}" "$codi" evolve --resume "$dir" >/dev/null 2>&1
       else
-        "$codi" evolve --seed "$s" --input-coding "$coding" --settle "$settle" --out "$dir" \
+        "${launch[@]}" "$codi" evolve --seed "$s" --input-coding "$coding" --settle "$settle" --out "$dir" \
           >/dev/null 2>&1
       fi
       last=$(tail -n 1 "$dir/log.csv")

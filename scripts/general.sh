@@ -16,9 +16,11 @@
 # Usage: scripts/general.sh [SEED ...]   (default 1 2 3 4 5; after scripts/setup.sh)
 # Writes out/general/seed-S/ (the run; an interrupted run resumes), out/general/seed-S/held-out.txt
 # and out/general/held-out.md, the table of every seed evaluated so far (atomically).
-# GENERATIONS overrides the number of generations.
+# GENERATIONS overrides the number of generations; RANKS=N or MPIRUN=... runs the evolutions
+# and evaluations over MPI ranks (scripts/mpi-launch.sh), with the same results.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/mpi-launch.sh
 codi=build/host/codi
 [ -x "$codi" ] || scripts/setup.sh codi >/dev/null
 seeds=("$@")
@@ -31,20 +33,20 @@ for seed in "${seeds[@]}"; do
   dir=$out/seed-$seed
   start=$(date +%s.%N)
   if [ -f "$dir/params.txt" ]; then
-    "$codi" evolve --resume "$dir" --generations "$generations"
+    "${launch[@]}" "$codi" evolve --resume "$dir" --generations "$generations"
   else
-    "$codi" evolve --worlds worlds --random-worlds 4 --random-every 10 \
+    "${launch[@]}" "$codi" evolve --worlds worlds --random-worlds 4 --random-every 10 \
       --random-size-range 700:1500 --random-width-range 180:280 --validation-worlds 8 \
       --trials 3 --noise on --aggregate mean --max-samples 5000 --stall 500 --population 100 \
       --generations "$generations" --seed "$seed" --out "$dir"
   fi
   end=$(date +%s.%N)
-  "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
+  "${launch[@]}" "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
     --worlds worlds/held-out --trials 5 --noise on --max-samples 30000 --stall 0 --seed 1000 \
     >"$dir/held-out.txt.tmp"
   mv "$dir/held-out.txt.tmp" "$dir/held-out.txt"
   # The same with 64 trials per world: 5 trials are a small sample of the noise.
-  "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
+  "${launch[@]}" "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
     --worlds worlds/held-out --trials 64 --noise on --max-samples 30000 --stall 0 --seed 1000 \
     >"$dir/held-out-64.txt.tmp"
   mv "$dir/held-out-64.txt.tmp" "$dir/held-out-64.txt"

@@ -107,6 +107,24 @@ TEST(Mpi, EvolveGivesTheOneProcessRunOnAnyNumberOfRanks) {
   }
 }
 
+// The islands are the model's, not the machine's: 3 islands give one run on any ranks.
+TEST(Mpi, IslandsGiveTheSameRunOnAnyNumberOfRanks) {
+  const std::string run =
+      "--islands 3 --migrate-every 2 --migrants 2 --population 9 "
+      "--generations 5 --max-samples 600 --noise on --validation-worlds 1 "
+      "--seed 3 --threads 1 --keep-going --out ";
+  const std::string one = TempDir() + "/islands-plain";
+  Result plain = RunCodi("evolve " + run + one);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(Slurp(one + "/params.txt").find("islands 3\n"), std::string::npos);
+  for (int n : {2, 3}) {
+    const std::string dir = TempDir() + "/islands-" + std::to_string(n);
+    Result r = RunRanks(n, "evolve " + run + dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    ExpectSameRun(dir, one);
+  }
+}
+
 TEST(Mpi, SweepEvaluateAndLesionsGiveTheOneProcessTables) {
   const std::string sweep =
       "sweep --seeds 4-6 --population 12 --generations 3 --max-samples 600 --noise on "

@@ -70,12 +70,34 @@ void Evolution::UseRandomWorlds(int generation) {
   random_set_ = set;
 }
 
+namespace {
+
+// Island i's seed: the run's for island 0 (one island is the plain GA), a stream of it otherwise.
+std::uint64_t IslandSeed(std::uint64_t seed, int island) {
+  return island == 0 ? seed : StreamSeed(seed, kIsland, static_cast<std::uint64_t>(island));
+}
+
+// Indices 0..n-1 ranked by fit[first + i], best first, ties by index.
+std::vector<int> Ranked(const std::vector<double>& fit, std::size_t first, int n) {
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return fit[first + static_cast<std::size_t>(a)] > fit[first + static_cast<std::size_t>(b)];
+  });
+  return order;
+}
+
+}  // namespace
+
 void Evolution::Start() {
   state_ = RunState();
-  for (int i = 0; i < params_.population; ++i) {
-    state_.population.push_back(RandomGenome(
-        kControllerSize, StreamSeed(params_.seed, kInit, static_cast<std::uint64_t>(i)),
-        params_.density));
+  for (int island = 0; island < params_.islands; ++island) {
+    const std::uint64_t seed = IslandSeed(params_.seed, island);
+    for (int i = 0; i < params_.population; ++i) {
+      state_.population.push_back(
+          RandomGenome(kControllerSize, StreamSeed(seed, kInit, static_cast<std::uint64_t>(i)),
+                       params_.density));
+    }
   }
 }
 
@@ -126,12 +148,15 @@ void Evolution::GenerationLanes(std::vector<Genome>* lanes, std::vector<LaneStar
       }
     }
   }
-  // Validation: the elite (the first genomes of the population), every validation world and
-  // trial, after the population's lanes.
-  for (int e = 0; e < params_.elite && !validation_starts_.empty(); ++e) {
-    for (const LaneStart& s : validation_starts_) {
-      lanes->push_back(state_.population[static_cast<std::size_t>(e)]);
-      starts->push_back(s);
+  // Validation: each island's elite (its first genomes), every validation world and trial,
+  // after the population's lanes.
+  for (int island = 0; island < params_.islands && !validation_starts_.empty(); ++island) {
+    for (int e = 0; e < params_.elite; ++e) {
+      for (const LaneStart& s : validation_starts_) {
+        lanes->push_back(
+            state_.population[static_cast<std::size_t>(island * params_.population + e)]);
+        starts->push_back(s);
+      }
     }
   }
 }
@@ -167,16 +192,17 @@ std::vector<double> Fitness(const EpisodeResult* results, int genomes, std::size
 
 }  // namespace
 
-std::vector<Genome> Evolution::NextGeneration(const std::vector<double>& fit,
+std::vector<Genome> Evolution::NextGeneration(int island, const std::vector<double>& fit,
                                               const std::vector<int>& order) const {
   const int pop = params_.population, generation = state_.generation;
-  const std::vector<Genome>& population = state_.population;
+  const Genome* population = state_.population.data() + static_cast<std::ptrdiff_t>(island) * pop;
+  const std::uint64_t seed = IslandSeed(params_.seed, island);
   std::vector<Genome> next;
   for (int e = 0; e < params_.elite; ++e)
     next.push_back(population[static_cast<std::size_t>(order[static_cast<std::size_t>(e)])]);
   const std::size_t cells = static_cast<std::size_t>(kControllerSize.cells());
   for (int c = params_.elite; c < pop; ++c) {
-    SplitMix64 rng(StreamSeed(params_.seed, kChild, static_cast<std::uint64_t>(generation),
+    SplitMix64 rng(StreamSeed(seed, kChild, static_cast<std::uint64_t>(generation),
                               static_cast<std::uint64_t>(c)));
     auto pick = [&]() {
       int winner = static_cast<int>(rng.below(static_cast<std::uint32_t>(pop)));
@@ -205,7 +231,8 @@ std::vector<Genome> Evolution::NextGeneration(const std::vector<double>& fit,
 
 const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& results) {
   const double elapsed_before = state_.log.empty() ? 0 : state_.log.back().elapsed;
-  const int pop = params_.population, trials = params_.trials;
+  const int pop = params_.population, trials = params_.trials, islands = params_.islands;
+  const int genomes = islands * pop;
   const std::vector<Genome>& population = state_.population;
   const int generation = state_.generation;
   const std::size_t nw = worlds_.size();
@@ -214,41 +241,62 @@ const GenerationLog& Evolution::Consume(const std::vector<EpisodeResult>& result
   }
   std::vector<std::vector<double>> per_world;
   const std::vector<double> fit =
-      Fitness(results.data(), pop, nw, trials, params_.aggregate, &per_world);
-  // Rank: best first, ties by index.
-  std::vector<int> order(static_cast<std::size_t>(pop));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return fit[static_cast<std::size_t>(a)] > fit[static_cast<std::size_t>(b)];
-  });
+      Fitness(results.data(), genomes, nw, trials, params_.aggregate, &per_world);
+  // The log is of every island together: the best of all (ties by index), the mean and spread.
+  const std::vector<int> all = Ranked(fit, 0, genomes);
   GenerationLog entry;
   entry.generation = generation;
-  entry.best = fit[static_cast<std::size_t>(order[0])];
-  if (nw > 1) entry.worlds = per_world[static_cast<std::size_t>(order[0])];
-  entry.mean = std::accumulate(fit.begin(), fit.end(), 0.0) / pop;
+  entry.best = fit[static_cast<std::size_t>(all[0])];
+  if (nw > 1) entry.worlds = per_world[static_cast<std::size_t>(all[0])];
+  entry.mean = std::accumulate(fit.begin(), fit.end(), 0.0) / genomes;
   double var = 0;
   for (double f : fit) var += (f - entry.mean) * (f - entry.mean);
-  entry.spread = std::sqrt(var / pop);
+  entry.spread = std::sqrt(var / genomes);
   const bool validating = !validation_worlds_.empty();
   if (entry.best > state_.best_fitness && !validating) {
-    state_.best = ForceIoNeurons(population[static_cast<std::size_t>(order[0])]);
+    state_.best = ForceIoNeurons(population[static_cast<std::size_t>(all[0])]);
   }
   state_.best_fitness = std::max(state_.best_fitness, entry.best);
   entry.best_so_far = state_.best_fitness;
   if (validating) {
-    // The elite's validation fitness; the best genome is the first to raise the best of it.
+    // Every island's elite's validation fitness; the best genome is the first to raise the
+    // best of it.
     const std::vector<double> validation = Fitness(
-        results.data() + static_cast<std::size_t>(pop) * nw * static_cast<std::size_t>(trials),
-        params_.elite, validation_worlds_.size(), trials, params_.aggregate, nullptr);
+        results.data() + static_cast<std::size_t>(genomes) * nw * static_cast<std::size_t>(trials),
+        islands * params_.elite, validation_worlds_.size(), trials, params_.aggregate, nullptr);
     const double before = state_.log.empty() ? -1 : state_.log.back().best_validation;
-    const std::size_t top = static_cast<std::size_t>(
-        std::max_element(validation.begin(), validation.end()) - validation.begin());
-    entry.validation = validation[top];
+    const int top = static_cast<int>(std::max_element(validation.begin(), validation.end()) -
+                                     validation.begin());
+    entry.validation = validation[static_cast<std::size_t>(top)];
     entry.best_validation = std::max(before, entry.validation);
-    if (entry.validation > before) state_.best = ForceIoNeurons(population[top]);
+    if (entry.validation > before) {
+      const int island = top / params_.elite, e = top % params_.elite;
+      state_.best = ForceIoNeurons(population[static_cast<std::size_t>(island * pop + e)]);
+    }
   }
 
-  state_.population = NextGeneration(fit, order);
+  std::vector<std::vector<int>> orders;
+  std::vector<Genome> next;
+  for (int island = 0; island < islands; ++island) {
+    const std::size_t first = static_cast<std::size_t>(island * pop);
+    orders.push_back(Ranked(fit, first, pop));
+    const std::vector<double> own(fit.begin() + static_cast<std::ptrdiff_t>(first),
+                                  fit.begin() + static_cast<std::ptrdiff_t>(first) + pop);
+    for (Genome& g : NextGeneration(island, own, orders.back())) next.push_back(std::move(g));
+  }
+  // Migration: island i's best replace the last children of island i + 1 (mod the islands).
+  if (islands > 1 && (generation + 1) % params_.migrate_every == 0) {
+    for (int island = 0; island < islands; ++island) {
+      const int to = (island + 1) % islands;
+      for (int j = 0; j < params_.migrants; ++j) {
+        next[static_cast<std::size_t>(to * pop + pop - 1 - j)] =
+            population[static_cast<std::size_t>(
+                island * pop +
+                orders[static_cast<std::size_t>(island)][static_cast<std::size_t>(j)])];
+      }
+    }
+  }
+  state_.population = std::move(next);
   ++state_.generation;
   const double dt =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start_).count();
@@ -266,6 +314,12 @@ std::vector<std::pair<std::string, std::string>> Evolution::Identity() const {
         o.name == "threads" || o.name == "world") {
       continue;
     }
+    // One island is the plain GA, whatever the migration settings (and a run from before
+    // islands existed has none).
+    if (params_.islands == 1 &&
+        (o.name == "islands" || o.name == "migrate-every" || o.name == "migrants")) {
+      continue;
+    }
     for (const std::string& v : OptionValues(o, params_)) id.emplace_back(o.name, v);
   }
   for (const std::string& d : world_digests_) id.emplace_back("world-digest", d);
@@ -279,8 +333,8 @@ std::string Evolution::Checkpoint() const {
 }
 
 void Evolution::Restore(const std::string& text, const std::string& name) {
-  RunState s = ParseCheckpoint(text, name, params_.population, WorldCount(params_),
-                               params_.validation_worlds > 0);
+  RunState s = ParseCheckpoint(text, name, params_.islands * params_.population,
+                               WorldCount(params_), params_.validation_worlds > 0);
   const auto mine = Identity();
   const auto& theirs = s.identity;
   for (std::size_t k = 0; k < std::max(mine.size(), theirs.size()); ++k) {

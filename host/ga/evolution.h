@@ -73,9 +73,9 @@ class Evolution {
 
  private:
   Genome Mutated(Genome g, SplitMix64& rng) const;
-  // The next generation from this one's fitness fit and its ranking order (best first): the
-  // elite unchanged, then children of tournament winners, crossed over and mutated.
-  std::vector<Genome> NextGeneration(const std::vector<double>& fit,
+  // Island i's next generation from its genomes' fitness fit and their ranking order (best
+  // first): the elite unchanged, then children of tournament winners, crossed over and mutated.
+  std::vector<Genome> NextGeneration(int island, const std::vector<double>& fit,
                                      const std::vector<int>& order) const;
   // Draws the random arenas of generation g's set (if it is not the current one).
   void UseRandomWorlds(int generation);

@@ -112,6 +112,29 @@ const std::vector<ParamOption>& Table() {
       }(),
       Int("population", "P", "genomes per generation", false, 2, 4096,
           [](EvolutionParams& p) -> int& { return p.population; }),
+      [] {
+        ParamOption o =
+            Int("islands", "K",
+                "populations evolving side by side, each of --population genomes and its own "
+                "stream of the seed, trading migrants in a ring (1: one population)",
+                false, 1, 64, [](EvolutionParams& p) -> int& { return p.islands; });
+        o.optional = true;
+        return o;
+      }(),
+      [] {
+        ParamOption o = Int("migrate-every", "M", "generations between migrations", false, 1,
+                            1000000, [](EvolutionParams& p) -> int& { return p.migrate_every; });
+        o.optional = true;
+        return o;
+      }(),
+      [] {
+        ParamOption o = Int("migrants", "J",
+                            "each island's best genomes copied to the next island at a "
+                            "migration, replacing its last children",
+                            false, 0, 4096, [](EvolutionParams& p) -> int& { return p.migrants; });
+        o.optional = true;
+        return o;
+      }(),
       Int("generations", "G", "generations", false, 1, 1000000,
           [](EvolutionParams& p) -> int& { return p.generations; }),
       {"seed", "S", "seed of the run: genomes, GA, trial starts and noise, 0..2^64-1", true,
@@ -258,8 +281,9 @@ int ValidationWorldCount(const EvolutionParams& p) {
 }
 
 long GenerationLaneCount(const EvolutionParams& p) {
-  return static_cast<long>(p.trials) * (static_cast<long>(p.population) * WorldCount(p) +
-                                        static_cast<long>(p.elite) * ValidationWorldCount(p));
+  return static_cast<long>(p.trials) * p.islands *
+         (static_cast<long>(p.population) * WorldCount(p) +
+          static_cast<long>(p.elite) * ValidationWorldCount(p));
 }
 
 std::string FormatParams(const EvolutionParams& p) {
@@ -343,6 +367,12 @@ void CheckParams(const EvolutionParams& p) {
     throw std::invalid_argument("elite " + std::to_string(p.elite) +
                                 " is not less than the population " + std::to_string(p.population));
   }
+  if (p.islands > 1 && p.migrants > p.population - p.elite) {
+    throw std::invalid_argument("migrants " + std::to_string(p.migrants) +
+                                " are more than the children of an island (population " +
+                                std::to_string(p.population) + " less elite " +
+                                std::to_string(p.elite) + ")");
+  }
   try {
     robot::CheckRandomWorldOptions(p.arenas);
   } catch (const std::invalid_argument& e) {
@@ -356,8 +386,9 @@ void CheckParams(const EvolutionParams& p) {
   const long lanes = GenerationLaneCount(p);
   if (lanes > kMaxLanes) {
     throw std::invalid_argument(
-        std::string(p.validation_worlds > 0 ? "population x trials x worlds and validation ("
-                                            : "population x trials x worlds (") +
+        std::string(p.islands > 1 ? "islands x " : "") +
+        (p.validation_worlds > 0 ? "population x trials x worlds and validation ("
+                                 : "population x trials x worlds (") +
         std::to_string(lanes) + " lanes) is more than " + std::to_string(kMaxLanes));
   }
 }

@@ -45,7 +45,14 @@ struct EvolutionParams {
   // default: every world counts, and a genome improves by lapping one more world) or their
   // minimum (only the worst world counts).
   Aggregate aggregate = Aggregate::kMean;
-  int population = 100;
+  int population = 100;  // genomes per island
+  // The island model: islands populations of `population` genomes evolve side by side, each
+  // from its own stream of the seed (island 0 from the run's own, so that one island is the
+  // plain GA); every migrate_every generations each island's `migrants` best replace the last
+  // children of the next island in a ring. All islands meet the same worlds and trials.
+  int islands = 1;
+  int migrate_every = 10;
+  int migrants = 1;
   int generations = 100;
   std::uint64_t seed = 1;
   double density = 0.1;    // neuron-seed probability per cell, initial genomes and mutation
@@ -63,8 +70,8 @@ struct EvolutionParams {
 };
 
 // Throws std::invalid_argument with a one-line reason unless every parameter is in its range
-// (the table's) and they fit together (tournament and elite within the population, the
-// lanes of a generation within kMaxLanes, no world given twice).
+// (the table's) and they fit together (tournament and elite within the population, migrants
+// within the children, the lanes of a generation within kMaxLanes, no world given twice).
 void CheckParams(const EvolutionParams& p);
 
 struct ParamOption {
@@ -92,8 +99,8 @@ std::vector<std::string> OptionValues(const ParamOption& o, const EvolutionParam
 int WorldCount(const EvolutionParams& p);
 // The validation set's worlds: the files and the validation arenas (0 without validation).
 int ValidationWorldCount(const EvolutionParams& p);
-// The lanes of one generation's batch: population x trials x worlds, then elite x trials x
-// validation worlds.
+// The lanes of one generation's batch: islands x population x trials x worlds, then islands x
+// elite x trials x validation worlds.
 long GenerationLaneCount(const EvolutionParams& p);
 
 // params.txt: "codi-evolve 1", then one "key value" line per option (strings quoted).

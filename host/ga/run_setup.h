@@ -27,7 +27,8 @@ enum Stream : std::uint64_t {
   kWorld = 6,
   kTrialSet = 7,
   kValidationWorld = 8,
-  kValidationTrial = 9
+  kValidationTrial = 9,
+  kIsland = 10
 };
 // The seed of stream s of a run for (a, b, c).
 std::uint64_t StreamSeed(std::uint64_t seed, Stream s, std::uint64_t a, std::uint64_t b = 0,

@@ -17,7 +17,8 @@
 # Writes out/general/seed-S/ (the run; an interrupted run resumes), out/general/seed-S/held-out.txt
 # and out/general/held-out.md, the table of every seed evaluated so far (atomically).
 # GENERATIONS overrides the number of generations; RANKS=N or MPIRUN=... runs the evolutions
-# and evaluations over MPI ranks (scripts/mpi-launch.sh), with the same results.
+# and evaluations over MPI ranks (scripts/mpi-launch.sh), THREADS=N (default 2) engine threads
+# per rank, with the same results.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/mpi-launch.sh
@@ -38,7 +39,7 @@ for seed in "${seeds[@]}"; do
     "${launch[@]}" "$codi" evolve --worlds worlds --random-worlds 4 --random-every 10 \
       --random-size-range 700:1500 --random-width-range 180:280 --validation-worlds 8 \
       --trials 3 --noise on --aggregate mean --max-samples 5000 --stall 500 --population 100 \
-      --generations "$generations" --seed "$seed" --out "$dir"
+      --generations "$generations" --seed "$seed" --threads "${THREADS:-2}" --out "$dir"
   fi
   end=$(date +%s.%N)
   "${launch[@]}" "$codi" evaluate --genome "$dir/best.genome" --params "$dir/params.txt" \
@@ -56,7 +57,7 @@ for seed in "${seeds[@]}"; do
 done
 
 # The table of every seed evaluated so far.
-table=$out/held-out.md.tmp
+table=$out/held-out.md.tmp.$$
 {
   echo "Held-out worlds, 5 noisy trials each (evaluation seed 1000), best controller of each"
   echo "seed (at most $generations generations; CPU: $cpu, 2 cores). Mean fitness per world; laps."

@@ -112,29 +112,6 @@ const std::vector<ParamOption>& Table() {
       }(),
       Int("population", "P", "genomes per generation", false, 2, 4096,
           [](EvolutionParams& p) -> int& { return p.population; }),
-      [] {
-        ParamOption o =
-            Int("islands", "K",
-                "populations evolving side by side, each of --population genomes and its own "
-                "stream of the seed, trading migrants in a ring (1: one population)",
-                false, 1, 64, [](EvolutionParams& p) -> int& { return p.islands; });
-        o.optional = true;
-        return o;
-      }(),
-      [] {
-        ParamOption o = Int("migrate-every", "M", "generations between migrations", false, 1,
-                            1000000, [](EvolutionParams& p) -> int& { return p.migrate_every; });
-        o.optional = true;
-        return o;
-      }(),
-      [] {
-        ParamOption o = Int("migrants", "J",
-                            "each island's best genomes copied to the next island at a "
-                            "migration, replacing its last children",
-                            false, 0, 4096, [](EvolutionParams& p) -> int& { return p.migrants; });
-        o.optional = true;
-        return o;
-      }(),
       Int("generations", "G", "generations", false, 1, 1000000,
           [](EvolutionParams& p) -> int& { return p.generations; }),
       {"seed", "S", "seed of the run: genomes, GA, trial starts and noise, 0..2^64-1", true,
@@ -251,6 +228,29 @@ const std::vector<ParamOption>& Table() {
              ToChoice(text, {"mean", "min"}) == "min" ? Aggregate::kMin : Aggregate::kMean;
        },
        false, true},
+      [] {
+        ParamOption o =
+            Int("islands", "K",
+                "populations evolving side by side, each of --population genomes and its own "
+                "stream of the seed, trading migrants in a ring (1: one population)",
+                false, 1, 64, [](EvolutionParams& p) -> int& { return p.islands; });
+        o.optional = true;
+        return o;
+      }(),
+      [] {
+        ParamOption o = Int("migrate-every", "M", "generations between migrations", false, 1,
+                            1000000, [](EvolutionParams& p) -> int& { return p.migrate_every; });
+        o.optional = true;
+        return o;
+      }(),
+      [] {
+        ParamOption o = Int("migrants", "J",
+                            "each island's best genomes copied to the next island at a "
+                            "migration, replacing its last children",
+                            false, 0, 4096, [](EvolutionParams& p) -> int& { return p.migrants; });
+        o.optional = true;
+        return o;
+      }(),
   };
   return kTable;
 }

@@ -18,7 +18,9 @@
 # and out/general/held-out.md, the table of every seed evaluated so far (atomically).
 # GENERATIONS overrides the number of generations; RANKS=N or MPIRUN=... runs the evolutions
 # and evaluations over MPI ranks (scripts/mpi-launch.sh), THREADS=N (default 2) engine threads
-# per rank, with the same results.
+# per rank, with the same results. ISLANDS=K (default 1) splits the population into K islands of
+# 100/K genomes (--islands K --migrate-every 10 --migrants 2, the same evaluations a generation);
+# OUT (default out/general) is where the runs go.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/mpi-launch.sh
@@ -27,7 +29,8 @@ codi=build/host/codi
 seeds=("$@")
 [ ${#seeds[@]} -eq 0 ] && seeds=(1 2 3 4 5)
 generations=${GENERATIONS:-220}
-out=out/general
+out=${OUT:-out/general}
+islands=${ISLANDS:-1}
 mkdir -p "$out"
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 for seed in "${seeds[@]}"; do
@@ -38,7 +41,8 @@ for seed in "${seeds[@]}"; do
   else
     "${launch[@]}" "$codi" evolve --worlds worlds --random-worlds 4 --random-every 10 \
       --random-size-range 700:1500 --random-width-range 180:280 --validation-worlds 8 \
-      --trials 3 --noise on --aggregate mean --max-samples 5000 --stall 500 --population 100 \
+      --trials 3 --noise on --aggregate mean --max-samples 5000 --stall 500 --population $((100 / islands)) \
+      --islands "$islands" --migrate-every 10 --migrants 2 \
       --generations "$generations" --seed "$seed" --threads "${THREADS:-2}" --out "$dir"
   fi
   end=$(date +%s.%N)

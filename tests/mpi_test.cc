@@ -28,10 +28,24 @@ std::string Mpirun(int n) {
   return std::string(CODI_MPIRUN) + " -q --oversubscribe -np " + std::to_string(n) + " " + CODI_BIN;
 }
 
-Result RunRanks(int n, const std::string& args) {
-  // OpenMPI refuses to start as root without these (CI runs as root).
+// The environment mpirun needs here: OpenMPI refuses to start as root without the first two
+// (CI runs as root). Under the sanitizers, OpenMPI's own allocations that outlive
+// MPI_Finalize are suppressed (tests/lsan-mpi.supp), which takes whole stacks (its libraries
+// keep no frame pointers) and its components kept loaded (so that their frames have names).
+void MpiEnvironment() {
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+#ifdef CODI_SANITIZED
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  setenv("ASAN_OPTIONS", (std::string(asan ? asan : "") + ":fast_unwind_on_malloc=0").c_str(), 1);
+  setenv("LSAN_OPTIONS",
+         "print_suppressions=0:suppressions=" CODI_SOURCE_DIR "/tests/lsan-mpi.supp", 1);
+  setenv("OMPI_MCA_mca_base_component_disable_dlclose", "1", 1);
+#endif
+}
+
+Result RunRanks(int n, const std::string& args) {
+  MpiEnvironment();
   return RunProgram(Mpirun(n), args);
 }
 
@@ -232,8 +246,7 @@ TEST(Mpi, AKilledRankEndsTheJobAndTheRunResumesOnOtherRanks) {
                            "--noise on --threads 1 --keep-going";
   const std::string dir = TempDir() + "/killed", straight = TempDir() + "/unkilled";
   ASSERT_EQ(RunCodi("evolve " + opts + " --generations 24 --out " + straight).status, 0);
-  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  MpiEnvironment();
   const pid_t job = fork();
   ASSERT_GE(job, 0);
   if (job == 0) {

@@ -316,7 +316,9 @@ int EvolveCommand(const std::vector<std::string>& words) {
   ev.SetEpisodeProgress([&](long ended) {
     if (episodes) episodes->Update(ended);
   });
+  long batches = 0;  // generations run by this session
   while (!ev.Done()) {
+    ++batches;
     if (root) {
       episodes = std::make_unique<Progress>(
           "codi evolve: generation " + std::to_string(ev.generation() + 1), GenerationLaneCount(p),
@@ -331,7 +333,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
   if (!root) return 0;
   if (tty) std::cerr << "\n";
   if (ranks.size() > 1)
-    std::cerr << ranks.TrafficLine("codi evolve", static_cast<long>(ev.log().size()));
+    std::cerr << ranks.TrafficLine("codi evolve", batches);
   if (ev.log().empty()) {
     std::printf("no generation left to run (%d of %d done); results in %s/\n", ev.generation(),
                 p.generations, dir.c_str());

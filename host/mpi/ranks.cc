@@ -105,10 +105,13 @@ void Ranks::GatherBytes(const void* mine, std::size_t item, std::size_t n, void*
     displs.push_back(static_cast<int>(s.first * item));
   }
   const double t0 = MPI_Wtime();
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double t1 = MPI_Wtime();
+  traffic_.wait_seconds += t1 - t0;
   MPI_Allgatherv(mine, counts[static_cast<std::size_t>(rank_)], MPI_BYTE, all, counts.data(),
                  displs.data(), MPI_BYTE, MPI_COMM_WORLD);
-  traffic_.seconds += MPI_Wtime() - t0;
-  traffic_.calls += 1;
+  traffic_.seconds += MPI_Wtime() - t1;
+  traffic_.calls += 2;
   traffic_.bytes += static_cast<double>(n * item);
 #else
   (void)mine;
@@ -164,11 +167,10 @@ void Ranks::CheckSame(std::uint64_t value, const char* what) {
 
 std::string Ranks::TrafficLine(const std::string& command, long batches) const {
   const double n = static_cast<double>(std::max(1L, batches));
-  return Printf(
-      "%s: %d ranks, %ld collective calls, %.3f MB gathered, %.3f s in MPI; a batch: "
-      "%.1f kB, %.2f ms\n",
-      command.c_str(), size_, traffic_.calls, traffic_.bytes / 1e6, traffic_.seconds,
-      traffic_.bytes / n / 1e3, traffic_.seconds / n * 1e3);
+  return Printf("%s: %d ranks, %ld collective calls; a batch: %.1f kB gathered in %.3f ms, "
+                "%.2f ms waiting for the slowest rank\n",
+                command.c_str(), size_, traffic_.calls, traffic_.bytes / n / 1e3,
+                traffic_.seconds / n * 1e3, traffic_.wait_seconds / n * 1e3);
 }
 
 void Ranks::Abort(int status) {

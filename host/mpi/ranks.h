@@ -68,10 +68,13 @@ class Ranks {
   // Ends MPI (when started); called once, at the program's end.
   static void Finish();
 
-  // What crossed the wire: collective calls, bytes received, seconds in them (MPI_Wtime).
+  // What crossed the wire: collective calls, bytes gathered, and seconds (MPI_Wtime) spent
+  // waiting for the other ranks to reach a gather (a barrier first: the batch's imbalance) and
+  // in the collectives themselves.
   struct Traffic {
     long calls = 0;
     double bytes = 0;
+    double wait_seconds = 0;
     double seconds = 0;
   };
   const Traffic& traffic() const { return traffic_; }
@@ -83,7 +86,7 @@ class Ranks {
   void GatherBytes(const void* mine, std::size_t item, std::size_t n, void* all);
 
   int rank_ = 0, size_ = 1;
-  bool mpi_ = false;
+  [[maybe_unused]] bool mpi_ = false;  // MPI started (a build with MPI)
   bool agreed_failure_ = false;
   Traffic traffic_;
 };

@@ -53,6 +53,8 @@ best.genome (the best so far, I/O neurons forced), each written atomically; --re
 DIR continues a stopped or killed run with the same results. The checkpoint records the
 run's parameters and a digest of each world file: a resume whose params.txt or worlds
 differ is refused, naming what differs. One codi at a time works in DIR (DIR/codi.lock).
+Under mpirun (or srun) each generation's lanes are spread over the ranks, with the same
+results (docs/scaling.md); --threads is then per rank.
 
 )";
 
@@ -332,8 +334,7 @@ int EvolveCommand(const std::vector<std::string>& words) {
   }
   if (!root) return 0;
   if (tty) std::cerr << "\n";
-  if (ranks.size() > 1)
-    std::cerr << ranks.TrafficLine("codi evolve", batches);
+  if (ranks.size() > 1) std::cerr << ranks.TrafficLine("codi evolve", batches);
   if (ev.log().empty()) {
     std::printf("no generation left to run (%d of %d done); results in %s/\n", ev.generation(),
                 p.generations, dir.c_str());

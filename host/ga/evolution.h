@@ -1,7 +1,8 @@
 // evolution.h: the genetic algorithm that evolves controller genomes (one byte per cell), a
 // generation at a time, evaluating each generation as one batch of lanes (one per individual,
 // world and trial). Every random number derives from the run's seed and (generation, individual,
-// trial), so results depend on nothing else: not on lanes, threads or engine.
+// trial), so results depend on nothing else: not on lanes, threads, ranks or engine. With
+// several islands (EvolutionParams::islands) the population is theirs, island by island.
 #ifndef CODI_HOST_EVOLUTION_H_
 #define CODI_HOST_EVOLUTION_H_
 

@@ -133,6 +133,16 @@ InjectSchedule ParseInjectSchedule(const std::string& text, const std::string& n
   return s;
 }
 
+ClampList ParseClampList(const std::string& text, const std::string& name) {
+  Tokenizer ts(text, name);
+  ClampList c;
+  c.size = ParseHeader(ts, "codi-clamp");
+  const int n = c.size.cells();
+  while (!ts.done())
+    c.cells.push_back(ParseInt(ts, ts.Next("a cell index"), 0, n - 1, "a cell index"));
+  return c;
+}
+
 std::string FormatGenome(const Genome& genome) {
   return FormatCells(genome.size, "codi-genome", 2,
                      std::vector<unsigned>(genome.genes.begin(), genome.genes.end()));
@@ -156,12 +166,25 @@ std::string FormatInjectSchedule(const InjectSchedule& schedule) {
   return out.str();
 }
 
+std::string FormatClampList(const ClampList& clamp) {
+  std::ostringstream out;
+  out << "codi-clamp 1\nsize " << clamp.size.x << " " << clamp.size.y << " " << clamp.size.z
+      << "\n";
+  for (std::size_t k = 0; k < clamp.cells.size(); ++k) {
+    out << clamp.cells[k] << (k + 1 == clamp.cells.size() || k % 16 == 15 ? "\n" : " ");
+  }
+  return out.str();
+}
+
 Genome ReadGenomeFile(const std::string& path) { return ParseGenome(ReadTextFile(path), path); }
 StateDump ReadStateDumpFile(const std::string& path) {
   return ParseStateDump(ReadTextFile(path), path);
 }
 InjectSchedule ReadInjectFile(const std::string& path) {
   return ParseInjectSchedule(ReadTextFile(path), path);
+}
+ClampList ReadClampFile(const std::string& path) {
+  return ParseClampList(ReadTextFile(path), path);
 }
 
 }  // namespace codi

@@ -30,19 +30,29 @@ struct InjectSchedule {
   std::map<int, std::vector<int>> steps;
 };
 
+// Clamp list (the project's addition to spec section 9): cells whose clamp bit is set through
+// the signaling steps.
+struct ClampList {
+  Size size;
+  std::vector<int> cells;
+};
+
 // `name` is the file name used in messages.
 Genome ParseGenome(const std::string& text, const std::string& name);
 StateDump ParseStateDump(const std::string& text, const std::string& name);
 InjectSchedule ParseInjectSchedule(const std::string& text, const std::string& name);
+ClampList ParseClampList(const std::string& text, const std::string& name);
 
 std::string FormatGenome(const Genome& genome);
 std::string FormatStateDump(const StateDump& dump);
 std::string FormatInjectSchedule(const InjectSchedule& schedule);
+std::string FormatClampList(const ClampList& clamp);
 
 // Whole-file reading (common/files.h); a missing or unreadable file throws FormatError naming it.
 Genome ReadGenomeFile(const std::string& path);
 StateDump ReadStateDumpFile(const std::string& path);
 InjectSchedule ReadInjectFile(const std::string& path);
+ClampList ReadClampFile(const std::string& path);
 
 }  // namespace codi
 

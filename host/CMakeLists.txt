@@ -48,15 +48,22 @@ add_library(codi_cli STATIC
   cli/evolve_command.cc
   cli/network_roles.cc
   cli/random_genome_command.cc
+  cli/regress_command.cc
   cli/render_command.cc
   cli/replay_command.cc
   cli/robot_commands.cc
   cli/run_command.cc
   cli/sweep_command.cc
   cli/world_command.cc)
-target_link_libraries(codi_cli PUBLIC codi_args codi_ga codi_analysis)
+target_link_libraries(codi_cli PUBLIC codi_args codi_ga codi_analysis codi_regress)
 codi_set_warnings(codi_cli)
 
 add_executable(codi cli/main.cc)
 target_link_libraries(codi PRIVATE codi_cli)
 codi_set_warnings(codi)
+
+# codi regress: engines run side by side on drawn cases, their first divergence explained and
+# shrunk.
+add_library(codi_regress STATIC regress/regress.cc regress/regress_case.cc)
+target_link_libraries(codi_regress PUBLIC codi_format codi_engine_factory codi_rule)
+codi_set_warnings(codi_regress)

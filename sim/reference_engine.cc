@@ -122,9 +122,9 @@ void ReferenceEngine::Signal(const std::vector<int>& inject) {
         out.sig = rule::DendriteSignal(c.gate, rx, params_.dendrite);
         break;
       case kNeuron: {
-        const rule::NeuronNext n = rule::NeuronStep(c.gate, c.mask, c.acc, rx, params_.threshold,
-                                                    injected[static_cast<std::size_t>(i)] != 0,
-                                                    clamped_[static_cast<std::size_t>(i)]);
+        const rule::NeuronNext n =
+            StepNeuron(c.gate, c.mask, c.acc, rx, injected[static_cast<std::size_t>(i)] != 0,
+                       clamped_[static_cast<std::size_t>(i)]);
         out.sig = n.sig;
         out.acc = n.acc;
         break;
@@ -134,6 +134,11 @@ void ReferenceEngine::Signal(const std::vector<int>& inject) {
     }
   }
   cells_.swap(next);
+}
+
+rule::NeuronNext ReferenceEngine::StepNeuron(int gate, int mask, int acc, const int rx[kDirections],
+                                             bool injected, bool clamped) const {
+  return rule::NeuronStep(gate, mask, acc, rx, params_.threshold, injected, clamped);
 }
 
 CellWord ReferenceEngine::Cell(int index) const {

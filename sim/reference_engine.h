@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/reference_rule.h"
 #include "sim/single_machine_engine.h"
 
 namespace codi {
@@ -22,6 +23,12 @@ class ReferenceEngine : public SingleMachineEngine {
   void Signal(const std::vector<int>& inject) override;
   void SetClamp(const std::vector<int>& cells) override;
   CellWord Cell(int index) const override;
+
+ protected:
+  // A NEURON's next signal and counter (rule::NeuronStep): the one place a variant of the rule
+  // changes a neuron (the regression tests plant a rule change here).
+  virtual rule::NeuronNext StepNeuron(int gate, int mask, int acc, const int rx[kDirections],
+                                      bool injected, bool clamped) const;
 
  private:
   struct CellState {

@@ -154,6 +154,55 @@ TEST(Cli, InjectScheduleDrivesTheRun) {
   EXPECT_EQ(one.out, "codi-state 1\nsize 3 1 1\n021 006 000\n");
 }
 
+// A clamp list silences its neuron: the injected spike never leaves it.
+TEST(Cli, ClampListSilencesTheNeuron) {
+  const std::string dir = TempDir();
+  Write(dir + "/g.genome", "codi-genome 1\nsize 3 1 1\n40 00 00\n");
+  Write(dir + "/i.inject", "codi-inject 1\nsize 3 1 1\n0 0\n");
+  Write(dir + "/c.clamp", "codi-clamp 1\nsize 3 1 1\n0\n");
+  Result r = RunCodi("run --genome " + dir + "/g.genome --signal 1 --inject " + dir +
+                     "/i.inject --clamp " + dir + "/c.clamp");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "codi-state 1\nsize 3 1 1\n001 006 000\n");  // no spike at the neuron
+  Write(dir + "/big.clamp", "codi-clamp 1\nsize 3 1 1\n3\n");
+  ExpectOneLineError(RunCodi("run --genome " + dir + "/g.genome --clamp " + dir + "/big.clamp"),
+                     "big.clamp:3:");
+  Write(dir + "/other.clamp", "codi-clamp 1\nsize 2 1 1\n0\n");
+  ExpectOneLineError(RunCodi("run --genome " + dir + "/g.genome --clamp " + dir + "/other.clamp"),
+                     "does not match the genome's size 3x1x1");
+}
+
+TEST(Cli, RegressComparesEveryStepAndRejectsBadInput) {
+  Result r = RunCodi(
+      "regress --cases 130 --engines reference,packed,verilator "
+      "--size 5x5x5,8x8x8 --steps 12 --out " +
+      TempDir() + "/regress");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("every engine agrees on every step of every case"), std::string::npos);
+  EXPECT_NE(r.out.find("       130 "), std::string::npos) << r.out;  // the cases
+  Result files = RunCodi("regress --genome " + kExample + " --inject " + kExampleInject +
+                         " --engines reference,verilator --steps 40");
+  ASSERT_EQ(files.status, 0) << files.err;
+  EXPECT_NE(files.out.find("         1 "), std::string::npos) << files.out;
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--engines reference,foo", "unknown engine 'foo'"},
+      {"--engines packed", "two engines or more"},
+      {"--size 65x1x1", "every side must be 1..64"},
+      {"--size 5x5x5junk", "expected sizes like"},
+      {"--engines reference,verilator --size 7x7x7", "no model of size 7x7x7"},
+      {"--threshold 3:1", "0 <= LO <= HI <= 6"},
+      {"--dendrite nor", "--dendrite"},
+      {"--inject " + kExampleInject, "come with --genome"},
+      {"--genome " + kExample + " --size 5x5x5", "--size cannot be combined"},
+      {"--vcd x.vcd", "needs verilator"},
+  };
+  for (const auto& [args, words] : bad) {
+    Result e = RunCodi("regress " + args);
+    EXPECT_EQ(e.status, 2) << args;
+    ExpectOneLineError(e, words);
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -27,6 +27,8 @@ const std::vector<Command>& Commands() {
       {"analyze", "read the network a genome grows into: neurons, links, signs, delays",
        AnalyzeCommand, CheckAnalyzeCommandLine},
       {"render", "draw a grown module in 3-D", RenderCommand, CheckRenderCommandLine},
+      {"regress", "run engines side by side on drawn cases; explain and shrink a divergence",
+       RegressCommand, CheckRegressCommandLine},
   };
   return kCommands;
 }

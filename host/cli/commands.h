@@ -31,6 +31,7 @@ std::string ProgramHelp();
 
 int RunCommand(const std::vector<std::string>& args);
 int RandomGenomeCommand(const std::vector<std::string>& args);
+int RegressCommand(const std::vector<std::string>& args);
 int SenseCommand(const std::vector<std::string>& args);
 int DriveCommand(const std::vector<std::string>& args);
 int EvolveCommand(const std::vector<std::string>& args);
@@ -45,6 +46,7 @@ int SweepCommand(const std::vector<std::string>& args);
 // running anything: throws UsageError (or InputError) exactly where the command would.
 void CheckRunCommandLine(const std::vector<std::string>& args);
 void CheckRandomGenomeCommandLine(const std::vector<std::string>& args);
+void CheckRegressCommandLine(const std::vector<std::string>& args);
 void CheckSenseCommandLine(const std::vector<std::string>& args);
 void CheckDriveCommandLine(const std::vector<std::string>& args);
 void CheckEvolveCommandLine(const std::vector<std::string>& args);

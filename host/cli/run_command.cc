@@ -15,7 +15,7 @@ namespace codi {
 namespace {
 const char kHelpHead[] =
     R"(usage: codi run --genome G [--engine reference|verilator|packed] [--threshold T]
-                [--dendrite xor|or] [--grow auto|N] [--signal S] [--inject FILE]
+                [--dendrite xor|or] [--grow auto|N] [--signal S] [--inject FILE] [--clamp FILE]
                 [--dump OUT] [--vcd OUT.vcd]
 
 Loads genome G into a machine of its size, runs growth, then S signaling steps with
@@ -41,6 +41,8 @@ const OptionTable& RunOptionTable() {
       TextOption("inject", "FILE",
                  "inject schedule (codi-inject 1), steps counted from 0 after growth; steps at "
                  "or beyond S are not reached"),
+      TextOption("clamp", "FILE",
+                 "clamp list (codi-clamp 1): cells clamped through the signaling steps"),
       TextOption("dump", "OUT",
                  "write the state dump to OUT atomically (default: standard output)"),
       TextOption("vcd", "OUT.vcd", "with --engine verilator: write a waveform of the whole run"),
@@ -58,7 +60,7 @@ struct Summary {
 
 struct RunOptions {
   bool help = false;
-  std::string engine, genome, inject, dump, vcd;
+  std::string engine, genome, inject, clamp, dump, vcd;
   MachineParams params;
   long grow_steps = -1;  // -1: until nothing changes
   long signal_steps = 0;
@@ -81,6 +83,7 @@ RunOptions ParseRun(const std::vector<std::string>& words) {
   }
   o.genome = t.Text(args, "genome");
   o.inject = t.Text(args, "inject");
+  o.clamp = t.Text(args, "clamp");
   o.dump = t.Text(args, "dump");
   o.vcd = t.Text(args, "vcd");
   return o;
@@ -117,6 +120,16 @@ int RunCommand(const std::vector<std::string>& words) {
     }
   }
 
+  ClampList clamp;
+  if (!o.clamp.empty()) {
+    clamp = ReadClampFile(o.clamp);
+    if (clamp.size != genome.size) {
+      throw FormatError(o.clamp + ": size " + clamp.size.str() +
+                        " does not match the genome's size " + genome.size.str() + " (" +
+                        genome_path + ")");
+    }
+  }
+
   // The outputs checked before the run; both appear at the end, or neither.
   OutputSet outs;
   if (!o.dump.empty()) outs.Reserve(o.dump);
@@ -138,6 +151,7 @@ int RunCommand(const std::vector<std::string>& words) {
       ++summary.grow_steps;
     }
   }
+  if (!clamp.cells.empty()) engine->SetClamp(clamp.cells);
   const std::vector<int> none;
   for (long step = 0; step < signal_steps; ++step) {
     auto it = schedule.steps.find(static_cast<int>(step));

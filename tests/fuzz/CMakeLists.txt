@@ -10,7 +10,7 @@ codi_add_test(regression_test LIBS codi_fuzz_targets SOURCES regression_test.cc)
 
 if(CODI_FUZZ)
   set(CODI_FUZZ_SECONDS 5 CACHE STRING "Seconds each fuzz harness runs in ctest")
-  set(targets genome:FuzzGenome state:FuzzState inject:FuzzInject world:FuzzWorld
+  set(targets genome:FuzzGenome state:FuzzState inject:FuzzInject clamp:FuzzClamp world:FuzzWorld
       params:FuzzParams checkpoint:FuzzCheckpoint sweep:FuzzSweep cli:FuzzCli)
   foreach(pair ${targets})
     string(REPLACE ":" ";" parts ${pair})

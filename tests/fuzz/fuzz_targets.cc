@@ -57,6 +57,15 @@ void FuzzInject(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void FuzzClamp(const std::uint8_t* data, std::size_t size) {
+  try {
+    const ClampList c = ParseClampList(Text(data, size), "fuzz");
+    const ClampList back = ParseClampList(FormatClampList(c), "again");
+    Require(back.cells == c.cells && back.size == c.size, "clamp round trip");
+  } catch (const InputError&) {
+  }
+}
+
 void FuzzWorld(const std::uint8_t* data, std::size_t size) {
   try {
     const robot::World w = robot::ParseWorld(Text(data, size), "fuzz");
@@ -135,9 +144,9 @@ void FuzzCli(const std::uint8_t* data, std::size_t size) {
 
 const std::vector<FuzzTarget>& FuzzTargets() {
   static const std::vector<FuzzTarget> kTargets = {
-      {"genome", FuzzGenome}, {"state", FuzzState},   {"inject", FuzzInject},
-      {"world", FuzzWorld},   {"params", FuzzParams}, {"checkpoint", FuzzCheckpoint},
-      {"sweep", FuzzSweep},   {"cli", FuzzCli},
+      {"genome", FuzzGenome},         {"state", FuzzState}, {"inject", FuzzInject},
+      {"clamp", FuzzClamp},           {"world", FuzzWorld}, {"params", FuzzParams},
+      {"checkpoint", FuzzCheckpoint}, {"sweep", FuzzSweep}, {"cli", FuzzCli},
   };
   return kTargets;
 }

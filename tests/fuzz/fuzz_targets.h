@@ -23,6 +23,7 @@ const std::vector<FuzzTarget>& FuzzTargets();
 void FuzzGenome(const std::uint8_t* data, std::size_t size);
 void FuzzState(const std::uint8_t* data, std::size_t size);
 void FuzzInject(const std::uint8_t* data, std::size_t size);
+void FuzzClamp(const std::uint8_t* data, std::size_t size);
 void FuzzWorld(const std::uint8_t* data, std::size_t size);
 void FuzzParams(const std::uint8_t* data, std::size_t size);
 void FuzzCheckpoint(const std::uint8_t* data, std::size_t size);

@@ -10,10 +10,12 @@
 int main(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty() || words[0] == "--help" || words[0] == "help") {
-    return codi::GuardedMain("codi", [&] {
-      std::cout << codi::ProgramHelp();
+    const int status = codi::GuardedMain("codi", [&] {
+      if (codi::Ranks::Launched().root()) std::cout << codi::ProgramHelp();
       return words.empty() ? 2 : 0;
     });
+    codi::Ranks::Finish();
+    return status;
   }
   const std::string name = words[0];
   words.erase(words.begin());

@@ -167,10 +167,11 @@ void Ranks::CheckSame(std::uint64_t value, const char* what) {
 
 std::string Ranks::TrafficLine(const std::string& command, long batches) const {
   const double n = static_cast<double>(std::max(1L, batches));
-  return Printf("%s: %d ranks, %ld collective calls; a batch: %.1f kB gathered in %.3f ms, "
-                "%.2f ms waiting for the slowest rank\n",
-                command.c_str(), size_, traffic_.calls, traffic_.bytes / n / 1e3,
-                traffic_.seconds / n * 1e3, traffic_.wait_seconds / n * 1e3);
+  return Printf(
+      "%s: %d ranks, %ld collective calls; a batch: %.1f kB gathered in %.3f ms, "
+      "%.2f ms waiting for the slowest rank\n",
+      command.c_str(), size_, traffic_.calls, traffic_.bytes / n / 1e3, traffic_.seconds / n * 1e3,
+      traffic_.wait_seconds / n * 1e3);
 }
 
 void Ranks::Abort(int status) {

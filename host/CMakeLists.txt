@@ -64,6 +64,15 @@ codi_set_warnings(codi)
 
 # codi regress: engines run side by side on drawn cases, their first divergence explained and
 # shrunk.
-add_library(codi_regress STATIC regress/regress.cc regress/regress_case.cc)
+add_library(codi_regress STATIC regress/icarus.cc regress/regress.cc regress/regress_case.cc)
 target_link_libraries(codi_regress PUBLIC codi_format codi_engine_factory codi_rule)
 codi_set_warnings(codi_regress)
+# The RTL under Icarus Verilog (and the netlists the test fixtures build) as engines of codi
+# regress, when Icarus is installed.
+find_program(CODI_IVERILOG_BIN iverilog)
+find_program(CODI_VVP_BIN vvp)
+if(CODI_IVERILOG_BIN AND CODI_VVP_BIN)
+  target_compile_definitions(codi_regress PRIVATE
+    CODI_IVERILOG="${CODI_IVERILOG_BIN}" CODI_VVP_PATH="${CODI_VVP_BIN}"
+    CODI_RTL_DIR="${CODI_RTL_DIR}" CODI_GATES_DIR="${PROJECT_BINARY_DIR}/tests/gates")
+endif()

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "format/text_format.h"
+#include "host/regress/icarus.h"
 #include "sim/lane_loop_engine.h"
 #include "sim/reference_engine.h"
 #include "tests/run_program.h"
@@ -35,11 +36,14 @@ class SaturatesAtMinus7 : public ReferenceEngine {
 };
 
 RegressEngine Planted() {
-  return {"planted", [](const MachineParams& m, int lanes) {
-            std::vector<std::unique_ptr<Engine>> each;
-            for (int l = 0; l < lanes; ++l) each.push_back(std::make_unique<SaturatesAtMinus7>(m));
-            return MakeLaneLoopEngine(std::move(each));
-          }};
+  RegressEngine e;
+  e.name = "planted";
+  e.make = [](const MachineParams& m, int lanes) {
+    std::vector<std::unique_ptr<Engine>> each;
+    for (int l = 0; l < lanes; ++l) each.push_back(std::make_unique<SaturatesAtMinus7>(m));
+    return MakeLaneLoopEngine(std::move(each));
+  };
+  return e;
 }
 
 RegressRanges TwoSizes() {
@@ -91,6 +95,32 @@ TEST(Regress, TheEnginesAgreeOnEveryStepOfDrawnCases) {
   }
   EXPECT_EQ(stats.cases, 4 * kRegressBatch);
   EXPECT_GT(stats.steps, stats.cases * 20);  // load, growth and 24 signaling steps each
+}
+
+// The RTL under Icarus Verilog, traced step by step, against the reference and the planted
+// change: the same first divergence as the reference finds.
+TEST(Regress, TheRtlUnderIcarusAgreesStepByStepAndSeesThePlantedChange) {
+  RegressRanges r;
+  r.sizes = {{3, 2, 4}};
+  r.signal_steps = 10;
+  std::vector<RegressCase> batch;
+  for (long k = 0; k < 6; ++k) batch.push_back(DrawCase(r, 2, k));
+  EXPECT_FALSE(RunCases({FactoryEngine("reference"), IcarusEngine("icarus")}, batch, nullptr));
+  std::vector<RegressCase> many;
+  for (long k = 0; k < kRegressBatch; ++k) many.push_back(DrawCase(RegressRanges(), 5, k));
+  const std::optional<Divergence> want =
+      RunCases({FactoryEngine("reference"), Planted()}, many, nullptr);
+  ASSERT_TRUE(want);
+  const std::optional<Divergence> got = RunCases(
+      {Planted(), IcarusEngine("icarus")}, {many[static_cast<std::size_t>(want->lane)]}, nullptr);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->phase, want->phase);
+  EXPECT_EQ(got->step, want->step);
+  EXPECT_EQ(got->cell, want->cell);
+  EXPECT_EQ(CellAccOf(got->values[1]), -8);  // the RTL saturates at -8
+  MachineParams odd;
+  odd.size = {4, 4, 4};
+  EXPECT_THROW(IcarusEngine("icarus-synth").check(odd), std::invalid_argument);
 }
 
 // The planted change, found in drawn cases of three seeds: the first divergence is the counter

@@ -13,6 +13,7 @@
 #include "host/cli/cli.h"
 #include "host/cli/commands.h"
 #include "host/cli/options.h"
+#include "host/regress/icarus.h"
 #include "host/regress/regress.h"
 #include "sim/engine_factory.h"
 #include "sim/engine_types.h"
@@ -42,8 +43,9 @@ command per engine), and exit status 1.
 const OptionTable& RegressOptionTable() {
   static const OptionTable table({
       TextOption("engines", "LIST",
-                 "engines compared, comma-separated: reference, verilator, packed (default "
-                 "reference,packed)"),
+                 "engines compared, comma-separated: reference, verilator, packed, icarus (the "
+                 "RTL under Icarus Verilog), icarus-synth, icarus-ice40 (its gate-level netlists, "
+                 "5x5x5, once the tests have built them) (default reference,packed)"),
       IntegerOption("cases", "N", 1, 100000000, "256", "cases drawn"),
       SeedOption("seed", "1", "seed of the cases"),
       TextOption("size", "LIST", "grid sizes drawn from, e.g. 5x5x5,8x8x8 (default 5x5x5)"),
@@ -112,13 +114,21 @@ RegressOptions ParseRegress(const std::vector<std::string>& words) {
   o.help = args.help();
   if (o.help) return o;
   if (args.has("engines")) o.engines = Split(t.Text(args, "engines"), ',');
+  bool stepping = false;
   for (const std::string& e : o.engines) {
-    bool known = false;
+    bool known = IsIcarusEngine(e);
     for (const std::string& n : EngineNames()) known = known || n == e;
     if (!known) {
       throw UsageError("--engines: unknown engine '" + e +
-                       "' (expected reference, verilator or packed)");
+                       "' (expected reference, verilator, packed, icarus, icarus-synth or "
+                       "icarus-ice40)");
     }
+    stepping = stepping || !IsIcarusEngine(e);
+  }
+  if (!stepping) {
+    throw UsageError(
+        "--engines: name one of reference, verilator or packed as well (the Icarus "
+        "engines run whole cases)");
   }
   if (o.engines.size() < 2)
     throw UsageError("--engines: name two engines or more, e.g. reference,packed");
@@ -240,7 +250,9 @@ int RegressCommand(const std::vector<std::string>& words) {
     return 0;
   }
   std::vector<RegressEngine> engines;
-  for (const std::string& name : o.engines) engines.push_back(FactoryEngine(name));
+  for (const std::string& name : o.engines) {
+    engines.push_back(IsIcarusEngine(name) ? IcarusEngine(name) : FactoryEngine(name));
+  }
   const std::optional<RegressCase> from_files =
       o.genome.empty() ? std::nullopt : std::optional<RegressCase>(CaseFromFiles(o));
   // Every engine at every size, before any case runs: one not built at a size is a usage error.
@@ -251,7 +263,11 @@ int RegressCommand(const std::vector<std::string>& words) {
       MachineParams m;
       m.size = s;
       try {
-        e.make(m, 1);
+        if (e.check) {
+          e.check(m);
+        } else {
+          e.make(m, 1);
+        }
       } catch (const std::invalid_argument& err) {
         throw UsageError("--engines " + e.name + ": " + err.what());
       }

@@ -10,12 +10,15 @@
 namespace codi {
 
 RegressEngine FactoryEngine(const std::string& name) {
-  return {name, [name](const MachineParams& m, int lanes) {
-            EngineOptions o;
-            o.lanes = lanes;
-            o.threads = 1;
-            return MakeEngine(name, m, o);
-          }};
+  RegressEngine e;
+  e.name = name;
+  e.make = [name](const MachineParams& m, int lanes) {
+    EngineOptions o;
+    o.lanes = lanes;
+    o.threads = 1;
+    return MakeEngine(name, m, o);
+  };
+  return e;
 }
 
 namespace {
@@ -56,8 +59,19 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
   }
   const MachineParams& m = cases[0].machine;
   const int lanes = static_cast<int>(cases.size());
-  std::vector<std::unique_ptr<Engine>> e;
-  for (const RegressEngine& r : engines) e.push_back(r.make(m, lanes));
+  // The stepping engines (e[k] for engine k), and each traced engine's states per lane.
+  std::vector<std::unique_ptr<Engine>> e(engines.size());
+  std::vector<std::vector<std::vector<std::vector<CellWord>>>> traces(engines.size());
+  bool stepping = false;
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    if (engines[k].trace) {
+      for (const RegressCase& c : cases) traces[k].push_back(engines[k].trace(c));
+    } else {
+      e[k] = engines[k].make(m, lanes);
+      stepping = true;
+    }
+  }
+  if (!stepping) throw std::invalid_argument("RunCases: one engine at least must step");
   std::vector<Genome> genomes;
   int growth_cap = 0, signal_steps = 0;
   for (const RegressCase& c : cases) {
@@ -65,6 +79,18 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
     growth_cap = std::max(growth_cap, c.growth_steps);
     signal_steps = std::max(signal_steps, c.signal_steps());
   }
+  // A traced lane's state at a step: after loading (0), growth step j (held once its growth
+  // ended), signaling step s.
+  auto traced = [&](std::size_t k, int l, const std::string& phase, int step) {
+    const std::vector<std::vector<CellWord>>& t = traces[k][static_cast<std::size_t>(l)];
+    const int grown =
+        static_cast<int>(t.size()) - 1 - cases[static_cast<std::size_t>(l)].signal_steps();
+    const int at = phase == "load"     ? 0
+                   : phase == "growth" ? std::min(step, grown)
+                                       : grown + 1 + step;
+    return at >= 0 && at < static_cast<int>(t.size()) ? t[static_cast<std::size_t>(at)]
+                                                      : std::vector<CellWord>();
+  };
   // before[lane]: the first engine's state of the lane before the step being compared.
   std::vector<std::vector<CellWord>> before(static_cast<std::size_t>(lanes));
   Divergence d;
@@ -72,7 +98,10 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
   auto compare = [&](const std::string& phase, int step, int grown) {
     for (int l = 0; l < lanes; ++l) {
       std::vector<std::vector<CellWord>> after;
-      for (const auto& engine : e) after.push_back(engine->Dump(l));
+      for (std::size_t k = 0; k < engines.size(); ++k) {
+        after.push_back(e[k] ? e[k]->Dump(l) : traced(k, l, phase, step));
+        after.back().resize(static_cast<std::size_t>(m.size.cells()), 0x3ff);  // a short trace
+      }
       if (stats) ++stats->steps;
       if (Differs(after, l, &d)) {
         d.case_index = cases[static_cast<std::size_t>(l)].index;
@@ -87,27 +116,36 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
     return false;
   };
   if (stats) stats->cases += lanes;
-  for (auto& engine : e) engine->LoadLanes(genomes);
+  for (auto& engine : e) {
+    if (engine) engine->LoadLanes(genomes);
+  }
   if (compare("load", 0, 0)) return d;
   int grown = 0;
   while (grown < growth_cap) {
     bool changed = false;
-    for (auto& engine : e) changed = engine->Grow() || changed;
+    for (auto& engine : e) {
+      if (engine) changed = engine->Grow() || changed;
+    }
     ++grown;
     if (compare("growth", grown, grown)) return d;
     if (!changed) break;
   }
   LaneInject clamp(static_cast<std::size_t>(lanes)), inject(static_cast<std::size_t>(lanes));
-  for (int l = 0; l < lanes; ++l)
+  for (int l = 0; l < lanes; ++l) {
     clamp[static_cast<std::size_t>(l)] = cases[static_cast<std::size_t>(l)].clamp;
-  for (auto& engine : e) engine->SetClampLanes(clamp);
+  }
+  for (auto& engine : e) {
+    if (engine) engine->SetClampLanes(clamp);
+  }
   for (int s = 0; s < signal_steps; ++s) {
     for (int l = 0; l < lanes; ++l) {
       const RegressCase& c = cases[static_cast<std::size_t>(l)];
       inject[static_cast<std::size_t>(l)] =
           s < c.signal_steps() ? c.inject[static_cast<std::size_t>(s)] : std::vector<int>();
     }
-    for (auto& engine : e) engine->SignalLanes(inject, 1);
+    for (auto& engine : e) {
+      if (engine) engine->SignalLanes(inject, 1);
+    }
     if (compare("signal", s, grown)) return d;
   }
   return std::nullopt;

@@ -21,6 +21,11 @@ namespace codi {
 struct RegressEngine {
   std::string name;
   std::function<std::unique_ptr<Engine>(const MachineParams&, int lanes)> make;
+  // An engine that runs a whole case at a time (a simulator run) instead: the states after
+  // loading, after each growth step (until one changes nothing, at most growth_steps) and
+  // after each signaling step. check(m) throws std::invalid_argument when it cannot take m.
+  std::function<std::vector<std::vector<CellWord>>(const RegressCase&)> trace;
+  std::function<void(const MachineParams&)> check;
 };
 // The engine of that name from the engine factory.
 RegressEngine FactoryEngine(const std::string& name);
@@ -45,7 +50,9 @@ struct RegressStats {
   long steps = 0;  // steps compared (each lane's load, growth and signaling steps)
 };
 
-// Runs cases of one machine (cases[k].machine all equal) as lanes of each engine, in step, and
+// Runs cases of one machine (cases[k].machine all equal) as lanes of each engine, in step (an
+// engine with a trace runs each case whole, its states compared step by step; one engine at
+// least must step), and
 // returns the first divergence (the earliest step; in it the lowest lane, then cell), or none.
 // growth stops at the first step that changes nothing (or the cases' growth_steps); every case
 // then has the signaling steps of its inject list.

@@ -7,7 +7,9 @@
 // be empty), +clamp=FILE (lines "step cell": before signaling step `step` the clamp bits become
 // exactly the cells listed for that step, a cell of -1 listing none; may be empty),
 // +signal=N (signaling steps after growth), +threshold=T, +dendrite=0|1 (XOR|OR),
-// +dump=FILE. Parameters X, Y, Z: the grid, as the genome's size; TileWords: the machine's
+// +dump=FILE; +grow=N: at most N growth steps (default: until one changes nothing, at most
+// X*Y*Z + 1); +trace=FILE: also the state dump after loading and after every growth and
+// signaling step, one after another (codi regress compares them step by step). Parameters X, Y, Z: the grid, as the genome's size; TileWords: the machine's
 // tiling. With CODI_NETLIST defined, the machine is a gate-level netlist of that size (Yosys
 // write_verilog).
 `resetall
@@ -71,6 +73,7 @@ module codi_tb #(
   endtask
 
   integer fd, i, k, n_pairs, steps, threshold, dendrite, grown, got, step_no, cell_no;
+  integer trace_fd, grow_cap, r, w;
   integer pair_step [0:MaxPairs-1];
   integer pair_cell [0:MaxPairs-1];
   integer n_clamps, clamp_now;
@@ -83,8 +86,37 @@ module codi_tb #(
   integer version, sx, sy, sz;
   reg [7:0] gene;
 
+  // The state dump to file f, one x-row per line: one address per clock into the readout
+  // pipeline, each word ReadLatency rising edges after its address.
+  task dump_state(input integer f);
+    begin
+      $fwrite(f, "codi-state 1\nsize %0d %0d %0d\n", X, Y, Z);
+      for (r = 0; r < N + ReadLatency - 1; r = r + 1) begin
+        if (r < N) rd = r[AddrW-1:0];
+        tick;
+        w = r - (ReadLatency - 1);
+        if (w >= 0) $fwrite(f, "%03h%s", word, ((w + 1) % X == 0) ? "\n" : " ");
+      end
+    end
+  endtask
+  // The state after a step, to the trace (when there is one).
+  task trace_step;
+    begin
+      if (trace_fd != 0) begin
+        flush;
+        dump_state(trace_fd);
+      end
+    end
+  endtask
+
   initial begin
     if (!$value$plusargs("signal=%d", steps)) steps = 0;
+    if (!$value$plusargs("grow=%d", grow_cap)) grow_cap = N + 1;
+    trace_fd = 0;
+    if ($value$plusargs("trace=%s", path)) begin
+      trace_fd = $fopen(path, "w");
+      if (trace_fd == 0) $fatal(1, "codi_tb: cannot write the trace");
+    end
     if (!$value$plusargs("threshold=%d", threshold)) threshold = 2;
     if (!$value$plusargs("dendrite=%d", dendrite)) dendrite = 0;
     tick;
@@ -128,12 +160,14 @@ module codi_tb #(
       $fclose(fd);
     end
     issue(OP_LOAD, 0, 64'd0);
+    trace_step;
     // Growth until a step changes nothing.
     grown = 0;
-    for (i = 0; i <= N && !grown; i = i + 1) begin
+    for (i = 0; i < grow_cap && !grown; i = i + 1) begin
       issue(OP_GROW, 0, 64'd0);
       flush;
       grown = !changed;
+      trace_step;
     end
     // Signaling, with the inject bits of each step.
     for (i = 0; i < steps; i = i + 1) begin
@@ -156,19 +190,13 @@ module codi_tb #(
         if (inj[k] != 64'd0) issue(OP_INJECT, k, inj[k]);
       end
       issue(OP_SIGNAL, 0, 64'd0);
+      trace_step;
     end
     flush;
-    // The state dump, one x-row per line: one address per clock into the readout pipeline,
-    // each word ReadLatency rising edges after its address.
+    if (trace_fd != 0) $fclose(trace_fd);
     if (!$value$plusargs("dump=%s", path)) $fatal(1, "codi_tb: +dump=FILE missing");
     fd = $fopen(path, "w");
-    $fwrite(fd, "codi-state 1\nsize %0d %0d %0d\n", X, Y, Z);
-    for (i = 0; i < N + ReadLatency - 1; i = i + 1) begin
-      if (i < N) rd = i[AddrW-1:0];
-      tick;
-      k = i - (ReadLatency - 1);
-      if (k >= 0) $fwrite(fd, "%03h%s", word, ((k + 1) % X == 0) ? "\n" : " ");
-    end
+    dump_state(fd);
     $fclose(fd);
     $finish;
   end

@@ -1,0 +1,24 @@
+// icarus.h: the RTL, or a gate-level netlist of it, under Icarus Verilog as an engine of codi
+// regress. rtl/sim/codi_tb.v drives the machine through its host interface only and traces the
+// state after loading and after every growth and signaling step; a case is one vvp run.
+#ifndef CODI_HOST_REGRESS_ICARUS_H_
+#define CODI_HOST_REGRESS_ICARUS_H_
+
+#include <string>
+#include <vector>
+
+#include "host/regress/regress.h"
+
+namespace codi {
+
+// The names: "icarus" (the RTL, compiled by iverilog once per size) and "icarus-synth",
+// "icarus-ice40" (the 5x5x5 netlists of Yosys' synth and synth_ice40 that the ctest fixtures
+// rtl.gates.* build).
+bool IsIcarusEngine(const std::string& name);
+// The engine; throws std::invalid_argument naming what is missing (a build without Icarus, a
+// netlist not built, a size the netlist is not) when it cannot run machine m.
+RegressEngine IcarusEngine(const std::string& name);
+
+}  // namespace codi
+
+#endif  // CODI_HOST_REGRESS_ICARUS_H_

@@ -122,6 +122,7 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
   const std::string inject = kSource + "/examples/seed7-5x5x5.inject";
   const std::string controller = kSource + "/examples/controller-seed1.genome";
   const std::string world = kSource + "/worlds/default.world";
+  const std::string clamp = kSource + "/tests/fuzz/seeds/clamp/small.clamp";
   // A good run folder whose files the resume cases damage.
   const std::string good_run = TempDir() + "/fuzz-good-run";
   fs::remove_all(good_run);
@@ -134,7 +135,7 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
   std::mt19937 rng(2026);
   int failures = 0, cases = 0;
   for (int round = 0; round < 20; ++round) {
-    for (int command = 0; command < 11; ++command, ++cases) {
+    for (int command = 0; command < 12; ++command, ++cases) {
       Scratch s{TempDir() + "/fuzz-" + std::to_string(cases), std::mt19937(rng())};
       fs::remove_all(s.dir);
       fs::create_directories(s.dir);
@@ -142,7 +143,7 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
       switch (command) {
         case 0:
           args = "run --genome " + s.Input(genome, "g") + " --inject " + s.Input(inject, "i") +
-                 " --signal 20 --dump " + s.Output("d");
+                 " --clamp " + s.Input(clamp, "c") + " --signal 20 --dump " + s.Output("d");
           break;
         case 1:
           args = "random-genome --size 5 5 5 --seed 3 --out " + s.Output("g");
@@ -182,6 +183,10 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
         case 9:
           args = "analyze --genome " + s.Input(controller, "g") + " --robot --out " + s.Output("a");
           break;
+        case 10:
+          args = "regress --genome " + s.Input(genome, "g") + " --inject " + s.Input(inject, "i") +
+                 " --clamp " + s.Input(clamp, "c") + " --steps 12 --out " + s.Output("r");
+          break;
         default:
           args = "render --genome " + s.Input(genome, "g") + " --out " + s.Output("c.svg");
       }
@@ -190,9 +195,15 @@ TEST(CommandFiles, EveryCommandEndsCleanlyOnFuzzedFilesAndPaths) {
       SCOPED_TRACE(args);
       ASSERT_TRUE(r.status == 0 || r.status == 1 || r.status == 2) << r.status << "\n" << r.err;
       if (r.status == 0) continue;
+      // world --check answers a world without a loop with status 1 on standard output.
+      if (command == 5 && r.status == 1 && r.err.empty() &&
+          r.out.find("no loop") != std::string::npos) {
+        continue;
+      }
       ++failures;
       // run prints its summary only after success, so a failure is the one error line.
-      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1)
+          << "status " << r.status << ": " << r.err << r.out;
       EXPECT_EQ(r.err.rfind("codi ", 0), 0u) << r.err;
       for (const std::string& p : Listing(s.dir)) {
         const bool own = fs::path(p).filename() == "codi.lock";

@@ -173,13 +173,16 @@ TEST(Cli, ClampListSilencesTheNeuron) {
 }
 
 TEST(Cli, RegressComparesEveryStepAndRejectsBadInput) {
+  // Sizes every build has: the sanitizer builds compile the Verilator model of 5x5x5 only.
   Result r = RunCodi(
-      "regress --cases 130 --engines reference,packed,verilator "
-      "--size 5x5x5,8x8x8 --steps 12 --out " +
+      "regress --cases 130 --engines reference,packed --size 5x5x5,3x4x2,8x8x8 "
+      "--steps 12 --out " +
       TempDir() + "/regress");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("every engine agrees on every step of every case"), std::string::npos);
   EXPECT_NE(r.out.find("       130 "), std::string::npos) << r.out;  // the cases
+  Result rtl = RunCodi("regress --cases 64 --engines reference,verilator,packed --steps 12");
+  ASSERT_EQ(rtl.status, 0) << rtl.err;
   Result files = RunCodi("regress --genome " + kExample + " --inject " + kExampleInject +
                          " --engines reference,verilator --steps 40");
   ASSERT_EQ(files.status, 0) << files.err;

@@ -10,7 +10,7 @@
 #SBATCH --ntasks-per-node=2
 #SBATCH --cpus-per-task=1
 #SBATCH --time=04:00:00
-#SBATCH --output=out/general-study-%j.log
+#SBATCH --output=codi-general-%j.log
 set -euo pipefail
 first=${1:-1}
 last=${2:-100}

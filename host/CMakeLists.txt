@@ -1,4 +1,4 @@
-# The host, in seven libraries by job, and the codi program:
+# The host, in eight libraries by job, and the codi program:
 #   codi_ranks    mpi/: the processes a command runs on (MPI ranks, or the one process)
 #   codi_io       io/: the controller's input and output of spec section 8 and an episode's robot
 #   codi_params   ga/evolve_options, ga/run_setup: a run's parameters and what they decide
@@ -6,6 +6,7 @@
 #   codi_episode  episode/: episodes run in batches on an engine, one lane per robot
 #   codi_ga       ga/: the GA, its checkpoints and sweeps
 #   codi_args     cli/cli, cli/options: command lines, option tables, the exit path
+#   codi_regress  regress/: engines run side by side on cases (codi regress)
 #   codi_cli      cli/: the codi subcommands
 # The SystemC program (platform/) uses codi_io, codi_params and codi_args, none of which links an
 # engine.

@@ -18,7 +18,7 @@
 # and out/general/held-out.md, the table of every seed evaluated so far (atomically).
 # GENERATIONS overrides the number of generations; RANKS=N or MPIRUN=... runs the evolutions
 # and evaluations over MPI ranks (scripts/mpi-launch.sh), THREADS=N (default 2) engine threads
-# per rank, with the same results. ISLANDS=K (default 1) splits the population into K islands of
+# per rank of a new run (a resumed run keeps its own), with the same results. ISLANDS=K (default 1) splits the population into K islands of
 # 100/K genomes (--islands K --migrate-every 10 --migrants 2, the same evaluations a generation);
 # OUT (default out/general) is where the runs go.
 set -euo pipefail

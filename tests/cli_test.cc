@@ -198,6 +198,9 @@ TEST(Cli, RegressComparesEveryStepAndRejectsBadInput) {
       {"--inject " + kExampleInject, "come with --genome"},
       {"--genome " + kExample + " --size 5x5x5", "--size cannot be combined"},
       {"--vcd x.vcd", "needs verilator"},
+      {"--size 5x5x5,", "expected sizes like"},
+      {"--threshold 2:", "expected T or LO:HI"},
+      {"--genome " + kExample + " --threshold 1:3", "one --threshold T"},
   };
   for (const auto& [args, words] : bad) {
     Result e = RunCodi("regress " + args);

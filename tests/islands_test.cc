@@ -1,6 +1,6 @@
 // islands_test.cc: the island model of the GA (EvolutionParams::islands): one island is the plain
 // GA, each island breeds from its own stream, and at a migration each island's best replace the
-// last children of the next island in the ring; islands run with any engine lanes alike.
+// last children of the next island in the ring (mpi_test runs islands on several ranks).
 #include <gtest/gtest.h>
 
 #include <string>

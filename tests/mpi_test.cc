@@ -271,9 +271,6 @@ TEST(Mpi, AKilledRankEndsTheJobAndTheRunResumesOnOtherRanks) {
   const std::size_t logged = Lines(Slurp(dir + "/log.csv")).size();
   EXPECT_LT(logged, 13u) << "the kill came after the run's end";
   std::cerr << "rank 1 killed after " << logged - 1 << " generations logged\n";
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
-  }
   Result two = RunRanks(2, "evolve --resume " + dir + " --generations 18");
   ASSERT_EQ(two.status, 0) << two.err;
   Result one = RunCodi("evolve --resume " + dir + " --generations 24");

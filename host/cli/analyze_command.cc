@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -262,8 +263,7 @@ Lesion Measured(int l, const EpisodeResult& result, const std::vector<TrackPoint
 // With several ranks each runs its share of the lesions and the intact episode (which every
 // share is measured against), and the records are gathered.
 std::vector<Lesion> Lesions(Ranks& ranks, const Network& net, const Genome& genome,
-                            const EvolutionParams& p) {
-  const robot::World world = robot::ReadWorldFile(p.worlds.front());
+                            const robot::World& world, const EvolutionParams& p) {
   const std::size_t lanes = 1 + net.neurons.size();
   const Ranks::Range mine = ranks.Share(lanes);
   std::vector<int> run = {0};  // the lanes this rank runs: the intact one, then its share
@@ -391,6 +391,7 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
   Genome genome;
   Network net;
   std::vector<Role> roles;
+  std::optional<robot::World> world;  // the lesion run's
   ranks.Agreed([&] {
     o = ParseAnalyze(words, &args);
     if (o.help) return;
@@ -399,7 +400,10 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     net = ExtractNetwork(GrownEngine(ep.engine, ep, genome)->Dump(), genome, ep.dendrite);
     roles.assign(net.neurons.size(), Role());
     if (o.robot) roles = ControllerRoles(net);
-    if (o.lesion) CheckLesionMemory(net, ep);
+    if (o.lesion) {
+      CheckLesionMemory(net, ep);
+      world.emplace(robot::ReadWorldFile(ep.worlds.front()));
+    }
   });
   if (o.help) {
     if (root) std::cout << Help();
@@ -412,7 +416,7 @@ int AnalyzeCommand(const std::vector<std::string>& words) {
     if (root) Describe(o, net, roles, &outs);
   });
   if (o.lesion) {
-    const std::vector<Lesion> lesions = Lesions(ranks, net, genome, ep);
+    const std::vector<Lesion> lesions = Lesions(ranks, net, genome, *world, ep);
     if (root) outs.Add(o.dir + "/lesions.csv", LesionTable(lesions, roles, ep));
   }
   if (root) outs.Commit();

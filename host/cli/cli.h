@@ -21,8 +21,10 @@ namespace codi {
 // Runs a program's body as every program of the project runs: standard input, output and error
 // held open (a closed one reads as an error, never as a file opened in its place); a
 // UsageError printed as "PREFIX: error: WHAT" with status 2, any other exception with status
-// 1; then standard output flushed and checked, so that output lost (a full device, a closed
-// stream) is "PREFIX: error: standard output: WHY" and status 1, never 0.
+// 1, a QuietExit (another rank failed and said why) with its status and nothing printed; then
+// standard output flushed and checked, so that output lost (a full device, a closed stream) is
+// "PREFIX: error: standard output: WHY" and status 1, never 0. Under MPI, an error this rank met
+// alone after the ranks agreed to run ends the job (Ranks::Abort).
 int GuardedMain(const std::string& prefix, const std::function<int()>& body);
 
 struct FlagSpec {

@@ -98,6 +98,12 @@ int EvaluateCommand(const std::vector<std::string>& words) {
     if (o.help) return;
     p = ReplayParams(o.params_file, args);
     p.trials = o.trials;
+    const long lanes = static_cast<long>(o.worlds.size()) * p.trials;
+    if (lanes > kMaxLanes) {
+      throw UsageError(std::to_string(o.worlds.size()) + " worlds x --trials " +
+                       std::to_string(p.trials) + " are " + std::to_string(lanes) +
+                       " episodes, more than one batch's " + std::to_string(kMaxLanes));
+    }
     genome = ReadModule(o.genome, true, false);
     // Every world read before any runs, so a bad file stops the command before it prints.
     for (const std::string& w : o.worlds) worlds.push_back(ReadRunWorld(w));

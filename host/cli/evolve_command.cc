@@ -215,7 +215,8 @@ std::string StartLine(const EvolutionParams& p, int resumed_at, int stale, int r
     worlds += ", validation on " + std::to_string(ValidationWorldCount(p)) + " worlds";
   }
   return "codi evolve: " + p.engine + " engine" +
-         (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "") + ", population " +
+         (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "") +
+         (p.islands > 1 ? ", " + std::to_string(p.islands) + " islands" : "") + ", population " +
          std::to_string(p.population) + " x " + std::to_string(p.trials) + " trial(s), settle " +
          std::to_string(p.episode.settle) + ", " + worlds +
          (resumed_at >= 0 ? ", resumed at generation " + std::to_string(resumed_at) : "") +

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "common/files.h"
 #include "common/printf.h"
@@ -22,6 +21,9 @@ namespace codi {
 
 namespace {
 
+// The exit status of a divergence (1 and 2 are a bad file and a bad command line).
+constexpr int kDiverged = 3;
+
 const char kHelpHead[] =
     R"(usage: codi regress [--engines E1,E2[,...]] [--cases N] [--seed S] [--size XxYxZ[,...]]
                     [--threshold LO:HI] [--dendrite xor,or] [--steps N] [--out DIR]
@@ -36,7 +38,7 @@ When every engine agrees on every step, a summary table and exit status 0. At th
 divergence: the case, the step, the cell and its fields on each engine, and the cell's
 neighbourhood before the step, then the case shrunk to a small one that still diverges,
 written to DIR (case.genome, case.inject, case.clamp and commands.txt, one codi run
-command per engine), and exit status 1.
+command per engine), and exit status 3.
 
 )";
 
@@ -49,9 +51,11 @@ const OptionTable& RegressOptionTable() {
       IntegerOption("cases", "N", 1, 100000000, "256", "cases drawn"),
       SeedOption("seed", "1", "seed of the cases"),
       TextOption("size", "LIST", "grid sizes drawn from, e.g. 5x5x5,8x8x8 (default 5x5x5)"),
-      TextOption("threshold", "LO:HI", "thresholds drawn from, 0..6 (default 0:6)"),
+      TextOption("threshold", "LO:HI",
+                 "thresholds drawn from, 0..6 (default 0:6; with --genome one, default 2)"),
       TextOption("dendrite", "LIST",
-                 "dendrite modes drawn from: xor, or or xor,or (default xor,or)"),
+                 "dendrite modes drawn from: xor, or or xor,or (default xor,or; with --genome "
+                 "one, default xor)"),
       IntegerOption("steps", "N", 0, 100000, "24", "signaling steps per case"),
       IntegerOption("growth", "N", 1, 1000000, "200",
                     "growth steps at most (growth ends at the first that changes nothing)"),
@@ -69,10 +73,14 @@ const OptionTable& RegressOptionTable() {
   return table;
 }
 
+// The fields of text between the separators, empty ones included ("a," is "a" and "").
 std::vector<std::string> Split(const std::string& text, char sep) {
   std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, sep);) out.push_back(part);
+  std::size_t from = 0;
+  for (std::size_t at; (at = text.find(sep, from)) != std::string::npos; from = at + 1) {
+    out.push_back(text.substr(from, at - from));
+  }
+  out.push_back(text.substr(from));
   return out;
 }
 
@@ -177,6 +185,13 @@ RegressOptions ParseRegress(const std::vector<std::string>& words) {
   if (o.genome.empty() && (args.has("inject") || args.has("clamp"))) {
     throw UsageError("--inject and --clamp come with --genome (one case from files)");
   }
+  if (!o.genome.empty() && !args.has("threshold"))
+    r.threshold_lo = r.threshold_hi = kDefaultThreshold;
+  if (!o.genome.empty() && !args.has("dendrite")) r.dendrites = {Dendrite::kXor};
+  if (!o.genome.empty() && (r.threshold_lo != r.threshold_hi || r.dendrites.size() != 1)) {
+    throw UsageError(
+        "with --genome, give one --threshold T and one --dendrite xor|or (the case's)");
+  }
   if (!o.genome.empty() && args.has("size")) {
     throw UsageError("--size cannot be combined with --genome (the genome's size is the case's)");
   }
@@ -227,14 +242,23 @@ std::string SaveCase(const RegressCase& c, const std::vector<RegressEngine>& eng
                      const std::string& dir) {
   MakeOutputDir(dir);
   const std::string run = WriteCaseFiles(c, dir);
-  std::string commands;
+  std::string commands, stepping, names;
   for (const RegressEngine& e : engines) {
+    names += (names.empty() ? "" : ",") + e.name;
+    if (IsIcarusEngine(e.name)) continue;  // a simulator run, not a codi run engine
     commands += run + " --engine " + e.name + " --dump " + dir + "/" + e.name + ".state\n";
+    if (stepping.empty()) {
+      stepping = e.name;
+    } else {
+      commands += "cmp " + dir + "/" + stepping + ".state " + dir + "/" + e.name +
+                  ".state  # differ where the engines do\n";
+    }
   }
-  for (std::size_t k = 1; k < engines.size(); ++k) {
-    commands += "cmp " + dir + "/" + engines[0].name + ".state " + dir + "/" + engines[k].name +
-                ".state  # differ where the engines do\n";
-  }
+  commands += "codi regress --genome " + dir + "/case.genome --inject " + dir +
+              "/case.inject --clamp " + dir + "/case.clamp --threshold " +
+              std::to_string(c.machine.threshold) + " --dendrite " +
+              (c.machine.dendrite == Dendrite::kOr ? "or" : "xor") + " --steps " +
+              std::to_string(c.signal_steps()) + " --engines " + names + " --no-shrink\n";
   WriteFileAtomic(dir + "/commands.txt", commands);
   return commands;
 }
@@ -274,6 +298,7 @@ int RegressCommand(const std::vector<std::string>& words) {
     }
   }
   CheckOutputDir(o.out);  // checked before the work
+  if (!o.vcd.empty()) CheckOutputFile(o.vcd);
   const auto t0 = std::chrono::steady_clock::now();
   RegressStats stats;
   std::optional<Divergence> d;
@@ -305,7 +330,7 @@ int RegressCommand(const std::vector<std::string>& words) {
     return 0;
   }
   std::printf("\n%s", Explain(*d, failing, engines).c_str());
-  if (!o.shrink) return 1;
+  if (!o.shrink) return kDiverged;
   int tries = 0;
   Divergence small = *d;
   const RegressCase shrunk = Shrink(engines, failing, &small, &tries);
@@ -323,7 +348,7 @@ int RegressCommand(const std::vector<std::string>& words) {
     TraceCase(shrunk, o.vcd);
     std::printf("waveform of the shrunk case on verilator: %s\n", o.vcd.c_str());
   }
-  return 1;
+  return kDiverged;
 }
 
 }  // namespace codi

@@ -268,6 +268,7 @@ int SweepCommand(const std::vector<std::string>& words) {
     std::cerr << "codi sweep: " << o.seeds.size() << " runs (seeds " << o.seeds.front() << "-"
               << o.seeds.back() << "), " << p.engine << " engine"
               << (ranks.size() > 1 ? " on " + std::to_string(ranks.size()) + " ranks" : "")
+              << (p.islands > 1 ? ", " + std::to_string(p.islands) + " islands" : "")
               << ", population " << p.population << " x " << p.trials << " trial(s), "
               << GenerationLaneCount(p) * static_cast<long>(o.seeds.size()) << " lanes"
               << (o.resume ? ", resumed" : "") << "\n";

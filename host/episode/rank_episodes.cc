@@ -40,8 +40,9 @@ std::vector<EpisodeResult> RunEpisodesOnRanks(Ranks& ranks, Engine& engine,
                                               const EpisodeParams& params,
                                               const EpisodeExtras& extras) {
   if (ranks.size() == 1) return RunEpisodes(engine, genomes, world, starts, params, extras);
-  if (extras.observer || extras.tracks) {
-    throw std::invalid_argument("RunEpisodesOnRanks: an observer or tracks watch one process");
+  if (extras.observer || extras.tracks || extras.early_ends) {
+    throw std::invalid_argument(
+        "RunEpisodesOnRanks: an observer, tracks or an early-end count watch one process");
   }
   if (starts.size() != genomes.size() || (extras.clamp && extras.clamp->size() != genomes.size())) {
     throw std::invalid_argument("RunEpisodesOnRanks: one start (and clamp) per genome");

@@ -19,7 +19,7 @@ namespace codi {
 // checked to be the same on every rank (a digest of its genomes and starts). extras.clamp is
 // per genome; extras.progress counts this rank's episodes, scaled to the whole batch. An
 // observer or tracks watch one process's lanes: with more than one rank they are refused
-// (std::invalid_argument).
+// (std::invalid_argument), as is an early-end count (each rank's would be its share's).
 std::vector<EpisodeResult> RunEpisodesOnRanks(
     Ranks& ranks, Engine& engine, const std::vector<Genome>& genomes, const robot::World& world,
     const std::vector<LaneStart>& starts, const EpisodeParams& params, const EpisodeExtras& extras);

@@ -314,8 +314,8 @@ std::vector<std::pair<std::string, std::string>> Evolution::Identity() const {
         o.name == "threads" || o.name == "world") {
       continue;
     }
-    // One island is the plain GA, whatever the migration settings (and a run from before
-    // islands existed has none).
+    // One island is the plain GA, whatever the migration settings, so they are not part of it
+    // (and a checkpoint without them resumes).
     if (params_.islands == 1 &&
         (o.name == "islands" || o.name == "migrate-every" || o.name == "migrants")) {
       continue;

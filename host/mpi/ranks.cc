@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <climits>
 #include <cstdlib>
-#include <new>
 #include <string>
 
 #include "common/input_error.h"
@@ -32,7 +31,7 @@ long LauncherRank() {
 }
 #ifndef CODI_WITH_MPI
 long LauncherSize() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"}) {
     if (EnvNumber(v) >= 0) return EnvNumber(v);
   }
   return -1;

@@ -26,7 +26,8 @@ struct QuietExit {
 class Ranks {
  public:
   // The ranks this process was launched among; MPI is started on the first call when the
-  // environment says an MPI launcher started it (a build without MPI then throws UsageError).
+  // environment says an MPI launcher started it. A build without MPI launched on several ranks
+  // throws UsageError on rank 0 and QuietExit{2} on the others.
   static Ranks& Launched();
   // One process, no MPI: for tests and the commands that do not spread their work.
   static Ranks& One();
@@ -77,7 +78,6 @@ class Ranks {
     double wait_seconds = 0;
     double seconds = 0;
   };
-  const Traffic& traffic() const { return traffic_; }
   // One line for a run's end: the ranks, the traffic, and per batch (batches of them).
   std::string TrafficLine(const std::string& command, long batches) const;
 
@@ -91,7 +91,7 @@ class Ranks {
   Traffic traffic_;
 };
 
-// The exit status codi gives an exception: 2 for a usage error, else 1.
+// The exit status codi gives an exception: 2 for a usage error, a QuietExit's own, else 1.
 int ExitStatus(const std::exception_ptr& e);
 
 template <class T>

@@ -1,6 +1,6 @@
 #include "host/regress/icarus.h"
 
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,16 +17,21 @@ namespace {
 // Where the testbenches and each run's files go: one folder per process, removed at its end.
 class Scratch {
  public:
-  Scratch()
-      : dir_((std::filesystem::temp_directory_path() /
-              ("codi-regress-" + std::to_string(::getpid())))
-                 .string()) {}
   ~Scratch() {
+    if (dir_.empty()) return;
     std::error_code ignored;
     std::filesystem::remove_all(dir_, ignored);
   }
   const std::string& dir() {
-    std::filesystem::create_directories(dir_);
+    if (dir_.empty()) {
+      std::string pattern =
+          (std::filesystem::temp_directory_path() / "codi-regress-XXXXXX").string();
+      if (::mkdtemp(pattern.data()) == nullptr) {
+        throw std::runtime_error("icarus: cannot make a scratch folder in " +
+                                 std::filesystem::temp_directory_path().string());
+      }
+      dir_ = pattern;
+    }
     return dir_;
   }
 
@@ -41,6 +46,19 @@ Scratch& TheScratch() {
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 
+// Runs a simulator's command line; on failure, throws with its first line of errors.
+void Run(const std::string& cmd, const std::string& what) {
+  const std::string err = TheScratch().dir() + "/stderr";
+  if (std::system((cmd + " >/dev/null 2>" + Quoted(err)).c_str()) == 0) return;
+  std::string first;
+  try {
+    first = ReadTextFile(err);
+  } catch (const std::exception&) {
+  }
+  first = first.substr(0, first.find('\n'));
+  throw std::runtime_error("icarus: " + what + " failed" + (first.empty() ? "" : ": " + first));
+}
+
 // The testbench of the RTL at a size, compiled once.
 std::string RtlTestbench(const Size& s) {
 #ifdef CODI_IVERILOG
@@ -53,10 +71,8 @@ std::string RtlTestbench(const Size& s) {
       Quoted(CODI_IVERILOG) + " -g2012 -I " + Quoted(rtl) + " -P codi_tb.X=" + std::to_string(s.x) +
       " -P codi_tb.Y=" + std::to_string(s.y) + " -P codi_tb.Z=" + std::to_string(s.z) +
       " -s codi_tb -o " + Quoted(out) + " " + Quoted(rtl + "/sim/codi_tb.v") + " " +
-      Quoted(rtl + "/codi_machine.v") + " " + Quoted(rtl + "/codi_tile.v") + " >/dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    throw std::runtime_error("icarus: iverilog failed on the RTL at " + s.str() + ": " + cmd);
-  }
+      Quoted(rtl + "/codi_machine.v") + " " + Quoted(rtl + "/codi_tile.v");
+  Run(cmd, "iverilog on the RTL at " + s.str());
   built[s.str()] = out;
   return out;
 #else
@@ -84,8 +100,17 @@ std::string Testbench(const std::string& name, const MachineParams& m) {
 #endif
 }
 
+// The testbench reads at most this many inject bits and clamp bits (its MaxPairs).
+constexpr std::size_t kMaxPairs = 65536;
+
 std::vector<std::vector<CellWord>> Trace(const std::string& name, const RegressCase& c) {
   const std::string vvp = Testbench(name, c.machine);
+  std::size_t bits = 0;
+  for (const std::vector<int>& s : c.inject) bits += s.size();
+  if (bits > kMaxPairs || c.clamp.size() > kMaxPairs) {
+    throw std::invalid_argument(
+        "the testbench takes at most 65536 inject bits and 65536 clamp bits");
+  }
   const std::string base = TheScratch().dir() + "/case";
   std::string genes = FormatGenome(c.genome), pairs, clamps;
   // The testbench reads the genome without comments.
@@ -106,14 +131,14 @@ std::vector<std::vector<CellWord>> Trace(const std::string& name, const RegressC
 #else
   const std::string vvp_bin = "vvp";
 #endif
-  const std::string cmd = Quoted(vvp_bin) + " -n " + Quoted(vvp) + " +genome=" + base +
-                          ".genome +inject=" + base + ".pairs +clamp=" + base +
-                          ".clamps +signal=" + std::to_string(c.signal_steps()) +
-                          " +grow=" + std::to_string(c.growth_steps) +
-                          " +threshold=" + std::to_string(c.machine.threshold) +
-                          " +dendrite=" + (c.machine.dendrite == Dendrite::kOr ? "1" : "0") +
-                          " +dump=" + base + ".state +trace=" + base + ".trace >/dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("icarus: vvp failed: " + cmd);
+  const std::string cmd =
+      Quoted(vvp_bin) + " -n " + Quoted(vvp) + " " + Quoted("+genome=" + base + ".genome") + " " +
+      Quoted("+inject=" + base + ".pairs") + " " + Quoted("+clamp=" + base + ".clamps") +
+      " +signal=" + std::to_string(c.signal_steps()) + " +grow=" + std::to_string(c.growth_steps) +
+      " +threshold=" + std::to_string(c.machine.threshold) +
+      " +dendrite=" + (c.machine.dendrite == Dendrite::kOr ? "1" : "0") + " " +
+      Quoted("+dump=" + base + ".state") + " " + Quoted("+trace=" + base + ".trace");
+  Run(cmd, "vvp " + vvp);
   const std::string text = ReadTextFile(base + ".trace");
   std::vector<std::vector<CellWord>> states;
   for (std::size_t at = text.find("codi-state"); at != std::string::npos;) {
@@ -123,10 +148,11 @@ std::vector<std::vector<CellWord>> Trace(const std::string& name, const RegressC
                          .cells);
     at = next;
   }
-  // Loading, one growth step at least, and every signaling step.
-  if (static_cast<int>(states.size()) < 2 + c.signal_steps()) {
+  // Loading, one growth step at least (when any may run), and every signaling step.
+  const int least = 1 + (c.growth_steps > 0 ? 1 : 0) + c.signal_steps();
+  if (static_cast<int>(states.size()) < least) {
     throw std::runtime_error("icarus: " + vvp + " traced " + std::to_string(states.size()) +
-                             " states, not one per step (a testbench from before +trace?)");
+                             " states, fewer than the case's steps (the testbench takes +trace)");
   }
   return states;
 }

@@ -27,21 +27,14 @@ namespace {
 bool Differs(const std::vector<std::vector<CellWord>>& after, int lane, Divergence* d) {
   const std::vector<CellWord>& want = after[0];
   int first = -1, count = 0;
-  for (std::size_t e = 1; e < after.size(); ++e) {
-    for (std::size_t i = 0; i < want.size(); ++i) {
-      if (after[e][i] == want[i]) continue;
-      if (first < 0 || static_cast<int>(i) < first) first = static_cast<int>(i);
-    }
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    bool same = true;
+    for (std::size_t e = 1; e < after.size(); ++e) same = same && after[e][i] == want[i];
+    if (same) continue;
+    if (first < 0) first = static_cast<int>(i);
+    ++count;
   }
   if (first < 0) return false;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    for (std::size_t e = 1; e < after.size(); ++e) {
-      if (after[e][i] != want[i]) {
-        ++count;
-        break;
-      }
-    }
-  }
   d->lane = lane;
   d->cell = first;
   d->cells = count;
@@ -91,8 +84,10 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
     return at >= 0 && at < static_cast<int>(t.size()) ? t[static_cast<std::size_t>(at)]
                                                       : std::vector<CellWord>();
   };
-  // before[lane]: the first engine's state of the lane before the step being compared.
+  // before[lane]: the first engine's state of the lane before the step being compared;
+  // lane_grown[lane]: its growth steps, to the first that changed nothing (0: still growing).
   std::vector<std::vector<CellWord>> before(static_cast<std::size_t>(lanes));
+  std::vector<int> lane_grown(static_cast<std::size_t>(lanes), 0);
   Divergence d;
   // After a step: every lane compared; true on the first difference (d filled).
   auto compare = [&](const std::string& phase, int step, int grown) {
@@ -107,9 +102,14 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
         d.case_index = cases[static_cast<std::size_t>(l)].index;
         d.phase = phase;
         d.step = step;
-        d.growth_steps = grown;
+        const int own = lane_grown[static_cast<std::size_t>(l)];
+        d.growth_steps = own > 0 ? own : grown;
         d.before = before[static_cast<std::size_t>(l)];
         return true;
+      }
+      if (phase == "growth" && lane_grown[static_cast<std::size_t>(l)] == 0 &&
+          after[0] == before[static_cast<std::size_t>(l)]) {
+        lane_grown[static_cast<std::size_t>(l)] = step;
       }
       before[static_cast<std::size_t>(l)] = std::move(after[0]);
     }

@@ -9,9 +9,9 @@
 // +signal=N (signaling steps after growth), +threshold=T, +dendrite=0|1 (XOR|OR),
 // +dump=FILE; +grow=N: at most N growth steps (default: until one changes nothing, at most
 // X*Y*Z + 1); +trace=FILE: also the state dump after loading and after every growth and
-// signaling step, one after another (codi regress compares them step by step). Parameters X, Y, Z: the grid, as the genome's size; TileWords: the machine's
-// tiling. With CODI_NETLIST defined, the machine is a gate-level netlist of that size (Yosys
-// write_verilog).
+// signaling step, one after another (codi regress compares them step by step). Parameters
+// X, Y, Z: the grid, as the genome's size; TileWords: the machine's tiling. With CODI_NETLIST
+// defined, the machine is a gate-level netlist of that size (Yosys write_verilog).
 `resetall
 `timescale 1ns / 1ps
 `default_nettype none

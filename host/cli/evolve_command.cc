@@ -247,6 +247,65 @@ void CheckGenerations(const Evolution& ev, const EvolutionParams& p, const Args&
                    " is fewer than the " + done + " the checkpoint has done");
 }
 
+// A run set up on every rank, each part agreed (Ranks::Agreed): its parameters (from params.txt
+// on --resume), the GA restored or started, the files checked, then on rank 0 the unfinished
+// files removed and params.txt and the first checkpoint written.
+struct ReadyRun {
+  EvolutionParams params;
+  std::unique_ptr<Evolution> run;
+  int stale = 0;  // unfinished files removed
+};
+
+ReadyRun SetUpRun(Ranks& ranks, const EvolveOptions& o, const Args& args,
+                  std::unique_ptr<DirLock>* lock) {
+  const bool root = ranks.root(), resume = o.resume;
+  const std::string& dir = o.dir;
+  const std::string checkpoint = dir + "/checkpoint";
+  ReadyRun ready;
+  EvolutionParams& p = ready.params;
+  p = o.params;
+  bool restored = false;
+  ranks.Agreed([&] {
+    if (resume) {
+      p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
+      ApplyParamFlags(args, false, &p);  // --generations
+    } else {
+      for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
+    }
+    if (root) CheckNoRunIn(dir, resume);
+    CheckCommandLineParams(p);
+    // Reads the worlds: a bad file fails here, before anything is written.
+    ready.run = std::make_unique<Evolution>(p, ranks);
+    if (!resume && root) {
+      MakeOutputDir(dir);
+      if (!*lock) *lock = std::make_unique<DirLock>(dir);
+      CheckNoRunIn(dir, resume);  // again, now that no other codi can start a run here
+    }
+    restored = resume && std::filesystem::exists(checkpoint);
+    if (restored) {
+      ready.run->Restore(ReadTextFile(checkpoint), checkpoint);
+    } else {
+      ready.run->Start();
+    }
+    CheckGenerations(*ready.run, p, args, dir);
+    // Every file the run writes, checked before its first generation.
+    if (root) {
+      for (const char* f :
+           {"params.txt", "checkpoint", "log.csv", "log.json", "best.genome", "fitness.svg"}) {
+        CheckOutputFile(dir + "/" + f);
+      }
+    }
+  });
+  ranks.Agreed([&] {
+    if (!root) return;
+    ready.stale = RemoveStaleTemps(dir);
+    if (!resume || args.has("generations")) WriteFileAtomic(dir + "/params.txt", FormatParams(p));
+    // A checkpoint before the first generation, so that a run killed at any moment resumes.
+    if (!restored) WriteFileAtomic(checkpoint, ready.run->Checkpoint());
+  });
+  return ready;
+}
+
 }  // namespace
 
 void CheckEvolveCommandLine(const std::vector<std::string>& words) { ParseEvolve(words, nullptr); }
@@ -268,52 +327,11 @@ int EvolveCommand(const std::vector<std::string>& words) {
   }
   const bool resume = o.resume;
   const std::string dir = o.dir;
-  const std::string checkpoint = dir + "/checkpoint";
-  EvolutionParams p = o.params;
-  std::unique_ptr<Evolution> run;
-  bool restored = false;
-  ranks.Agreed([&] {
-    if (resume) {
-      p = ParseParams(ReadTextFile(dir + "/params.txt"), dir + "/params.txt");
-      ApplyParamFlags(args, false, &p);  // --generations
-    } else {
-      for (std::string& w : p.worlds) w = std::filesystem::absolute(w).lexically_normal().string();
-    }
-    if (root) CheckNoRunIn(dir, resume);
-    CheckCommandLineParams(p);
-    // Reads the worlds: a bad file fails here, before anything is written.
-    run = std::make_unique<Evolution>(p, ranks);
-    if (!resume && root) {
-      MakeOutputDir(dir);
-      if (!lock) lock = std::make_unique<DirLock>(dir);
-      CheckNoRunIn(dir, resume);  // again, now that no other codi can start a run here
-    }
-    restored = resume && std::filesystem::exists(checkpoint);
-    if (restored) {
-      run->Restore(ReadTextFile(checkpoint), checkpoint);
-    } else {
-      run->Start();
-    }
-    CheckGenerations(*run, p, args, dir);
-    // Every file the run writes, checked before its first generation.
-    if (root) {
-      for (const char* f :
-           {"params.txt", "checkpoint", "log.csv", "log.json", "best.genome", "fitness.svg"}) {
-        CheckOutputFile(dir + "/" + f);
-      }
-    }
-  });
-  Evolution& ev = *run;
-  int stale = 0;
-  ranks.Agreed([&] {
-    if (!root) return;
-    stale = RemoveStaleTemps(dir);
-    if (!resume || args.has("generations")) WriteFileAtomic(dir + "/params.txt", FormatParams(p));
-    // A checkpoint before the first generation, so that a run killed at any moment resumes.
-    if (!restored) WriteFileAtomic(checkpoint, ev.Checkpoint());
-  });
+  ReadyRun ready = SetUpRun(ranks, o, args, &lock);
+  const EvolutionParams& p = ready.params;
+  Evolution& ev = *ready.run;
   const bool tty = ::isatty(2) != 0;
-  if (root) std::cerr << StartLine(p, resume ? ev.generation() : -1, stale, ranks.size());
+  if (root) std::cerr << StartLine(p, resume ? ev.generation() : -1, ready.stale, ranks.size());
   // A generation that takes long (a large batch) shows how many of its episodes have ended.
   std::unique_ptr<Progress> episodes;
   ev.SetEpisodeProgress([&](long ended) {

@@ -45,108 +45,128 @@ bool Differs(const std::vector<std::vector<CellWord>>& after, int lane, Divergen
 
 }  // namespace
 
-std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
-                                   const std::vector<RegressCase>& cases, RegressStats* stats) {
-  if (cases.empty() || engines.size() < 2) {
-    throw std::invalid_argument("RunCases: cases and at least two engines");
+namespace {
+
+// One batch of cases on every engine: the stepping engines' lanes and the traced engines'
+// states, compared lane by lane after each step.
+class Batch {
+ public:
+  Batch(const std::vector<RegressEngine>& engines, const std::vector<RegressCase>& cases)
+      : engines_(engines),
+        cases_(cases),
+        lanes_(static_cast<int>(cases.size())),
+        stepping_(engines.size()),
+        traces_(engines.size()),
+        before_(cases.size()),
+        lane_grown_(cases.size(), 0) {
+    bool stepping = false;
+    for (std::size_t k = 0; k < engines.size(); ++k) {
+      if (engines[k].trace) {
+        for (const RegressCase& c : cases) traces_[k].push_back(engines[k].trace(c));
+      } else {
+        stepping_[k] = engines[k].make(cases[0].machine, lanes_);
+        stepping = true;
+      }
+    }
+    if (!stepping) throw std::invalid_argument("RunCases: one engine at least must step");
   }
-  const MachineParams& m = cases[0].machine;
-  const int lanes = static_cast<int>(cases.size());
-  // The stepping engines (e[k] for engine k), and each traced engine's states per lane.
-  std::vector<std::unique_ptr<Engine>> e(engines.size());
-  std::vector<std::vector<std::vector<std::vector<CellWord>>>> traces(engines.size());
-  bool stepping = false;
-  for (std::size_t k = 0; k < engines.size(); ++k) {
-    if (engines[k].trace) {
-      for (const RegressCase& c : cases) traces[k].push_back(engines[k].trace(c));
-    } else {
-      e[k] = engines[k].make(m, lanes);
-      stepping = true;
+
+  template <class F>
+  void Each(F f) {
+    for (auto& e : stepping_) {
+      if (e) f(*e);
     }
   }
-  if (!stepping) throw std::invalid_argument("RunCases: one engine at least must step");
-  std::vector<Genome> genomes;
-  int growth_cap = 0, signal_steps = 0;
-  for (const RegressCase& c : cases) {
-    genomes.push_back(c.genome);
-    growth_cap = std::max(growth_cap, c.growth_steps);
-    signal_steps = std::max(signal_steps, c.signal_steps());
+
+  // After a step: every lane compared; true on the first difference (d filled).
+  bool Compare(const std::string& phase, int step, int grown, RegressStats* stats, Divergence* d) {
+    const std::size_t cells = static_cast<std::size_t>(cases_[0].machine.size.cells());
+    for (int l = 0; l < lanes_; ++l) {
+      const std::size_t lane = static_cast<std::size_t>(l);
+      std::vector<std::vector<CellWord>> after;
+      for (std::size_t k = 0; k < engines_.size(); ++k) {
+        after.push_back(stepping_[k] ? stepping_[k]->Dump(l) : Traced(k, lane, phase, step));
+        after.back().resize(cells, 0x3ff);  // a short trace differs
+      }
+      if (stats) ++stats->steps;
+      if (Differs(after, l, d)) {
+        d->case_index = cases_[lane].index;
+        d->phase = phase;
+        d->step = step;
+        d->growth_steps = lane_grown_[lane] > 0 ? lane_grown_[lane] : grown;
+        d->before = before_[lane];
+        return true;
+      }
+      if (phase == "growth" && lane_grown_[lane] == 0 && after[0] == before_[lane]) {
+        lane_grown_[lane] = step;  // its first growth step that changed nothing
+      }
+      before_[lane] = std::move(after[0]);
+    }
+    return false;
   }
-  // A traced lane's state at a step: after loading (0), growth step j (held once its growth
-  // ended), signaling step s.
-  auto traced = [&](std::size_t k, int l, const std::string& phase, int step) {
-    const std::vector<std::vector<CellWord>>& t = traces[k][static_cast<std::size_t>(l)];
-    const int grown =
-        static_cast<int>(t.size()) - 1 - cases[static_cast<std::size_t>(l)].signal_steps();
+
+ private:
+  // A traced lane's state: after loading, after growth step j (held once its growth ended),
+  // after signaling step s.
+  std::vector<CellWord> Traced(std::size_t k, std::size_t lane, const std::string& phase,
+                               int step) const {
+    const std::vector<std::vector<CellWord>>& t = traces_[k][lane];
+    const int grown = static_cast<int>(t.size()) - 1 - cases_[lane].signal_steps();
     const int at = phase == "load"     ? 0
                    : phase == "growth" ? std::min(step, grown)
                                        : grown + 1 + step;
     return at >= 0 && at < static_cast<int>(t.size()) ? t[static_cast<std::size_t>(at)]
                                                       : std::vector<CellWord>();
-  };
-  // before[lane]: the first engine's state of the lane before the step being compared;
-  // lane_grown[lane]: its growth steps, to the first that changed nothing (0: still growing).
-  std::vector<std::vector<CellWord>> before(static_cast<std::size_t>(lanes));
-  std::vector<int> lane_grown(static_cast<std::size_t>(lanes), 0);
-  Divergence d;
-  // After a step: every lane compared; true on the first difference (d filled).
-  auto compare = [&](const std::string& phase, int step, int grown) {
-    for (int l = 0; l < lanes; ++l) {
-      std::vector<std::vector<CellWord>> after;
-      for (std::size_t k = 0; k < engines.size(); ++k) {
-        after.push_back(e[k] ? e[k]->Dump(l) : traced(k, l, phase, step));
-        after.back().resize(static_cast<std::size_t>(m.size.cells()), 0x3ff);  // a short trace
-      }
-      if (stats) ++stats->steps;
-      if (Differs(after, l, &d)) {
-        d.case_index = cases[static_cast<std::size_t>(l)].index;
-        d.phase = phase;
-        d.step = step;
-        const int own = lane_grown[static_cast<std::size_t>(l)];
-        d.growth_steps = own > 0 ? own : grown;
-        d.before = before[static_cast<std::size_t>(l)];
-        return true;
-      }
-      if (phase == "growth" && lane_grown[static_cast<std::size_t>(l)] == 0 &&
-          after[0] == before[static_cast<std::size_t>(l)]) {
-        lane_grown[static_cast<std::size_t>(l)] = step;
-      }
-      before[static_cast<std::size_t>(l)] = std::move(after[0]);
-    }
-    return false;
-  };
-  if (stats) stats->cases += lanes;
-  for (auto& engine : e) {
-    if (engine) engine->LoadLanes(genomes);
   }
-  if (compare("load", 0, 0)) return d;
+
+  const std::vector<RegressEngine>& engines_;
+  const std::vector<RegressCase>& cases_;
+  int lanes_;
+  std::vector<std::unique_ptr<Engine>> stepping_;                        // null for a traced engine
+  std::vector<std::vector<std::vector<std::vector<CellWord>>>> traces_;  // [engine][lane][state]
+  std::vector<std::vector<CellWord>> before_;  // the first engine's lane before the step
+  std::vector<int> lane_grown_;
+};
+
+}  // namespace
+
+std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
+                                   const std::vector<RegressCase>& cases, RegressStats* stats) {
+  if (cases.empty() || engines.size() < 2) {
+    throw std::invalid_argument("RunCases: cases and at least two engines");
+  }
+  Batch batch(engines, cases);
+  const std::size_t lanes = cases.size();
+  std::vector<Genome> genomes;
+  int growth_cap = 0, signal_steps = 0;
+  LaneInject clamp;
+  for (const RegressCase& c : cases) {
+    genomes.push_back(c.genome);
+    clamp.push_back(c.clamp);
+    growth_cap = std::max(growth_cap, c.growth_steps);
+    signal_steps = std::max(signal_steps, c.signal_steps());
+  }
+  if (stats) stats->cases += static_cast<long>(lanes);
+  Divergence d;
+  batch.Each([&](Engine& e) { e.LoadLanes(genomes); });
+  if (batch.Compare("load", 0, 0, stats, &d)) return d;
   int grown = 0;
   while (grown < growth_cap) {
     bool changed = false;
-    for (auto& engine : e) {
-      if (engine) changed = engine->Grow() || changed;
-    }
+    batch.Each([&](Engine& e) { changed = e.Grow() || changed; });
     ++grown;
-    if (compare("growth", grown, grown)) return d;
+    if (batch.Compare("growth", grown, grown, stats, &d)) return d;
     if (!changed) break;
   }
-  LaneInject clamp(static_cast<std::size_t>(lanes)), inject(static_cast<std::size_t>(lanes));
-  for (int l = 0; l < lanes; ++l) {
-    clamp[static_cast<std::size_t>(l)] = cases[static_cast<std::size_t>(l)].clamp;
-  }
-  for (auto& engine : e) {
-    if (engine) engine->SetClampLanes(clamp);
-  }
+  batch.Each([&](Engine& e) { e.SetClampLanes(clamp); });
+  LaneInject inject(lanes);
   for (int s = 0; s < signal_steps; ++s) {
-    for (int l = 0; l < lanes; ++l) {
-      const RegressCase& c = cases[static_cast<std::size_t>(l)];
-      inject[static_cast<std::size_t>(l)] =
-          s < c.signal_steps() ? c.inject[static_cast<std::size_t>(s)] : std::vector<int>();
+    for (std::size_t l = 0; l < lanes; ++l) {
+      inject[l] = s < cases[l].signal_steps() ? cases[l].inject[static_cast<std::size_t>(s)]
+                                              : std::vector<int>();
     }
-    for (auto& engine : e) {
-      if (engine) engine->SignalLanes(inject, 1);
-    }
-    if (compare("signal", s, grown)) return d;
+    batch.Each([&](Engine& e) { e.SignalLanes(inject, 1); });
+    if (batch.Compare("signal", s, grown, stats, &d)) return d;
   }
   return std::nullopt;
 }

@@ -22,11 +22,6 @@ struct TreeCell {
 
 }  // namespace
 
-const char* FaceName(int d) {
-  static const char* const kNames[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  return kNames[d];
-}
-
 bool Reception::operator<(const Reception& o) const {
   return std::tie(step, neuron, face) < std::tie(o.step, o.neuron, o.face);
 }
@@ -221,7 +216,7 @@ std::string NetworkJson(const Network& net, const std::vector<nlohmann::ordered_
   const Size& sz = net.size;
   Json out;
   out["size"] = {sz.x, sz.y, sz.z};
-  out["dendrite"] = net.dendrite == Dendrite::kOr ? "or" : "xor";
+  out["dendrite"] = DendriteName(net.dendrite);
   Json neurons = Json::array();
   for (std::size_t k = 0; k < net.neurons.size(); ++k) {
     const NeuronInfo& nr = net.neurons[k];
@@ -244,7 +239,7 @@ std::string NetworkJson(const Network& net, const std::vector<nlohmann::ordered_
     Json j;
     j["from"] = l.from;
     j["to"] = l.to;
-    j["face"] = FaceName(l.face);
+    j["face"] = DirectionName(l.face);
     j["sign"] = l.sign > 0 ? "+" : "-";
     j["delays"] = l.delays;
     Json nets = Json::array();

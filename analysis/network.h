@@ -77,9 +77,6 @@ std::vector<bool> OnPaths(const Network& net, const std::vector<int>& from,
 // [{"from", "to", "face", "sign", "delays", "net"}]}.
 std::string NetworkJson(const Network& net, const std::vector<nlohmann::ordered_json>& extra);
 
-// "+x", "-x", ... for a direction.
-const char* FaceName(int d);
-
 }  // namespace codi
 
 #endif  // CODI_ANALYSIS_NETWORK_H_

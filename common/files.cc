@@ -379,12 +379,14 @@ int RemoveStaleTemps(const std::string& dir) {
   return removed;
 }
 
+std::uint64_t Fnv1a(const void* data, std::size_t n, std::uint64_t h) {
+  const unsigned char* b = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+  return h;
+}
+
 std::string Digest(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
+  std::uint64_t h = Fnv1a(text.data(), text.size());
   static const char hex[] = "0123456789abcdef";
   std::string out(16, '0');
   for (int k = 15; k >= 0; --k, h >>= 4) out[static_cast<std::size_t>(k)] = hex[h & 15];

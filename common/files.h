@@ -4,6 +4,8 @@
 #ifndef CODI_COMMON_FILES_H_
 #define CODI_COMMON_FILES_H_
 
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -109,7 +111,9 @@ std::string TempPathFor(const std::string& path);
 // ("*.tmp.<digits>"); returns how many it removed.
 int RemoveStaleTemps(const std::string& dir);
 
-// The 64-bit FNV-1a hash of text, as 16 hex digits: a digest that tells two contents apart.
+// The 64-bit FNV-1a hash of n bytes, continued from h (the hash so far; the default starts one).
+std::uint64_t Fnv1a(const void* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ull);
+// Fnv1a of text, as 16 hex digits: a digest that tells two contents apart.
 std::string Digest(const std::string& text);
 
 // True when a and b name the same file (the same device and inode), through links of any

@@ -38,6 +38,13 @@ int NeighbourOf(const Size& s, int i, int d) {
   return s.index(x, y, z);
 }
 
+const char* DirectionName(int d) {
+  static const char* const kNames[kDirections] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  return kNames[d];
+}
+
+const char* DendriteName(Dendrite mode) { return mode == Dendrite::kOr ? "or" : "xor"; }
+
 const char* CellTypeName(int type) {
   switch (type & 3) {
     case kBlank:

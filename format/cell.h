@@ -65,6 +65,10 @@ constexpr int GeneMask(std::uint8_t g) { return g & 63; }
 constexpr int GeneSeed(std::uint8_t g) { return g >> 6; }
 
 const char* CellTypeName(int type);
+// "+x", "-x", "+y", "-y", "+z", "-z" for direction d.
+const char* DirectionName(int d);
+// "xor" or "or", as the command lines and files spell the dendrite mode.
+const char* DendriteName(Dendrite mode);
 
 }  // namespace codi
 

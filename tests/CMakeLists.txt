@@ -66,9 +66,8 @@ add_dependencies(command_files_test codi)
 # The RTL under Icarus Verilog, against the reference engine.
 find_program(CODI_IVERILOG_BIN iverilog REQUIRED)
 find_program(CODI_VVP_BIN vvp REQUIRED)
-codi_add_test(icarus_test SLOW LIBS codi_engine_factory SOURCES icarus_test.cc)
-target_compile_definitions(icarus_test PRIVATE CODI_IVERILOG="${CODI_IVERILOG_BIN}"
-                                               CODI_VVP="${CODI_VVP_BIN}" CODI_RTL_DIR="${CODI_RTL_DIR}")
+codi_add_test(icarus_test SLOW LIBS codi_engine_factory codi_regress SOURCES icarus_test.cc)
+target_compile_definitions(icarus_test PRIVATE CODI_VVP="${CODI_VVP_BIN}")
 
 # The gate-level netlists, compiled into the testbench, as fixtures: Yosys synth and
 # synth_ice40 of a 5x5x5 machine (two words per plane; one tile, flat netlists). gate_test runs

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/files.h"
 #include "common/tokenizer.h"
 #include "format/text_format.h"
 #include "host/episode/episodes.h"
@@ -17,15 +18,7 @@ namespace {
 
 const std::string kSource = CODI_SOURCE_DIR;
 
-// FNV-1a, 64 bits.
-std::uint64_t Hash(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+std::uint64_t Hash(const std::string& text) { return Fnv1a(text.data(), text.size()); }
 
 // Everything a run decides: per generation its fitness values (exact), the best genome, and the
 // last population (the checkpoint's genomes). Not the timings.

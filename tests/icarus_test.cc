@@ -6,6 +6,8 @@
 // synth_ice40 (iCE40 cells, Yosys' own simulation models), compiled by the ctest fixture
 // rtl.gates.* into CODI_GATES_DIR: synthesis changes nothing, the simulation-only array padding
 // included.
+#include "host/regress/icarus.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -40,14 +42,7 @@ std::string Testbench(const Size& s, int tile_words) {
   if (it != built.end()) return it->second;
   std::filesystem::create_directories(kDir);
   const std::string out = kDir + "/tb_" + key + ".vvp";
-  const std::string cmd = std::string("'") + CODI_IVERILOG + "' -g2012 -I '" + CODI_RTL_DIR +
-                          "' -P codi_tb.X=" + std::to_string(s.x) +
-                          " -P codi_tb.Y=" + std::to_string(s.y) +
-                          " -P codi_tb.Z=" + std::to_string(s.z) +
-                          " -P codi_tb.TileWords=" + std::to_string(tile_words) +
-                          " -s codi_tb -o '" + out + "' '" + CODI_RTL_DIR + "/sim/codi_tb.v' '" +
-                          CODI_RTL_DIR + "/codi_machine.v' '" + CODI_RTL_DIR + "/codi_tile.v'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_NO_THROW(CompileRtlTestbench(s, tile_words, out)) << key;
   built[key] = out;
   return out;
 }

@@ -111,7 +111,7 @@ std::string Dot(const Network& net, const std::vector<Role>& roles, bool robot) 
       delays += (delays.empty() ? "" : ",") + std::to_string(d) + (spikes ? "" : "(x)");
     }
     s += "  n" + std::to_string(l.from) + " -> n" + std::to_string(l.to) + " [label=\"" +
-         FaceName(l.face) + " " + delays + "\", style=" + (l.sign > 0 ? "solid" : "dotted") +
+         DirectionName(l.face) + " " + delays + "\", style=" + (l.sign > 0 ? "solid" : "dotted") +
          (l.sign > 0 ? ", color=\"#1f77b4\"" : ", color=\"#d62728\"") + "];\n";
   }
   s += "  labelloc=t;\n  label=\"solid blue: excitatory, dotted red: inhibitory; edge labels: "

@@ -26,9 +26,12 @@ int main(int argc, char** argv) {
       command = codi::FindCommand(name);
       if (!command) throw codi::UsageError("unknown command '" + name + "' (see codi --help)");
       if (ranks.size() > 1 && !codi::SpreadsOverRanks(*command)) {
-        throw codi::UsageError("codi " + name +
-                               " runs on one rank; under mpirun only evolve, sweep, evaluate and "
-                               "analyze spread their work (mpirun -np 1, or no mpirun)");
+        std::string spread;
+        for (const codi::Command& c : codi::Commands()) {
+          if (codi::SpreadsOverRanks(c)) spread += std::string(spread.empty() ? "" : ", ") + c.name;
+        }
+        throw codi::UsageError("codi " + name + " runs on one rank; under mpirun only " + spread +
+                               " spread their work (mpirun -np 1, or no mpirun)");
       }
     });
     return command->run(words);

@@ -257,8 +257,8 @@ std::string SaveCase(const RegressCase& c, const std::vector<RegressEngine>& eng
   commands += "codi regress --genome " + dir + "/case.genome --inject " + dir +
               "/case.inject --clamp " + dir + "/case.clamp --threshold " +
               std::to_string(c.machine.threshold) + " --dendrite " +
-              (c.machine.dendrite == Dendrite::kOr ? "or" : "xor") + " --steps " +
-              std::to_string(c.signal_steps()) + " --engines " + names + " --no-shrink\n";
+              DendriteName(c.machine.dendrite) + " --steps " + std::to_string(c.signal_steps()) +
+              " --engines " + names + " --no-shrink\n";
   WriteFileAtomic(dir + "/commands.txt", commands);
   return commands;
 }

@@ -4,18 +4,17 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "common/files.h"
+
 namespace codi {
 
 namespace {
 
-// FNV-1a over the bytes of what decides each lane: its genes, start pose and noise seed.
+// Fnv1a over the bytes of what decides each lane: its genes, start pose and noise seed.
 std::uint64_t BatchDigest(const std::vector<Genome>& genomes,
                           const std::vector<LaneStart>& starts) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto add = [&h](const void* data, std::size_t n) {
-    const unsigned char* b = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
+  std::uint64_t h = Fnv1a(nullptr, 0);
+  auto add = [&h](const void* data, std::size_t n) { h = Fnv1a(data, n, h); };
   for (const Genome& g : genomes) add(g.genes.data(), g.genes.size());
   for (const LaneStart& s : starts) {
     const double pose[3] = {s.pose.p.x(), s.pose.p.y(), s.pose.heading};

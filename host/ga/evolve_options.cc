@@ -168,9 +168,7 @@ const std::vector<ParamOption>& Table() {
       Int("threshold", "T", "neuron threshold", true, 0, kMaxThreshold,
           [](EvolutionParams& p) -> int& { return p.threshold; }),
       {"dendrite", "M", "dendrite combine, xor or or", true,
-       [](const EvolutionParams& p) {
-         return std::string(p.dendrite == Dendrite::kOr ? "or" : "xor");
-       },
+       [](const EvolutionParams& p) { return std::string(DendriteName(p.dendrite)); },
        [](EvolutionParams& p, const std::string& text) {
          p.dendrite = ToChoice(text, {"xor", "or"}) == "or" ? Dendrite::kOr : Dendrite::kXor;
        }},

@@ -61,24 +61,13 @@ void Run(const std::string& cmd, const std::string& what) {
 
 // The testbench of the RTL at a size, compiled once.
 std::string RtlTestbench(const Size& s) {
-#ifdef CODI_IVERILOG
   static std::map<std::string, std::string> built;
   auto it = built.find(s.str());
   if (it != built.end()) return it->second;
-  const std::string rtl = CODI_RTL_DIR;
   const std::string out = TheScratch().dir() + "/tb_" + s.str() + ".vvp";
-  const std::string cmd =
-      Quoted(CODI_IVERILOG) + " -g2012 -I " + Quoted(rtl) + " -P codi_tb.X=" + std::to_string(s.x) +
-      " -P codi_tb.Y=" + std::to_string(s.y) + " -P codi_tb.Z=" + std::to_string(s.z) +
-      " -s codi_tb -o " + Quoted(out) + " " + Quoted(rtl + "/sim/codi_tb.v") + " " +
-      Quoted(rtl + "/codi_machine.v") + " " + Quoted(rtl + "/codi_tile.v");
-  Run(cmd, "iverilog on the RTL at " + s.str());
+  CompileRtlTestbench(s, 0, out);
   built[s.str()] = out;
   return out;
-#else
-  (void)s;
-  throw std::invalid_argument("this codi was built without Icarus Verilog (iverilog, vvp)");
-#endif
 }
 
 // The testbench of an engine for machine m, or std::invalid_argument.
@@ -158,6 +147,24 @@ std::vector<std::vector<CellWord>> Trace(const std::string& name, const RegressC
 }
 
 }  // namespace
+
+void CompileRtlTestbench(const Size& s, int tile_words, const std::string& out) {
+#ifdef CODI_IVERILOG
+  const std::string rtl = CODI_RTL_DIR;
+  const std::string cmd =
+      Quoted(CODI_IVERILOG) + " -g2012 -I " + Quoted(rtl) + " -P codi_tb.X=" + std::to_string(s.x) +
+      " -P codi_tb.Y=" + std::to_string(s.y) + " -P codi_tb.Z=" + std::to_string(s.z) +
+      " -P codi_tb.TileWords=" + std::to_string(tile_words) + " -s codi_tb -o " + Quoted(out) +
+      " " + Quoted(rtl + "/sim/codi_tb.v") + " " + Quoted(rtl + "/codi_machine.v") + " " +
+      Quoted(rtl + "/codi_tile.v");
+  Run(cmd, "iverilog on the RTL at " + s.str());
+#else
+  (void)s;
+  (void)tile_words;
+  (void)out;
+  throw std::invalid_argument("this codi was built without Icarus Verilog (iverilog, vvp)");
+#endif
+}
 
 bool IsIcarusEngine(const std::string& name) {
   return name == "icarus" || name == "icarus-synth" || name == "icarus-ice40";

@@ -11,6 +11,11 @@
 
 namespace codi {
 
+// Compiles rtl/sim/codi_tb.v with the RTL machine of size s (its TileWords tile_words; 0: one
+// tile) into the vvp file out; throws std::runtime_error with iverilog's first error line, or
+// std::invalid_argument in a build without Icarus.
+void CompileRtlTestbench(const Size& s, int tile_words, const std::string& out);
+
 // The names: "icarus" (the RTL, compiled by iverilog once per size) and "icarus-synth",
 // "icarus-ice40" (the 5x5x5 netlists of Yosys' synth and synth_ice40 that the ctest fixtures
 // rtl.gates.* build).

@@ -173,11 +173,9 @@ std::optional<Divergence> RunCases(const std::vector<RegressEngine>& engines,
 
 namespace {
 
-const char* kDirNames[kDirections] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-
 std::string Word(CellWord w) {
   return Printf("%s gate %s sig %d counter %d", CellTypeName(CellTypeOf(w)),
-                kDirNames[CellGateOf(w) % kDirections], CellSigOf(w), CellAccOf(w));
+                DirectionName(CellGateOf(w) % kDirections), CellSigOf(w), CellAccOf(w));
 }
 
 // The directions whose bit is set in a gene's mask (a NEURON's excitatory inputs, a tree
@@ -185,7 +183,7 @@ std::string Word(CellWord w) {
 std::string MaskDirs(int mask) {
   std::string out;
   for (int d = 0; d < kDirections; ++d) {
-    if ((mask >> d) & 1) out += std::string(out.empty() ? "" : " ") + kDirNames[d];
+    if ((mask >> d) & 1) out += std::string(out.empty() ? "" : " ") + DirectionName(d);
   }
   return out.empty() ? "none" : out;
 }
@@ -200,12 +198,12 @@ struct Seen {
 std::string Explain(const Divergence& d, const RegressCase& c,
                     const std::vector<RegressEngine>& engines) {
   const Size& size = c.machine.size;
-  std::string out = (c.index >= 0 ? Printf("case %ld of seed %llu", c.index,
-                                           static_cast<unsigned long long>(c.seed))
-                                  : std::string("the case from files")) +
-                    Printf(": %s, threshold %d, dendrite %s, %zu clamped cells\n",
-                           size.str().c_str(), c.machine.threshold,
-                           c.machine.dendrite == Dendrite::kOr ? "or" : "xor", c.clamp.size());
+  std::string out =
+      (c.index >= 0
+           ? Printf("case %ld of seed %llu", c.index, static_cast<unsigned long long>(c.seed))
+           : std::string("the case from files")) +
+      Printf(": %s, threshold %d, dendrite %s, %zu clamped cells\n", size.str().c_str(),
+             c.machine.threshold, DendriteName(c.machine.dendrite), c.clamp.size());
   const int x = d.cell % size.x, y = d.cell / size.x % size.y, z = d.cell / (size.x * size.y);
   const std::string where =
       d.phase == "load" ? "after loading (step 0)"
@@ -227,7 +225,7 @@ std::string Explain(const Divergence& d, const RegressCase& c,
     bool differs = false;
     for (CellWord w : d.values) {
       const std::string v = f == 0   ? CellTypeName(CellTypeOf(w))
-                            : f == 1 ? kDirNames[CellGateOf(w) % kDirections]
+                            : f == 1 ? DirectionName(CellGateOf(w) % kDirections)
                                      : std::to_string(field(w));
       row += Printf(" %-10s", v.c_str());
       differs = differs || field(w) != field(d.values[0]);
@@ -259,7 +257,7 @@ std::string Explain(const Divergence& d, const RegressCase& c,
   for (int dir = 0; dir < kDirections; ++dir) {
     const int n = NeighbourOf(size, d.cell, dir);
     if (n < 0) {
-      out += Printf("    %s: outside the grid, sends 0\n", kDirNames[dir]);
+      out += Printf("    %s: outside the grid, sends 0\n", DirectionName(dir));
       continue;
     }
     const CellWord w = s[static_cast<std::size_t>(n)];
@@ -281,8 +279,8 @@ std::string Explain(const Divergence& d, const RegressCase& c,
              : ((mask >> dir) & 1)               ? "; an excitatory input"
                                                  : "; an inhibitory input";
     }
-    out += Printf("    %s: cell %d %s, %s%s\n", kDirNames[dir], n, Word(w).c_str(), sent.c_str(),
-                  role.c_str());
+    out += Printf("    %s: cell %d %s, %s%s\n", DirectionName(dir), n, Word(w).c_str(),
+                  sent.c_str(), role.c_str());
   }
   return out;
 }

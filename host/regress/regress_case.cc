@@ -67,6 +67,9 @@ RegressCase Cropped(const RegressCase& c, int x0, int y0, int z0, const Size& si
   return out;
 }
 
+namespace {
+
+// The case's inject schedule in its file format.
 std::string FormatCaseInject(const RegressCase& c) {
   InjectSchedule s;
   s.size = c.machine.size;
@@ -78,6 +81,8 @@ std::string FormatCaseInject(const RegressCase& c) {
   return FormatInjectSchedule(s);
 }
 
+}  // namespace
+
 std::string WriteCaseFiles(const RegressCase& c, const std::string& dir) {
   OutputSet outs;
   outs.Add(dir + "/case.genome", FormatGenome(c.genome));
@@ -86,8 +91,8 @@ std::string WriteCaseFiles(const RegressCase& c, const std::string& dir) {
   outs.Commit();
   return "codi run --genome " + dir + "/case.genome --inject " + dir + "/case.inject --clamp " +
          dir + "/case.clamp --threshold " + std::to_string(c.machine.threshold) + " --dendrite " +
-         (c.machine.dendrite == Dendrite::kOr ? "or" : "xor") + " --grow " +
-         std::to_string(c.growth_steps) + " --signal " + std::to_string(c.signal_steps());
+         DendriteName(c.machine.dendrite) + " --grow " + std::to_string(c.growth_steps) +
+         " --signal " + std::to_string(c.signal_steps());
 }
 
 }  // namespace codi

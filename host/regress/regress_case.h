@@ -51,8 +51,6 @@ RegressCase Cropped(const RegressCase& c, int x0, int y0, int z0, const Size& si
 // (codi-clamp 1), written atomically, and the codi run command line (without --engine) that
 // replays it.
 std::string WriteCaseFiles(const RegressCase& c, const std::string& dir);
-// The inject schedule and clamp list of a case in their file formats.
-std::string FormatCaseInject(const RegressCase& c);
 
 }  // namespace codi
 
